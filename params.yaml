@@ -1,0 +1,139 @@
+# kinocatch parameters: the `paper` profile (the full run).  Validated on load by
+# src/kinocatch/params.py; profiles/<name>.yaml (e.g. profiles/ci.yaml) override keys of this file
+# when KINOCATCH_PROFILE=<name> is set.  Floats are written with a dot (1.0e-3, not 1e-3).
+profile: paper
+seed: 0
+
+env:
+  timestep_s: 0.002          # 2 ms physics step (see README: 1 ms was checked, not needed)
+  frame_skip: 10             # 50 Hz control
+  max_episode_s: 1.6
+  integrator: implicitfast
+  cone: elliptic
+  impratio: 10.0
+  gravity: [0.0, 0.0, -9.81]
+  soft_zone_m: 0.3           # stage-2 zone radius around the palm
+  drag_buffer_s: 0.15        # post-contact cushioning window
+  far_terminate_m: 0.6       # object this far behind the base plane -> episode over
+  arm:
+    home_q: [0.0, -0.247, 0.0, 0.909, 0.0, 1.156, 0.0]
+    kp: [400.0, 400.0, 300.0, 300.0, 150.0, 100.0, 60.0]       # N m / rad
+    kv: [40.0, 40.0, 25.0, 25.0, 12.0, 8.0, 5.0]               # N m s / rad
+    torque_limit_nm: [50.0, 50.0, 30.0, 30.0, 30.0, 20.0, 20.0]
+    vel_limit_rad_s: 3.14
+    acc_limit_rad_s2: 20.0
+  hand:
+    kp: 1.5                  # N m / rad on each finger synergy (tendon)
+    force_limit_nm: 1.5
+    damping: 0.08
+    armature: 1.0e-3
+    open_synergy: 0.0        # summed flexion (rad) of a finger when open
+    closed_synergy: 4.8      # summed flexion target when closed (joint limits stop it earlier)
+  contact:
+    hand_solref: [0.004, 1.0]
+    hand_solimp: [0.95, 0.99, 0.001]
+    object_solref: [0.004, 1.0]
+    object_solimp: [0.95, 0.99, 0.001]
+    object_condim: 4
+    object_friction: [0.9, 0.02, 0.002]
+    hand_friction: [1.0, 0.02, 0.002]
+
+objects:
+  mass_range_kg: [0.045, 0.055]
+  scales: {smaller: 0.9, larger: 1.25}
+  colors:
+    smaller: [0.95, 0.8, 0.15, 1.0]
+    larger: [0.85, 0.15, 0.15, 1.0]
+  shapes:                    # base sizes: box edge, sphere r, ellipsoid semi-axes, (r, h) for cyl/capsule
+    box: {type: box, size_mm: [25.0]}
+    sphere: {type: sphere, size_mm: [27.0]}
+    ellipsoid: {type: ellipsoid, size_mm: [30.0, 20.0, 25.0]}
+    cylinder: {type: cylinder, size_mm: [20.0, 25.0]}
+    capsule: {type: capsule, size_mm: [20.0, 20.0]}
+
+throws:
+  launch: {x: [2.0, 3.0], y: [-0.5, 0.5], z: [0.8, 1.4]}
+  target: {x: [0.35, 0.60], y: [-0.25, 0.25], z: [0.35, 0.70]}
+  flight_time_s: [0.55, 0.85]
+  spin_rad_s: 2.0
+
+randomization:
+  observation:
+    enabled: true
+    arm_q_noise_rad: 0.005
+    arm_qd_noise_rad_s: 0.01
+    hand_q_noise_rad: 0.015
+    hand_qd_noise_rad_s: 0.02
+    object_pos_noise_m: 0.015
+    object_vel_noise_m_s: 0.1
+    proprio_delay_steps: [0, 1]
+    vision_period_steps: [1, 2]
+    vision_delay_steps: [1, 2]
+    vision_dropout_prob: [0.005, 0.015]
+  dynamics:
+    enabled: true
+    joint_damping_scale: [0.9, 1.1]
+    joint_friction_scale: [0.9, 1.1]
+    joint_armature_scale: [0.9, 1.1]
+    body_inertia_scale: [0.95, 1.05]
+    geom_friction_scale: [0.95, 1.05]
+    actuator_gain_scale: [0.97, 1.03]
+    contact_solver_scale: [0.97, 1.03]
+  control:
+    enabled: true
+    command_delay_steps: [0, 1]
+    packet_loss_prob: [0.0, 0.001]
+    backlash_rad: [0.005, 0.01]
+    gravity_tilt_deg: 0.2
+    timing_jitter_substeps: 1
+
+reward:
+  weights:
+    dist: 0.5          # stage 1
+    align: 0.3
+    progress: 2.0
+    vel: 0.5           # stage 2
+    drag: 0.5
+    impact: 1.0
+    grasp: 0.5         # stage 3
+    stable: 0.5
+    impulse: 0.3       # penalties
+    collision: 5.0
+    limit: 0.2
+    drop: 20.0
+    success: 20.0      # terminal bonus for a strict success
+  dist_scale_m: 0.15
+  vel_scale_m_s: 1.0
+  force_threshold_n: 5.0
+  force_scale_n: 20.0      # r_impact = -(F_peak - threshold)_+ / scale per control step
+  impulse_scale_n: 50.0
+  enclosure_radius_m: 0.07
+  limit_margin_rad: 0.1
+
+success:
+  palm_radius_m: 0.08
+  rel_speed_m_s: 0.2
+  window_s: 0.3
+  net_force_window_s: 0.2
+  stabilize_speed_m_s: 0.05
+
+scripted:
+  nominal_catch_point: [0.48, 0.0, 0.55]
+  object_standoff_m: 0.01
+  ik_iters: 60
+  ik_damping: 0.05
+  normal_up_blend: 0.5
+  close_distance_m: 0.12
+  preshape_synergy: 1.2
+  cushion_distance_m: 0.08
+  cushion_time_s: 0.12
+  lead_time_s: 0.0
+
+env_check:
+  n_scripted_throws: 200
+  n_stat_throws: 2000
+  throughput_steps: 3000
+  render_width: 320
+  render_height: 320
+  filmstrip_frames: 6
+  seed: 12345

@@ -1,0 +1,378 @@
+"""The catching environment: one readable Gymnasium env (id ``kinocatch/Catch-v0``).
+
+An episode starts at launch: a throw (SPEC 3.5) and an object variant are drawn from the episode
+seed, dynamics / observation / control randomization are drawn from it too, and the arm starts at
+the home pose with the hand open.  At 50 Hz the policy commands
+
+* ``action[:7]`` in [-1, 1]: joint-target increments, scaled by the velocity limit times the
+  control period and acceleration-limited, tracked by per-joint impedance servos with gravity
+  compensation (torque-limited);
+* ``action[7]`` in [-1, 1]: the grasp synergy, from open (-1) to closed (+1), tracked by the
+  low-stiffness finger servos.
+
+Actions outside [-1, 1] are clipped (documented); NaN/inf raise ``ValueError``.
+
+Each control step runs 10 physics substeps (+-1 with timing jitter); after each, the object's
+contacts are read with ``mj_contactForce`` so the impact metrics see millisecond-scale peaks.
+The episode ends when the object touches the floor or flies past the robot (terminated) or at
+``max_episode_s`` (truncated); ``info["metrics"]`` then holds the SPEC 3.7 episode metrics and
+``info["is_success"]`` the strict success flag.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import mujoco
+import numpy as np
+from gymnasium import spaces
+
+from kinocatch.assets import NOMINAL_OBJECT_MASS, SceneIndex, build_model
+from kinocatch.metrics import ContactMonitor, EpisodeRecorder, episode_metrics
+from kinocatch.objects import get_variant, make_variants, sample_mass
+from kinocatch.params import Params, load_params
+from kinocatch.randomization import ControlRandomizer, DynamicsRandomizer, ObservationRandomizer
+from kinocatch.reward import RewardInput, compute_reward
+from kinocatch.throws import Throw, closest_approach, sample_throw
+
+OBS_DIM = 50
+ACT_DIM = 8
+
+
+def _random_quat(rng: np.random.Generator) -> np.ndarray:
+    q = rng.normal(size=4)
+    return q / np.linalg.norm(q)
+
+
+class _Scene:
+    """Compiled model, data and helpers for one object variant."""
+
+    def __init__(self, params: Params, variant):
+        self.variant = variant
+        self.model = build_model(params, variant)
+        self.data = mujoco.MjData(self.model)
+        self.ix = SceneIndex(self.model)
+        m, ix = self.model, self.ix
+        robot_bodies = [b for b in range(1, m.nbody) if b != ix.object_body]
+        robot_dofs = np.concatenate([ix.arm_dof, ix.hand_dof])
+        self.dyn = DynamicsRandomizer(m, params.randomization.dynamics, robot_bodies, robot_dofs)
+        self.monitor = ContactMonitor(m, ix.geom_class, ix.object_geom)
+        self.nominal_obj_inertia = m.body_inertia[ix.object_body].copy()
+
+
+class CatchEnv(gym.Env):
+    """xArm7 + compliant hand catching a thrown object (see module docstring)."""
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 50}
+
+    def __init__(
+        self,
+        params: Params | None = None,
+        variants: list[str] | None = None,
+        randomize: bool = True,
+        render_mode: str | None = None,
+        render_size: tuple[int, int] = (320, 320),
+        camera: str = "side",
+    ):
+        self.params = params if params is not None else load_params()
+        p = self.params
+        self.all_variants = make_variants(p.objects)
+        names = list(self.all_variants) if variants is None else list(variants)
+        self.scenes = {n: _Scene(p, get_variant(self.all_variants, n)) for n in names}
+        self.variant_names = names
+        self.randomize = randomize
+        self.render_mode = render_mode
+        self.render_size = render_size
+        self.camera = camera
+        self._renderer = None
+
+        e = p.env
+        self.dt = e.timestep_s * e.frame_skip
+        self.max_steps = int(round(e.max_episode_s / self.dt))
+        self.g = np.asarray(e.gravity, dtype=float)
+        self.home_q = np.asarray(e.arm.home_q, dtype=float)
+        self.dq_max = e.arm.vel_limit_rad_s * self.dt
+        self.dqd_max = e.arm.acc_limit_rad_s2 * self.dt
+        rnd = p.randomization
+        self.obs_rand = ObservationRandomizer(rnd.observation if randomize else rnd.observation.model_copy(update={"enabled": False}), self.g, self.dt)
+        self.ctrl_rand = ControlRandomizer(rnd.control if randomize else rnd.control.model_copy(update={"enabled": False}), e.frame_skip)
+        self._dyn_enabled = randomize and rnd.dynamics.enabled
+
+        self.action_space = spaces.Box(-1.0, 1.0, shape=(ACT_DIM,), dtype=np.float32)
+        self.observation_space = spaces.Box(-np.inf, np.inf, shape=(OBS_DIM,), dtype=np.float32)
+        self.scene = self.scenes[names[0]]
+        self._res6 = np.zeros(6)
+
+    # ------------------------------------------------------------------------------------
+    # accessors
+    # ------------------------------------------------------------------------------------
+    @property
+    def model(self) -> mujoco.MjModel:
+        return self.scene.model
+
+    @property
+    def data(self) -> mujoco.MjData:
+        return self.scene.data
+
+    def palm_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """Palm site position and outward normal (site z axis), world frame."""
+        d, s = self.data, self.scene.ix.palm_site
+        return d.site_xpos[s].copy(), d.site_xmat[s].reshape(3, 3)[:, 2].copy()
+
+    def palm_velocity(self) -> np.ndarray:
+        mujoco.mj_objectVelocity(self.model, self.data, mujoco.mjtObj.mjOBJ_SITE, self.scene.ix.palm_site, self._res6, 0)
+        return self._res6[3:].copy()
+
+    def object_state(self) -> np.ndarray:
+        """True object state ``[p, v]`` (world frame, linear velocity)."""
+        ix, d = self.scene.ix, self.data
+        return np.concatenate([d.qpos[ix.object_qpos : ix.object_qpos + 3], d.qvel[ix.object_dof : ix.object_dof + 3]])
+
+    def synergy(self) -> tuple[np.ndarray, np.ndarray]:
+        d, t = self.data, self.scene.ix.tendons
+        return d.ten_length[t].copy(), d.ten_velocity[t].copy()
+
+    def _proprio(self) -> np.ndarray:
+        ix, d = self.scene.ix, self.data
+        syn, synd = self.synergy()
+        return np.concatenate([d.qpos[ix.arm_qpos], d.qvel[ix.arm_dof], syn, synd])
+
+    # ------------------------------------------------------------------------------------
+    # reset
+    # ------------------------------------------------------------------------------------
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        """Start an episode at launch.
+
+        ``options`` may fix ``variant`` (name), ``throw`` (a :class:`~kinocatch.throws.Throw`)
+        or ``x0`` (initial object state, 6 numbers), and ``mass`` (kg); anything not given is
+        drawn from the episode generator.
+        """
+        super().reset(seed=seed)
+        rng = self.np_random
+        options = options or {}
+        p = self.params
+        name = options.get("variant")
+        if name is None:
+            name = self.variant_names[int(rng.integers(len(self.variant_names)))]
+        elif name not in self.scenes:
+            raise KeyError(f"unknown or unloaded object variant '{name}'; loaded: {self.variant_names}")
+        self.scene = self.scenes[name]
+        m, d, ix = self.model, self.data, self.scene.ix
+
+        throw = options.get("throw")
+        if throw is None and options.get("x0") is not None:
+            x0 = np.asarray(options["x0"], dtype=float)
+            if x0.shape != (6,) or not np.all(np.isfinite(x0)):
+                raise ValueError(f"options['x0'] must be 6 finite numbers, got {options['x0']!r}")
+            throw = Throw(p0=x0[:3], v0=x0[3:], target=np.full(3, np.nan), flight_time=np.nan, spin=np.zeros(3))
+        if throw is None:
+            throw = sample_throw(rng, p.throws, self.g)
+        self.throw = throw
+        mass = float(options.get("mass", sample_mass(rng, p.objects)))
+        if not p.objects.mass_range_kg[0] * 0.5 <= mass <= p.objects.mass_range_kg[1] * 2:
+            raise ValueError(f"object mass {mass} kg is far outside objects.mass_range_kg")
+        self.mass = mass
+
+        # dynamics randomization on top of the exact nominal model, then the object's mass
+        self.dyn_factors = self.scene.dyn.apply(rng) if self._dyn_enabled else (self.scene.dyn.restore() or {})
+        m.body_mass[ix.object_body] = mass
+        m.body_inertia[ix.object_body] = self.scene.nominal_obj_inertia * (mass / NOMINAL_OBJECT_MASS)
+
+        mujoco.mj_resetData(m, d)
+        d.qpos[ix.arm_qpos] = self.home_q
+        qa = ix.object_qpos
+        d.qpos[qa : qa + 3] = throw.p0
+        d.qpos[qa + 3 : qa + 7] = _random_quat(rng)
+        va = ix.object_dof
+        d.qvel[va : va + 3] = throw.v0
+        d.qvel[va + 3 : va + 6] = throw.spin
+        self.q_target = self.home_q.copy()
+        self.qd_ref = np.zeros(7)
+        self.grasp = 0.0
+        h = p.env.hand
+        cmd = np.concatenate([self.q_target, self.qd_ref, np.full(5, h.open_synergy)])
+        self.ctrl_draw = self.ctrl_rand.reset(rng, cmd)
+        m.opt.gravity[:] = self.ctrl_rand.tilted_gravity(self.g)
+        self._write_ctrl(cmd)
+        mujoco.mj_forward(m, d)
+
+        self.obs_draw = self.obs_rand.reset(rng, self._proprio(), self.object_state())
+        self.steps = 0
+        self.rec = EpisodeRecorder()
+        self.incoming_vel = throw.v0.copy()
+        self.prev_force = 0.0
+        palm, _ = self.palm_pose()
+        self.intercept, _ = closest_approach(self.object_state(), palm, self.g)
+        self.prev_intercept_dist = float(np.linalg.norm(self.intercept - palm))
+        self.reward_sums: dict[str, float] = {}
+        self._last_contact = (False, False, False)
+        self.unstable = False
+        obs = self._observe(*self.obs_rand.observe(self._proprio(), self.object_state()))
+        return obs, {"variant": name, "x0": throw.x0, "mass": mass}
+
+    def _write_ctrl(self, cmd: np.ndarray) -> None:
+        ix, d = self.scene.ix, self.data
+        d.ctrl[ix.kp_act] = cmd[:7]
+        d.ctrl[ix.kv_act] = cmd[7:14]
+        d.ctrl[ix.hand_act] = cmd[14:19]
+
+    # ------------------------------------------------------------------------------------
+    # step
+    # ------------------------------------------------------------------------------------
+    def step(self, action):
+        a = np.asarray(action, dtype=float).reshape(-1)
+        if a.shape != (ACT_DIM,):
+            raise ValueError(f"action must have shape ({ACT_DIM},), got {a.shape}")
+        if not np.all(np.isfinite(a)):
+            raise ValueError(f"action contains NaN/inf: {a}")
+        a = np.clip(a, -1.0, 1.0)
+        h = self.params.env.hand
+        syn = h.open_synergy + 0.5 * (a[7] + 1.0) * (h.closed_synergy - h.open_synergy)
+        return self.step_command(self.q_target + a[:7] * self.dq_max, syn)
+
+    def step_command(self, q_target: np.ndarray, synergy: float | np.ndarray, qd_ref=None):
+        """Advance one control step towards an absolute joint target (used by scripted methods).
+
+        The target is velocity- and acceleration-limited exactly as the policy's increments are.
+        """
+        ix, m, d = self.scene.ix, self.model, self.data
+        rng_q = ix.arm_range
+        dq = np.clip(np.asarray(q_target, dtype=float) - self.q_target, -self.dq_max, self.dq_max)
+        qd_new = dq / self.dt if qd_ref is None else np.clip(qd_ref, -self.dq_max / self.dt, self.dq_max / self.dt)
+        qd_new = np.clip(qd_new, self.qd_ref - self.dqd_max, self.qd_ref + self.dqd_max)
+        self.q_target = np.clip(self.q_target + qd_new * self.dt, rng_q[:, 0], rng_q[:, 1])
+        self.qd_ref = qd_new
+        syn = np.broadcast_to(np.asarray(synergy, dtype=float), (5,))
+        cmd = self.ctrl_rand.command(np.concatenate([self.q_target, self.qd_ref, syn]), n_backlash=7)
+        self._write_ctrl(cmd)
+
+        peak = 0.0
+        hand = arm = floor = False
+        cfg_s = self.params.success
+        oq = ix.object_qpos
+        for _ in range(self.ctrl_rand.n_substeps()):
+            mujoco.mj_step(m, d)
+            s = self.scene.monitor.sample(d)
+            palm = d.site_xpos[ix.palm_site]
+            dist = float(np.linalg.norm(d.qpos[oq : oq + 3] - palm))
+            pv = self.palm_velocity()
+            ov = d.qvel[ix.object_dof : ix.object_dof + 3]
+            self.rec.add(d.time, s, float(ov[2]), float(np.linalg.norm(ov - pv)), dist)
+            f = float(np.linalg.norm(s.force_robot))
+            peak = max(peak, f)
+            hand |= s.hand
+            arm |= s.arm
+            floor |= s.floor
+        self.rec.max_torque_nm = max(self.rec.max_torque_nm, float(np.abs(d.qfrc_actuator[ix.arm_dof]).max()))
+        self.steps += 1
+        if not (np.all(np.isfinite(d.qpos)) and np.all(np.isfinite(d.qvel))) or d.warning.number.sum() > 0:
+            self.unstable = True
+
+        # ---- reward -----------------------------------------------------------------------
+        obj = self.object_state()
+        palm, normal = self.palm_pose()
+        palm_vel = self.palm_velocity()
+        t_contact = self.rec.first_contact_t
+        if t_contact is None:
+            self.incoming_vel = obj[3:].copy()
+            self.intercept, _ = closest_approach(obj, palm, self.g)
+        dist = float(np.linalg.norm(obj[:3] - palm))
+        intercept_dist = float(np.linalg.norm(self.intercept - palm))
+        in_buffer = t_contact is not None and d.time - t_contact <= self.params.env.drag_buffer_s
+        if t_contact is None:
+            stage = 1 if dist > self.params.env.soft_zone_m else 2
+        else:
+            stage = 2 if in_buffer else 3
+        tips = d.site_xpos[ix.tip_sites]
+        q = d.qpos[ix.arm_qpos]
+        terminated = bool(floor or self.unstable or obj[0] < -self.params.env.far_terminate_m)
+        truncated = bool(self.steps >= self.max_steps and not terminated)
+        success = False
+        if truncated:
+            success = episode_metrics(self.rec.arrays(), t_contact, cfg_s)["success"]
+        rin = RewardInput(
+            stage=stage,
+            palm_to_intercept_m=intercept_dist,
+            prev_palm_to_intercept_m=self.prev_intercept_dist,
+            palm_normal=normal,
+            palm_vel=palm_vel,
+            obj_vel=obj[3:],
+            incoming_vel=self.incoming_vel,
+            in_contact_buffer=in_buffer,
+            peak_force_n=peak,
+            force_change_n=peak - self.prev_force,
+            tip_dists_m=np.linalg.norm(tips - obj[:3], axis=1),
+            rel_speed_m_s=float(np.linalg.norm(obj[3:] - palm_vel)),
+            arm_contact=arm,
+            floor_contact=floor,
+            q=q,
+            q_lo=ix.arm_range[:, 0],
+            q_hi=ix.arm_range[:, 1],
+            success=success,
+        )
+        reward, terms = compute_reward(rin, self.params.reward)
+        self.prev_force = peak
+        self.prev_intercept_dist = intercept_dist
+        for k, v in terms.items():
+            self.reward_sums[k] = self.reward_sums.get(k, 0.0) + v
+        self._last_contact = (hand, arm, floor)
+
+        obs = self._observe(*self.obs_rand.observe(self._proprio(), obj))
+        info: dict[str, Any] = {"stage": stage, "peak_force_n": peak}
+        if terminated or truncated:
+            metrics = episode_metrics(self.rec.arrays(), t_contact, cfg_s)
+            metrics["max_joint_torque_nm"] = self.rec.max_torque_nm
+            metrics["unstable"] = self.unstable
+            metrics["variant"] = self.scene.variant.name
+            info["metrics"] = metrics
+            info["is_success"] = bool(metrics["success"]) and truncated
+            info["reward_terms"] = dict(self.reward_sums)
+        return obs, reward, terminated, truncated, info
+
+    # ------------------------------------------------------------------------------------
+    # observation
+    # ------------------------------------------------------------------------------------
+    def _observe(self, proprio: np.ndarray, obj_est: np.ndarray) -> np.ndarray:
+        palm, normal = self.palm_pose()
+        palm_vel = self.palm_velocity()
+        rel_p = obj_est[:3] - palm
+        rel_v = obj_est[3:] - palm_vel
+        v = obj_est[3:]
+        align = float(np.dot(normal, -v) / (np.linalg.norm(v) + 1e-9))
+        pred, ttg = closest_approach(obj_est, palm, self.g)
+        touching = 1.0 if (self._last_contact[0] or self._last_contact[1]) else 0.0
+        q_err = self.q_target - self.data.qpos[self.scene.ix.arm_qpos]
+        obs = np.concatenate(
+            [
+                obj_est,
+                proprio,
+                rel_p,
+                rel_v,
+                [align],
+                pred - palm,
+                [ttg, self.steps / self.max_steps, touching],
+                q_err,
+            ]
+        ).astype(np.float32)
+        return obs
+
+    # ------------------------------------------------------------------------------------
+    # rendering
+    # ------------------------------------------------------------------------------------
+    def render(self):
+        if self.render_mode != "rgb_array":
+            return None
+        if self._renderer is None or self._renderer_model is not self.model:
+            if self._renderer is not None:
+                self._renderer.close()
+            w, h = self.render_size
+            self._renderer = mujoco.Renderer(self.model, height=h, width=w)
+            self._renderer_model = self.model
+        self._renderer.update_scene(self.data, camera=self.camera)
+        return self._renderer.render()
+
+    def close(self):
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None

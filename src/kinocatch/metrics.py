@@ -1,0 +1,167 @@
+"""Success and impact metrics, defined once and used by every method (SPEC 3.7).
+
+Contact forces come from ``mujoco.mj_contactForce`` after *every physics substep*
+(:class:`ContactMonitor`), because the impact peak lasts only a few milliseconds.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+
+from kinocatch.params import SuccessParams
+
+HAND, ARM, FLOOR, OBJECT = 1, 2, 3, 4
+
+
+@dataclass
+class ContactSample:
+    """Contacts of the object after one physics substep."""
+
+    force_robot: np.ndarray  # net contact force of the robot on the object, world frame (3,)
+    force_total: np.ndarray  # net contact force of everything on the object (3,)
+    hand: bool
+    arm: bool
+    floor: bool
+
+
+_NO_CONTACT = ContactSample(np.zeros(3), np.zeros(3), False, False, False)
+
+
+class ContactMonitor:
+    """Reads the object's contacts from MuJoCo after a substep."""
+
+    def __init__(self, model: mujoco.MjModel, geom_class: np.ndarray, object_geom: int):
+        self.model = model
+        self.geom_class = geom_class
+        self.object_geom = object_geom
+        self._f6 = np.zeros(6)
+
+    def sample(self, data: mujoco.MjData) -> ContactSample:
+        n = data.ncon
+        if n == 0:
+            return _NO_CONTACT
+        geom = data.contact.geom[:n]
+        og = self.object_geom
+        idx = np.nonzero((geom[:, 0] == og) | (geom[:, 1] == og))[0]
+        if idx.size == 0:
+            return _NO_CONTACT
+        f_robot = np.zeros(3)
+        f_total = np.zeros(3)
+        hand = arm = floor = False
+        f6 = self._f6
+        for i in idx:
+            mujoco.mj_contactForce(self.model, data, int(i), f6)
+            frame = data.contact.frame[i].reshape(3, 3)
+            fw = frame.T @ f6[:3]  # force of geom1 on geom2, world frame
+            g1, g2 = geom[i]
+            if g1 == og:  # the object is geom1: it feels the opposite force
+                fw = -fw
+                other = g2
+            else:
+                other = g1
+            f_total += fw
+            cls = self.geom_class[other]
+            if cls == HAND:
+                hand = True
+                f_robot += fw
+            elif cls == ARM:
+                arm = True
+                f_robot += fw
+            elif cls == FLOOR:
+                floor = True
+        return ContactSample(f_robot, f_total, hand, arm, floor)
+
+
+@dataclass
+class EpisodeRecorder:
+    """Accumulates per-substep and per-control-step signals of one episode."""
+
+    t: list = field(default_factory=list)  # substep times
+    force_n: list = field(default_factory=list)  # |robot force on object| per substep
+    obj_vz: list = field(default_factory=list)  # object vertical velocity per substep
+    rel_speed: list = field(default_factory=list)  # object speed relative to palm per substep
+    palm_dist: list = field(default_factory=list)  # palm-object distance per substep
+    hand: list = field(default_factory=list)
+    arm: list = field(default_factory=list)
+    floor: list = field(default_factory=list)
+    max_torque_nm: float = 0.0
+    first_contact_t: float | None = None
+
+    def add(self, t: float, s: ContactSample, vz: float, rel_speed: float, dist: float) -> None:
+        self.t.append(t)
+        self.force_n.append(float(np.linalg.norm(s.force_robot)))
+        self.obj_vz.append(vz)
+        self.rel_speed.append(rel_speed)
+        self.palm_dist.append(dist)
+        self.hand.append(s.hand)
+        self.arm.append(s.arm)
+        self.floor.append(s.floor)
+        if self.first_contact_t is None and (s.hand or s.arm):
+            self.first_contact_t = t
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        return {
+            "t": np.asarray(self.t),
+            "force_n": np.asarray(self.force_n),
+            "obj_vz": np.asarray(self.obj_vz),
+            "rel_speed": np.asarray(self.rel_speed),
+            "palm_dist": np.asarray(self.palm_dist),
+            "hand": np.asarray(self.hand, dtype=bool),
+            "arm": np.asarray(self.arm, dtype=bool),
+            "floor": np.asarray(self.floor, dtype=bool),
+        }
+
+
+def in_hand(dist: float, hand: bool, arm: bool, floor: bool, cfg: SuccessParams) -> bool:
+    """The object is held: near the palm, touching the hand, touching no arm link nor the floor."""
+    return bool(dist <= cfg.palm_radius_m and hand and not arm and not floor)
+
+
+def is_success(rec: dict[str, np.ndarray], cfg: SuccessParams) -> bool:
+    """Strict success at episode end (SPEC 3.7).
+
+    Held at the final substep; relative speed below ``rel_speed_m_s`` over the last ``window_s``;
+    never touched the floor.  The arm-link condition is what stops 'pinned against the forearm'
+    from counting as a catch.
+    """
+    t = rec["t"]
+    if t.size == 0 or rec["floor"].any():
+        return False
+    if not in_hand(rec["palm_dist"][-1], rec["hand"][-1], rec["arm"][-1], rec["floor"][-1], cfg):
+        return False
+    w = t >= t[-1] - cfg.window_s
+    # the object must have stayed near the palm and slow over the whole window
+    return bool(
+        np.all(rec["rel_speed"][w] < cfg.rel_speed_m_s) and np.all(rec["palm_dist"][w] <= cfg.palm_radius_m)
+    )
+
+
+def episode_metrics(rec: dict[str, np.ndarray], first_contact_t: float | None, cfg: SuccessParams) -> dict:
+    """Per-episode impact metrics (SPEC 3.7) from the substep record."""
+    t = rec["t"]
+    out = {
+        "success": is_success(rec, cfg),
+        "peak_contact_force_n": float(rec["force_n"].max()) if t.size else 0.0,
+        "net_force_n": np.nan,
+        "peak_velocity_mm_s": np.nan,
+        "first_contact_time_s": np.nan if first_contact_t is None else float(first_contact_t),
+        "interception_error_m": float(rec["palm_dist"].min()) if t.size else np.nan,
+        "time_to_stabilize_s": np.nan,
+        "floor_contact": bool(rec["floor"].any()),
+        "arm_contact": bool(rec["arm"].any()),
+        "duration_s": float(t[-1]) if t.size else 0.0,
+    }
+    if first_contact_t is not None:
+        after = t >= first_contact_t
+        win = after & (t <= first_contact_t + cfg.net_force_window_s)
+        out["net_force_n"] = float(rec["force_n"][win].mean())
+        out["peak_velocity_mm_s"] = float(rec["rel_speed"][after].max() * 1000.0)
+        slow = rec["rel_speed"] < cfg.stabilize_speed_m_s
+        # first time after contact from which the object stays slow until the end
+        ok = after & np.flip(np.logical_and.accumulate(np.flip(slow)))
+        if ok.any():
+            out["time_to_stabilize_s"] = float(t[np.argmax(ok)] - first_contact_t)
+    return out

@@ -1,0 +1,358 @@
+"""Typed parameters: ``params.yaml`` (the ``paper`` profile) plus optional profile overrides.
+
+Every number the experiments use lives in ``params.yaml``.  :func:`load_params` reads it,
+deep-merges a profile file from ``profiles/<name>.yaml`` over it (``ci`` is the tiny smoke-test
+profile) and validates the result against the pydantic schema below.  An unknown key, a wrong
+type or an out-of-range value stops with an error that names the dotted key.
+
+The profile is chosen by the ``profile`` argument, else the ``KINOCATCH_PROFILE`` environment
+variable, else ``paper`` (no overrides).
+"""
+
+from __future__ import annotations
+
+import copy
+import os
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+REPO_ROOT = Path(__file__).resolve().parents[2]
+PROFILE_ENV = "KINOCATCH_PROFILE"
+
+PosFloat = Annotated[float, Field(gt=0)]
+NonNegFloat = Annotated[float, Field(ge=0)]
+Prob = Annotated[float, Field(ge=0, le=1)]
+PosInt = Annotated[int, Field(gt=0)]
+NonNegInt = Annotated[int, Field(ge=0)]
+Range = tuple[float, float]
+IntRange = tuple[NonNegInt, NonNegInt]
+Vec7 = tuple[float, float, float, float, float, float, float]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+def _check_range(name: str, r: tuple[float, float]) -> None:
+    if r[0] > r[1]:
+        raise ValueError(f"{name}: lower bound {r[0]} is above upper bound {r[1]}")
+
+
+# --------------------------------------------------------------------------------------------
+# env
+# --------------------------------------------------------------------------------------------
+class ArmParams(_Strict):
+    home_q: Vec7
+    kp: Vec7
+    kv: Vec7
+    torque_limit_nm: Vec7
+    vel_limit_rad_s: PosFloat
+    acc_limit_rad_s2: PosFloat
+
+
+class HandParams(_Strict):
+    kp: PosFloat
+    force_limit_nm: PosFloat
+    damping: PosFloat
+    armature: PosFloat
+    open_synergy: NonNegFloat
+    closed_synergy: PosFloat
+
+
+class ContactParams(_Strict):
+    hand_solref: tuple[PosFloat, PosFloat]
+    hand_solimp: tuple[Prob, Prob, PosFloat]
+    object_solref: tuple[PosFloat, PosFloat]
+    object_solimp: tuple[Prob, Prob, PosFloat]
+    object_condim: Literal[3, 4, 6]
+    object_friction: tuple[NonNegFloat, NonNegFloat, NonNegFloat]
+    hand_friction: tuple[NonNegFloat, NonNegFloat, NonNegFloat]
+
+
+class EnvParams(_Strict):
+    timestep_s: PosFloat
+    frame_skip: PosInt
+    max_episode_s: PosFloat
+    integrator: Literal["Euler", "implicit", "implicitfast", "RK4"]
+    cone: Literal["pyramidal", "elliptic"]
+    impratio: PosFloat
+    gravity: tuple[float, float, float]
+    soft_zone_m: PosFloat
+    drag_buffer_s: PosFloat
+    far_terminate_m: PosFloat
+    arm: ArmParams
+    hand: HandParams
+    contact: ContactParams
+
+
+# --------------------------------------------------------------------------------------------
+# objects, throws
+# --------------------------------------------------------------------------------------------
+class ShapeParams(_Strict):
+    type: Literal["box", "sphere", "ellipsoid", "cylinder", "capsule"]
+    size_mm: list[PosFloat] = Field(min_length=1, max_length=3)
+
+
+class ObjectParams(_Strict):
+    mass_range_kg: tuple[PosFloat, PosFloat]
+    scales: dict[str, PosFloat]
+    shapes: dict[str, ShapeParams]
+    colors: dict[str, tuple[Prob, Prob, Prob, Prob]]
+
+    @model_validator(mode="after")
+    def _validate(self) -> ObjectParams:
+        _check_range("objects.mass_range_kg", self.mass_range_kg)
+        missing = set(self.scales) - set(self.colors)
+        if missing:
+            raise ValueError(f"objects.colors: no color for scale(s) {sorted(missing)}")
+        n = {"box": 1, "sphere": 1, "ellipsoid": 3, "cylinder": 2, "capsule": 2}
+        for name, s in self.shapes.items():
+            if len(s.size_mm) != n[s.type]:
+                raise ValueError(
+                    f"objects.shapes.{name}.size_mm: a {s.type} needs {n[s.type]} number(s), "
+                    f"got {len(s.size_mm)}"
+                )
+        return self
+
+
+class Box3(_Strict):
+    x: Range
+    y: Range
+    z: Range
+
+    @model_validator(mode="after")
+    def _validate(self) -> Box3:
+        for k in ("x", "y", "z"):
+            _check_range(k, getattr(self, k))
+        return self
+
+
+class ThrowParams(_Strict):
+    launch: Box3
+    target: Box3
+    flight_time_s: tuple[PosFloat, PosFloat]
+    spin_rad_s: NonNegFloat
+
+    @model_validator(mode="after")
+    def _validate(self) -> ThrowParams:
+        _check_range("throws.flight_time_s", self.flight_time_s)
+        return self
+
+
+# --------------------------------------------------------------------------------------------
+# randomization (SPEC 3.6)
+# --------------------------------------------------------------------------------------------
+class ObservationRandomization(_Strict):
+    enabled: bool
+    arm_q_noise_rad: NonNegFloat
+    arm_qd_noise_rad_s: NonNegFloat
+    hand_q_noise_rad: NonNegFloat
+    hand_qd_noise_rad_s: NonNegFloat
+    object_pos_noise_m: NonNegFloat
+    object_vel_noise_m_s: NonNegFloat
+    proprio_delay_steps: IntRange
+    vision_period_steps: tuple[PosInt, PosInt]
+    vision_delay_steps: IntRange
+    vision_dropout_prob: tuple[Prob, Prob]
+
+
+class DynamicsRandomization(_Strict):
+    enabled: bool
+    joint_damping_scale: Range
+    joint_friction_scale: Range
+    joint_armature_scale: Range
+    body_inertia_scale: Range
+    geom_friction_scale: Range
+    actuator_gain_scale: Range
+    contact_solver_scale: Range
+
+
+class ControlRandomization(_Strict):
+    enabled: bool
+    command_delay_steps: IntRange
+    packet_loss_prob: tuple[Prob, Prob]
+    backlash_rad: tuple[NonNegFloat, NonNegFloat]
+    gravity_tilt_deg: NonNegFloat
+    timing_jitter_substeps: NonNegInt
+
+
+class RandomizationParams(_Strict):
+    observation: ObservationRandomization
+    dynamics: DynamicsRandomization
+    control: ControlRandomization
+
+    @model_validator(mode="after")
+    def _validate(self) -> RandomizationParams:
+        for group in ("observation", "dynamics", "control"):
+            for key, val in getattr(self, group):
+                if isinstance(val, tuple) and len(val) == 2:
+                    _check_range(f"randomization.{group}.{key}", val)
+        return self
+
+
+# --------------------------------------------------------------------------------------------
+# reward (SPEC 4) and success (SPEC 3.7)
+# --------------------------------------------------------------------------------------------
+class RewardWeights(_Strict):
+    dist: float
+    align: float
+    progress: float
+    vel: float
+    drag: float
+    impact: float
+    grasp: float
+    stable: float
+    impulse: float
+    collision: float
+    limit: float
+    drop: float
+    success: float
+
+
+class RewardParams(_Strict):
+    weights: RewardWeights
+    dist_scale_m: PosFloat
+    vel_scale_m_s: PosFloat
+    force_threshold_n: NonNegFloat
+    force_scale_n: PosFloat
+    impulse_scale_n: PosFloat
+    enclosure_radius_m: PosFloat
+    limit_margin_rad: PosFloat
+
+
+class SuccessParams(_Strict):
+    palm_radius_m: PosFloat
+    rel_speed_m_s: PosFloat
+    window_s: PosFloat
+    net_force_window_s: PosFloat
+    stabilize_speed_m_s: PosFloat
+
+
+# --------------------------------------------------------------------------------------------
+# scripted catcher and env_check stage
+# --------------------------------------------------------------------------------------------
+class ScriptedParams(_Strict):
+    nominal_catch_point: tuple[float, float, float]
+    object_standoff_m: float
+    ik_iters: PosInt
+    ik_damping: PosFloat
+    normal_up_blend: Prob
+    close_distance_m: PosFloat
+    preshape_synergy: NonNegFloat
+    cushion_distance_m: NonNegFloat
+    cushion_time_s: PosFloat
+    lead_time_s: NonNegFloat
+
+
+class EnvCheckParams(_Strict):
+    n_scripted_throws: PosInt
+    n_stat_throws: PosInt
+    throughput_steps: PosInt
+    render_width: PosInt
+    render_height: PosInt
+    filmstrip_frames: PosInt
+    seed: NonNegInt
+
+
+class Params(_Strict):
+    profile: str
+    seed: NonNegInt
+    env: EnvParams
+    objects: ObjectParams
+    throws: ThrowParams
+    randomization: RandomizationParams
+    reward: RewardParams
+    success: SuccessParams
+    scripted: ScriptedParams
+    env_check: EnvCheckParams
+    # later stages (train_rl, dataset, manifold, eval, sensitivity) add their sections here;
+    # until they exist their keys are accepted untyped so params.yaml can grow stage by stage.
+    stages: dict[str, Any] = Field(default_factory=dict)
+
+
+# --------------------------------------------------------------------------------------------
+# loading
+# --------------------------------------------------------------------------------------------
+class ParamsError(ValueError):
+    """params.yaml (or a profile / override) is malformed; the message names the key."""
+
+
+def deep_merge(base: dict, override: dict, _path: str = "") -> dict:
+    """Return ``base`` with ``override`` merged in; overriding an unknown key is an error."""
+    out = copy.deepcopy(base)
+    for key, val in override.items():
+        path = f"{_path}{key}"
+        if key not in out:
+            raise ParamsError(f"override of unknown key '{path}'")
+        if isinstance(val, dict) and isinstance(out[key], dict):
+            out[key] = deep_merge(out[key], val, path + ".")
+        else:
+            out[key] = val
+    return out
+
+
+def _set_dotted(d: dict, dotted: str, value: Any) -> None:
+    keys = dotted.split(".")
+    cur = d
+    for k in keys[:-1]:
+        if not isinstance(cur, dict) or k not in cur:
+            raise ParamsError(f"override of unknown key '{dotted}'")
+        cur = cur[k]
+    if keys[-1] not in cur:
+        raise ParamsError(f"override of unknown key '{dotted}'")
+    cur[keys[-1]] = value
+
+
+def _format_validation_error(err: ValidationError) -> str:
+    lines = []
+    for e in err.errors():
+        key = ".".join(str(p) for p in e["loc"]) or "<root>"
+        lines.append(f"  {key}: {e['msg']} (got {e.get('input')!r})")
+    return "invalid parameters:\n" + "\n".join(lines)
+
+
+def validate_params(raw: dict) -> Params:
+    """Validate a raw dict (already merged) into :class:`Params`, or raise :class:`ParamsError`."""
+    try:
+        return Params.model_validate(raw)
+    except ValidationError as err:
+        raise ParamsError(_format_validation_error(err)) from None
+
+
+def load_raw(
+    path: str | Path | None = None,
+    profile: str | None = None,
+    overrides: dict[str, Any] | None = None,
+) -> dict:
+    """Read params.yaml, merge the profile and dotted ``overrides``; no validation."""
+    path = Path(path) if path is not None else REPO_ROOT / "params.yaml"
+    if not path.exists():
+        raise ParamsError(f"parameter file not found: {path}")
+    with open(path) as fh:
+        raw = yaml.safe_load(fh)
+    if not isinstance(raw, dict):
+        raise ParamsError(f"{path}: top level must be a mapping")
+    profile = profile or os.environ.get(PROFILE_ENV) or raw.get("profile", "paper")
+    if profile != raw.get("profile", "paper"):
+        prof_path = path.parent / "profiles" / f"{profile}.yaml"
+        if not prof_path.exists():
+            raise ParamsError(f"unknown profile '{profile}': {prof_path} does not exist")
+        with open(prof_path) as fh:
+            prof = yaml.safe_load(fh) or {}
+        raw = deep_merge(raw, prof)
+        raw["profile"] = profile
+    for key, val in (overrides or {}).items():
+        _set_dotted(raw, key, val)
+    return raw
+
+
+def load_params(
+    path: str | Path | None = None,
+    profile: str | None = None,
+    overrides: dict[str, Any] | None = None,
+) -> Params:
+    """Load and validate parameters (see module docstring)."""
+    return validate_params(load_raw(path, profile, overrides))

@@ -1,0 +1,244 @@
+"""Domain randomization: observation, dynamics and control pipelines (SPEC 3.6).
+
+Each pipeline is switchable (``enabled`` in params) and draws its per-episode values from the
+episode's own generator, so the same seed gives the same draws.  Dynamics draws are applied on top
+of a snapshot of the nominal model taken at construction, and :meth:`DynamicsRandomizer.restore`
+copies the snapshot back bit for bit, so nothing drifts across resets.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from kinocatch.params import (
+    ControlRandomization,
+    DynamicsRandomization,
+    ObservationRandomization,
+)
+
+# --------------------------------------------------------------------------------------------
+# dynamics
+# --------------------------------------------------------------------------------------------
+_DYN_FIELDS = (
+    "dof_damping",
+    "dof_frictionloss",
+    "dof_armature",
+    "body_inertia",
+    "body_mass",
+    "geom_friction",
+    "geom_solref",
+    "actuator_gainprm",
+    "actuator_biasprm",
+)
+
+
+class DynamicsRandomizer:
+    """Per-episode multiplicative perturbation of a model's dynamics parameters.
+
+    ``robot_bodies``/``robot_dofs`` restrict the inertia / joint perturbations to the robot (the
+    object's mass and inertia are set separately from the sampled object mass).
+    """
+
+    def __init__(self, model: mujoco.MjModel, cfg: DynamicsRandomization, robot_bodies, robot_dofs):
+        self.model = model
+        self.cfg = cfg
+        self.robot_bodies = np.asarray(robot_bodies, dtype=int)
+        self.robot_dofs = np.asarray(robot_dofs, dtype=int)
+        self.nominal = {f: getattr(model, f).copy() for f in _DYN_FIELDS}
+        self.nominal_gravity = model.opt.gravity.copy()
+
+    def restore(self) -> None:
+        """Copy the nominal parameters back (exactly)."""
+        for f, v in self.nominal.items():
+            getattr(self.model, f)[:] = v
+        self.model.opt.gravity[:] = self.nominal_gravity
+
+    def apply(self, rng: np.random.Generator) -> dict[str, np.ndarray]:
+        """Restore, then draw and apply new factors; returns the factors (empty if disabled)."""
+        self.restore()
+        if not self.cfg.enabled:
+            return {}
+        m, c = self.model, self.cfg
+        dofs, bodies = self.robot_dofs, self.robot_bodies
+        u = lambda r, n: rng.uniform(r[0], r[1], size=n)  # noqa: E731
+        f = {
+            "joint_damping": u(c.joint_damping_scale, dofs.size),
+            "joint_friction": u(c.joint_friction_scale, dofs.size),
+            "joint_armature": u(c.joint_armature_scale, dofs.size),
+            "body_inertia": u(c.body_inertia_scale, bodies.size),
+            "geom_friction": u(c.geom_friction_scale, m.ngeom),
+            "actuator_gain": u(c.actuator_gain_scale, m.nu),
+            "contact_solver": u(c.contact_solver_scale, m.ngeom),
+        }
+        m.dof_damping[dofs] *= f["joint_damping"]
+        m.dof_frictionloss[dofs] *= f["joint_friction"]
+        m.dof_armature[dofs] *= f["joint_armature"]
+        m.body_inertia[bodies] *= f["body_inertia"][:, None]
+        m.geom_friction[:, 0] *= f["geom_friction"]
+        m.geom_solref[:, 0] *= f["contact_solver"]
+        # one stiffness factor per actuator, applied to gain and bias alike (a servo whose gain
+        # and bias disagree would also get a steady-state offset; see README design decisions)
+        m.actuator_gainprm[:, 0] *= f["actuator_gain"]
+        m.actuator_biasprm[:, 1:3] *= f["actuator_gain"][:, None]
+        return f
+
+
+# --------------------------------------------------------------------------------------------
+# observation
+# --------------------------------------------------------------------------------------------
+@dataclass
+class ObservationDraw:
+    proprio_delay: int
+    vision_period: int
+    vision_delay: int
+    dropout_prob: float
+
+
+class ObservationRandomizer:
+    """Noisy, delayed, intermittent perception of the robot and the object.
+
+    Proprioception (arm q/qd, hand synergy position/velocity) gets Gaussian noise and a delay of
+    0-1 control steps.  Vision measures the object every ``vision_period`` steps with a latency of
+    ``vision_delay`` steps and drops a measurement with ``dropout_prob``; between measurements the
+    estimate is propagated ballistically from the last one (what a simple filter would do).
+    """
+
+    def __init__(self, cfg: ObservationRandomization, gravity, dt_control: float):
+        self.cfg = cfg
+        self.g = np.asarray(gravity, dtype=float)
+        self.dt = dt_control
+
+    def reset(self, rng: np.random.Generator, proprio: np.ndarray, obj: np.ndarray) -> ObservationDraw:
+        c = self.cfg
+        self.rng = rng
+        if c.enabled:
+            draw = ObservationDraw(
+                proprio_delay=int(rng.integers(c.proprio_delay_steps[0], c.proprio_delay_steps[1] + 1)),
+                vision_period=int(rng.integers(c.vision_period_steps[0], c.vision_period_steps[1] + 1)),
+                vision_delay=int(rng.integers(c.vision_delay_steps[0], c.vision_delay_steps[1] + 1)),
+                dropout_prob=float(rng.uniform(*c.vision_dropout_prob)),
+            )
+        else:
+            draw = ObservationDraw(0, 1, 0, 0.0)
+        self.draw = draw
+        n_arm = 7
+        self.proprio_sigma = np.concatenate(
+            [
+                np.full(n_arm, c.arm_q_noise_rad),
+                np.full(n_arm, c.arm_qd_noise_rad_s),
+                np.full((proprio.size - 2 * n_arm) // 2, c.hand_q_noise_rad),
+                np.full((proprio.size - 2 * n_arm) // 2, c.hand_qd_noise_rad_s),
+            ]
+        )
+        self.obj_sigma = np.concatenate(
+            [np.full(3, c.object_pos_noise_m), np.full(3, c.object_vel_noise_m_s)]
+        )
+        self.proprio_buf: deque = deque([proprio.copy()] * (draw.proprio_delay + 1), maxlen=draw.proprio_delay + 1)
+        self.obj_buf: deque = deque([obj.copy()] * (draw.vision_delay + 1), maxlen=draw.vision_delay + 1)
+        self.step_count = 0
+        # the initial estimate is the (noisy) launch state, as a tracker would report it
+        self.estimate = self._noisy_obj(obj)
+        self.estimate_age = 0.0
+        return draw
+
+    def _noisy_obj(self, obj: np.ndarray) -> np.ndarray:
+        if not self.cfg.enabled:
+            return obj.copy()
+        return obj + self.rng.normal(0.0, 1.0, 6) * self.obj_sigma
+
+    def observe(self, proprio: np.ndarray, obj: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Perceived (proprio, object state) after one more control step."""
+        self.step_count += 1
+        self.proprio_buf.append(proprio.copy())
+        self.obj_buf.append(obj.copy())
+        p = self.proprio_buf[0]
+        if self.cfg.enabled:
+            p = p + self.rng.normal(0.0, 1.0, p.size) * self.proprio_sigma
+        self.estimate_age += self.dt
+        if self.step_count % self.draw.vision_period == 0 and not (
+            self.draw.dropout_prob > 0 and self.rng.random() < self.draw.dropout_prob
+        ):
+            self.estimate = self._noisy_obj(self.obj_buf[0])
+            self.estimate_age = self.draw.vision_delay * self.dt
+        a = self.estimate_age
+        est = np.concatenate(
+            [self.estimate[:3] + self.estimate[3:] * a + 0.5 * self.g * a * a, self.estimate[3:] + self.g * a]
+        )
+        return p, est
+
+
+# --------------------------------------------------------------------------------------------
+# control
+# --------------------------------------------------------------------------------------------
+@dataclass
+class ControlDraw:
+    command_delay: int
+    packet_loss_prob: float
+    backlash: float
+    gravity_tilt_rad: float
+    gravity_tilt_axis: np.ndarray
+
+
+class ControlRandomizer:
+    """Command delay, packet loss, joint backlash, gravity tilt and timing jitter."""
+
+    def __init__(self, cfg: ControlRandomization, frame_skip: int):
+        self.cfg = cfg
+        self.frame_skip = frame_skip
+
+    def reset(self, rng: np.random.Generator, command: np.ndarray) -> ControlDraw:
+        c = self.cfg
+        self.rng = rng
+        if c.enabled:
+            phi = rng.uniform(0, 2 * np.pi)
+            draw = ControlDraw(
+                command_delay=int(rng.integers(c.command_delay_steps[0], c.command_delay_steps[1] + 1)),
+                packet_loss_prob=float(rng.uniform(*c.packet_loss_prob)),
+                backlash=float(rng.uniform(*c.backlash_rad)),
+                gravity_tilt_rad=float(np.deg2rad(rng.uniform(0.0, c.gravity_tilt_deg))),
+                gravity_tilt_axis=np.array([np.cos(phi), np.sin(phi), 0.0]),
+            )
+        else:
+            draw = ControlDraw(0, 0.0, 0.0, 0.0, np.array([1.0, 0.0, 0.0]))
+        self.draw = draw
+        self.buf: deque = deque([command.copy()] * (draw.command_delay + 1), maxlen=draw.command_delay + 1)
+        self.applied = command.copy()
+        self.backlash_state = command.copy()
+        return draw
+
+    def tilted_gravity(self, g: np.ndarray) -> np.ndarray:
+        """``g`` rotated by the drawn tilt about a horizontal axis (Rodrigues)."""
+        th, k = self.draw.gravity_tilt_rad, self.draw.gravity_tilt_axis
+        g = np.asarray(g, dtype=float)
+        return g * np.cos(th) + np.cross(k, g) * np.sin(th) + k * np.dot(k, g) * (1 - np.cos(th))
+
+    def command(self, cmd: np.ndarray, n_backlash: int) -> np.ndarray:
+        """The command that reaches the robot this step.
+
+        Delayed by ``command_delay`` steps; a lost packet keeps the previous command; the first
+        ``n_backlash`` entries (joint position targets) pass through a backlash dead band.
+        """
+        self.buf.append(cmd.copy())
+        out = self.buf[0]
+        if self.draw.packet_loss_prob > 0 and self.rng.random() < self.draw.packet_loss_prob:
+            out = self.applied
+        out = out.copy()
+        b = self.draw.backlash / 2
+        if b > 0:
+            s = self.backlash_state
+            x = out[:n_backlash]
+            s[:n_backlash] = np.where(x - s[:n_backlash] > b, x - b, np.where(s[:n_backlash] - x > b, x + b, s[:n_backlash]))
+            out[:n_backlash] = s[:n_backlash]
+        self.applied = out
+        return out
+
+    def n_substeps(self) -> int:
+        """Physics substeps in this control period (frame skip +- jitter)."""
+        j = self.cfg.timing_jitter_substeps if self.cfg.enabled else 0
+        if j == 0:
+            return self.frame_skip
+        return max(1, self.frame_skip + int(self.rng.integers(-j, j + 1)))

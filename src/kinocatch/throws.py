@@ -1,0 +1,117 @@
+"""Throws: sampling initial object states and ballistic prediction (SPEC 3.5).
+
+A throw is sampled as a launch point, a target interception point in the catch zone and a
+flight time T; the launch velocity then follows in closed form,
+``v0 = (p_target - p0 - g T^2 / 2) / T``, so the drag-free object passes through the target
+exactly at time T.  All positions are in the robot base (= world) frame.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from kinocatch.params import ThrowParams
+
+
+@dataclass(frozen=True)
+class Throw:
+    """One sampled throw: the initial object state plus how it was generated."""
+
+    p0: np.ndarray  # launch position (3,)
+    v0: np.ndarray  # launch velocity (3,)
+    target: np.ndarray  # intended interception point (3,)
+    flight_time: float  # time to reach ``target`` (s)
+    spin: np.ndarray  # initial angular velocity (3,)
+
+    @property
+    def x0(self) -> np.ndarray:
+        """Initial object state ``[p, v]`` (6,)."""
+        return np.concatenate([self.p0, self.v0])
+
+    @property
+    def speed(self) -> float:
+        return float(np.linalg.norm(self.v0))
+
+
+def launch_velocity(p0: np.ndarray, target: np.ndarray, T: float, g: np.ndarray) -> np.ndarray:
+    """Velocity that carries a point from ``p0`` to ``target`` in time ``T`` under gravity ``g``."""
+    if not T > 0:
+        raise ValueError(f"flight time must be positive, got {T}")
+    return (np.asarray(target) - np.asarray(p0) - 0.5 * np.asarray(g) * T**2) / T
+
+
+def in_box(p: np.ndarray, box) -> bool:
+    return all(lo <= v <= hi for v, (lo, hi) in zip(p, (box.x, box.y, box.z), strict=True))
+
+
+def sample_throw(rng: np.random.Generator, cfg: ThrowParams, g: np.ndarray) -> Throw:
+    """Sample one throw (see module docstring)."""
+    box = lambda b: np.array([rng.uniform(*b.x), rng.uniform(*b.y), rng.uniform(*b.z)])  # noqa: E731
+    p0 = box(cfg.launch)
+    target = box(cfg.target)
+    T = float(rng.uniform(*cfg.flight_time_s))
+    v0 = launch_velocity(p0, target, T, g)
+    spin = rng.uniform(-cfg.spin_rad_s, cfg.spin_rad_s, size=3) if cfg.spin_rad_s > 0 else np.zeros(3)
+    return Throw(p0=p0, v0=v0, target=target, flight_time=T, spin=spin)
+
+
+def sample_throws(n: int, seed: int, cfg: ThrowParams, g) -> list[Throw]:
+    """``n`` throws from one seeded generator (the same seed gives the same throws)."""
+    rng = np.random.default_rng(seed)
+    g = np.asarray(g, dtype=float)
+    return [sample_throw(rng, cfg, g) for _ in range(n)]
+
+
+def validate_throw(throw: Throw, cfg: ThrowParams, g, tol: float = 0.02) -> None:
+    """Raise ``ValueError`` if a (user-given) throw never enters the catch zone.
+
+    The check is on the drag-free ballistic path over the flight-time window extended by 50 %.
+    """
+    x0 = np.asarray(throw.x0, dtype=float)
+    if x0.shape != (6,) or not np.all(np.isfinite(x0)):
+        raise ValueError(f"initial object state must be 6 finite numbers, got {x0!r}")
+    t = np.linspace(0.0, 1.5 * cfg.flight_time_s[1], 400)
+    p = ballistic_positions(x0, t, g)
+    tb = cfg.target
+    inside = (
+        (p[:, 0] >= tb.x[0] - tol)
+        & (p[:, 0] <= tb.x[1] + tol)
+        & (p[:, 1] >= tb.y[0] - tol)
+        & (p[:, 1] <= tb.y[1] + tol)
+        & (p[:, 2] >= tb.z[0] - tol)
+        & (p[:, 2] <= tb.z[1] + tol)
+    )
+    if not inside.any():
+        raise ValueError(
+            "throw never passes through the catch zone "
+            f"x{tb.x} y{tb.y} z{tb.z} (initial state {np.round(x0, 3).tolist()})"
+        )
+
+
+def ballistic_positions(x0: np.ndarray, t: np.ndarray, g) -> np.ndarray:
+    """Positions (len(t), 3) of a drag-free point with state ``x0`` after times ``t``."""
+    x0 = np.asarray(x0, dtype=float)
+    t = np.asarray(t, dtype=float)[:, None]
+    return x0[:3] + x0[3:] * t + 0.5 * np.asarray(g) * t**2
+
+
+def ballistic_state(x0: np.ndarray, t: float, g) -> np.ndarray:
+    """State ``[p, v]`` of a drag-free point after time ``t``."""
+    x0 = np.asarray(x0, dtype=float)
+    g = np.asarray(g, dtype=float)
+    return np.concatenate([x0[:3] + x0[3:] * t + 0.5 * g * t * t, x0[3:] + g * t])
+
+
+def closest_approach(
+    x: np.ndarray, point: np.ndarray, g, horizon: float = 1.2, n: int = 61
+) -> tuple[np.ndarray, float]:
+    """Predicted object position closest to ``point`` and the time to go until then.
+
+    Uses the ballistic prediction from the current state ``x`` on a grid over ``[0, horizon]``.
+    """
+    t = np.linspace(0.0, horizon, n)
+    p = ballistic_positions(x, t, g)
+    k = int(np.argmin(np.sum((p - point) ** 2, axis=1)))
+    return p[k], float(t[k])
