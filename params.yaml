@@ -30,11 +30,11 @@ env:
     open_synergy: 0.0        # summed flexion (rad) of a finger when open
     closed_synergy: 4.8      # summed flexion target when closed (joint limits stop it earlier)
   contact:
-    hand_solref: [0.004, 1.0]
+    hand_solref: [0.008, 1.0]   # 4 ms was unstable for small objects squeezed by fingers
     hand_solimp: [0.95, 0.99, 0.001]
-    object_solref: [0.004, 1.0]
+    object_solref: [0.008, 1.0]
     object_solimp: [0.95, 0.99, 0.001]
-    object_condim: 4
+    object_condim: 6
     object_friction: [0.9, 0.02, 0.002]
     hand_friction: [1.0, 0.02, 0.002]
 
@@ -116,18 +116,23 @@ success:
   window_s: 0.3
   net_force_window_s: 0.2
   stabilize_speed_m_s: 0.05
+  rebound_delay_s: 0.02      # peak velocity is measured from first contact + this delay
 
 scripted:
   nominal_catch_point: [0.48, 0.0, 0.55]
   object_standoff_m: 0.01
   ik_iters: 60
   ik_damping: 0.05
-  normal_up_blend: 0.5
+  normal_up_blend: 0.0
   close_distance_m: 0.12
   preshape_synergy: 1.2
   cushion_distance_m: 0.08
   cushion_time_s: 0.12
-  lead_time_s: 0.0
+  approach_distance_m: 0.08
+  approach_time_s: 0.1
+  min_catch_time_s: 0.5
+  fingers_down: true
+  aim_offset_m: 0.02
 
 env_check:
   n_scripted_throws: 200

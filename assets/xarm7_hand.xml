@@ -72,14 +72,14 @@
                     <!-- Hand.  Hand frame = flange frame: +z out of the flange (fingers point
                          along +z), +y is the palm normal, fingers curl towards +y. -->
                     <body name="hand" gravcomp="1">
-                      <geom class="hand" name="hand_mount" type="cylinder" size="0.035 0.008"
-                            pos="0 0 0.008" mass="0.08"/>
+                      <geom class="hand" name="hand_mount" type="cylinder" size="0.03 0.02"
+                            pos="0 0 0.02" mass="0.08"/>
                       <geom class="hand" name="palm" type="box" size="0.045 0.015 0.05"
-                            pos="0 0 0.066" mass="0.30" rgba="0.3 0.3 0.34 1"/>
-                      <site name="palm" pos="0 0.015 0.066" quat="0.70710678 -0.70710678 0 0"
+                            pos="0 0 0.09" mass="0.30" rgba="0.3 0.3 0.34 1"/>
+                      <site name="palm" pos="0 0.015 0.09" quat="0.70710678 -0.70710678 0 0"
                             size="0.01" rgba="0.2 0.8 0.2 1"/>
                       <!-- fingers: index (ff), middle (mf), ring (rf), little (lf) -->
-                      <body name="ff_prox" pos="-0.03375 0.004 0.118" gravcomp="1">
+                      <body name="ff_prox" pos="-0.03375 0.004 0.142" gravcomp="1">
                         <joint class="hand" name="ff_j1"/>
                         <geom class="hand" name="ff_g1" type="capsule" fromto="0 0 0 0 0 0.045" size="0.0085" mass="0.025"/>
                         <body name="ff_mid" pos="0 0 0.045" gravcomp="1">
@@ -92,7 +92,7 @@
                           </body>
                         </body>
                       </body>
-                      <body name="mf_prox" pos="-0.01125 0.004 0.118" gravcomp="1">
+                      <body name="mf_prox" pos="-0.01125 0.004 0.142" gravcomp="1">
                         <joint class="hand" name="mf_j1"/>
                         <geom class="hand" name="mf_g1" type="capsule" fromto="0 0 0 0 0 0.045" size="0.0085" mass="0.025"/>
                         <body name="mf_mid" pos="0 0 0.045" gravcomp="1">
@@ -105,7 +105,7 @@
                           </body>
                         </body>
                       </body>
-                      <body name="rf_prox" pos="0.01125 0.004 0.118" gravcomp="1">
+                      <body name="rf_prox" pos="0.01125 0.004 0.142" gravcomp="1">
                         <joint class="hand" name="rf_j1"/>
                         <geom class="hand" name="rf_g1" type="capsule" fromto="0 0 0 0 0 0.045" size="0.0085" mass="0.025"/>
                         <body name="rf_mid" pos="0 0 0.045" gravcomp="1">
@@ -118,7 +118,7 @@
                           </body>
                         </body>
                       </body>
-                      <body name="lf_prox" pos="0.03375 0.004 0.118" gravcomp="1">
+                      <body name="lf_prox" pos="0.03375 0.004 0.142" gravcomp="1">
                         <joint class="hand" name="lf_j1"/>
                         <geom class="hand" name="lf_g1" type="capsule" fromto="0 0 0 0 0 0.045" size="0.0085" mass="0.025"/>
                         <body name="lf_mid" pos="0 0 0.045" gravcomp="1">
@@ -133,7 +133,7 @@
                       </body>
                       <!-- thumb: rooted low on the palm's side, pointing sideways and up, it curls
                            towards the palm normal and closes the cup from the side. -->
-                      <body name="th_prox" pos="0.05 0.006 0.035" quat="0.8660254 0 0.5 0" gravcomp="1">
+                      <body name="th_prox" pos="0.05 0.006 0.059" quat="0.8660254 0 0.5 0" gravcomp="1">
                         <joint class="hand" name="th_j1"/>
                         <geom class="hand" name="th_g1" type="capsule" fromto="0 0 0 0 0 0.045" size="0.009" mass="0.03"/>
                         <body name="th_mid" pos="0 0 0.045" gravcomp="1">

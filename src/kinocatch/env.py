@@ -229,18 +229,31 @@ class CatchEnv(gym.Env):
         a = np.clip(a, -1.0, 1.0)
         h = self.params.env.hand
         syn = h.open_synergy + 0.5 * (a[7] + 1.0) * (h.closed_synergy - h.open_synergy)
-        return self.step_command(self.q_target + a[:7] * self.dq_max, syn)
+        qd = np.clip(a[:7] * self.dq_max / self.dt, self.qd_ref - self.dqd_max, self.qd_ref + self.dqd_max)
+        return self._advance(qd, syn)
 
     def step_command(self, q_target: np.ndarray, synergy: float | np.ndarray, qd_ref=None):
         """Advance one control step towards an absolute joint target (used by scripted methods).
 
-        The target is velocity- and acceleration-limited exactly as the policy's increments are.
+        The commanded joint target moves towards ``q_target`` at the fastest rate that respects
+        the velocity and acceleration limits and can still brake at the target; ``qd_ref`` adds
+        the feed-forward velocity of a moving reference.  :meth:`step` (the policy interface)
+        goes through the same limiter with ``q_target = current target + increment``.
         """
+        vmax, amax = self.dq_max / self.dt, self.dqd_max / self.dt
+        err = np.asarray(q_target, dtype=float) - self.q_target
+        # fastest velocity that can still brake to a stop at the target, then the limits
+        v_brake = np.sqrt(2.0 * amax * np.abs(err))
+        qd_new = np.sign(err) * np.minimum.reduce([np.full(7, vmax), v_brake, np.abs(err) / self.dt])
+        if qd_ref is not None:  # feed-forward velocity of a moving reference
+            qd_new = np.clip(qd_new + np.asarray(qd_ref, dtype=float), -vmax, vmax)
+        qd_new = np.clip(qd_new, self.qd_ref - self.dqd_max, self.qd_ref + self.dqd_max)
+        return self._advance(qd_new, synergy)
+
+    def _advance(self, qd_new: np.ndarray, synergy):
+        """Move the joint target with velocity ``qd_new`` for one control period and simulate."""
         ix, m, d = self.scene.ix, self.model, self.data
         rng_q = ix.arm_range
-        dq = np.clip(np.asarray(q_target, dtype=float) - self.q_target, -self.dq_max, self.dq_max)
-        qd_new = dq / self.dt if qd_ref is None else np.clip(qd_ref, -self.dq_max / self.dt, self.dq_max / self.dt)
-        qd_new = np.clip(qd_new, self.qd_ref - self.dqd_max, self.qd_ref + self.dqd_max)
         self.q_target = np.clip(self.q_target + qd_new * self.dt, rng_q[:, 0], rng_q[:, 1])
         self.qd_ref = qd_new
         syn = np.broadcast_to(np.asarray(synergy, dtype=float), (5,))

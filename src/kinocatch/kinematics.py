@@ -47,3 +47,90 @@ def dh_fk(q, base_height: float = BASE_HEIGHT) -> list[np.ndarray]:
         T = T @ dh_transform(d, alpha, a, th)
         out.append(T.copy())
     return out
+
+
+def site_rotation_target(
+    normal: np.ndarray, down_hint: np.ndarray | None = None, fingers_down: bool = True
+) -> np.ndarray:
+    """Palm-site rotation whose z column is ``normal`` and whose "down" side follows ``down_hint``.
+
+    The palm site's z axis is the palm normal, its x axis the thumb side and its -y axis the
+    finger direction.  ``fingers_down``: fingers point along ``down_hint`` (world -z by default),
+    so curled fingers form a hook under the object; otherwise the thumb side points down.
+    """
+    z = np.asarray(normal, dtype=float)
+    z = z / np.linalg.norm(z)
+    hint = np.array([0.0, 0.0, -1.0]) if down_hint is None else np.asarray(down_hint, dtype=float)
+    x = hint - np.dot(hint, z) * z
+    if np.linalg.norm(x) < 1e-6:  # normal parallel to the hint: any perpendicular axis
+        x = np.cross(z, [1.0, 0.0, 0.0])
+        if np.linalg.norm(x) < 1e-6:
+            x = np.cross(z, [0.0, 1.0, 0.0])
+    x = x / np.linalg.norm(x)
+    if fingers_down:  # x was the finger direction: site y = -fingers, site x = y cross z
+        y = -x
+        x = np.cross(y, z)
+    else:
+        y = np.cross(z, x)
+    return np.stack([x, y, z], axis=1)
+
+
+def solve_ik(
+    model,
+    data,
+    site_id: int,
+    qpos_adr: np.ndarray,
+    dof_adr: np.ndarray,
+    q_init: np.ndarray,
+    q_range: np.ndarray,
+    target_pos: np.ndarray,
+    target_rot: np.ndarray | None,
+    iters: int = 60,
+    damping: float = 0.05,
+    rot_weight: float = 0.3,
+    q_rest: np.ndarray | None = None,
+    rest_weight: float = 0.02,
+) -> tuple[np.ndarray, float, float]:
+    """Damped least-squares IK of one site with MuJoCo's Jacobians (``mj_jacSite``).
+
+    Works on a scratch ``data`` (its qpos is overwritten).  Returns (q, position error m,
+    orientation error rad).
+    """
+    import mujoco
+
+    q = np.array(q_init, dtype=float)
+    jacp = np.zeros((3, model.nv))
+    jacr = np.zeros((3, model.nv))
+    q_rest = q if q_rest is None else np.asarray(q_rest, dtype=float)
+    pos_err = rot_err = np.inf
+    for _ in range(iters):
+        data.qpos[qpos_adr] = q
+        mujoco.mj_kinematics(model, data)
+        mujoco.mj_comPos(model, data)
+        p = data.site_xpos[site_id]
+        e_p = target_pos - p
+        pos_err = float(np.linalg.norm(e_p))
+        if target_rot is not None:
+            R = data.site_xmat[site_id].reshape(3, 3)
+            # axis-angle error (small-angle form): 0.5 * sum_i r_i x r*_i
+            e_r = 0.5 * sum(np.cross(R[:, i], target_rot[:, i]) for i in range(3))
+            rot_err = float(np.arcsin(min(1.0, np.linalg.norm(e_r))))
+        mujoco.mj_jacSite(model, data, jacp, jacr, site_id)
+        Jp = jacp[:, dof_adr]
+        if target_rot is not None:
+            J = np.vstack([Jp, rot_weight * jacr[:, dof_adr]])
+            e = np.concatenate([e_p, rot_weight * e_r])
+        else:
+            J, e = Jp, e_p
+        if pos_err < 1e-4 and (target_rot is None or rot_err < 1e-3):
+            break
+        JJt = J @ J.T + damping**2 * np.eye(J.shape[0])
+        dq = J.T @ np.linalg.solve(JJt, e)
+        # secondary task: stay near the rest posture (null-space projection)
+        N = np.eye(len(q)) - J.T @ np.linalg.solve(JJt, J)
+        dq += N @ (rest_weight * (q_rest - q))
+        n = np.linalg.norm(dq)
+        if n > 0.3:
+            dq *= 0.3 / n
+        q = np.clip(q + dq, q_range[:, 0], q_range[:, 1])
+    return q, pos_err, rot_err

@@ -158,7 +158,10 @@ def episode_metrics(rec: dict[str, np.ndarray], first_contact_t: float | None, c
         after = t >= first_contact_t
         win = after & (t <= first_contact_t + cfg.net_force_window_s)
         out["net_force_n"] = float(rec["force_n"][win].mean())
-        out["peak_velocity_mm_s"] = float(rec["rel_speed"][after].max() * 1000.0)
+        # rebound: peak relative speed once the impact transient is over
+        reb = t >= first_contact_t + cfg.rebound_delay_s
+        if reb.any():
+            out["peak_velocity_mm_s"] = float(rec["rel_speed"][reb].max() * 1000.0)
         slow = rec["rel_speed"] < cfg.stabilize_speed_m_s
         # first time after contact from which the object stays slow until the end
         ok = after & np.flip(np.logical_and.accumulate(np.flip(slow)))

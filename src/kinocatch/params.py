@@ -229,6 +229,7 @@ class SuccessParams(_Strict):
     window_s: PosFloat
     net_force_window_s: PosFloat
     stabilize_speed_m_s: PosFloat
+    rebound_delay_s: NonNegFloat
 
 
 # --------------------------------------------------------------------------------------------
@@ -244,7 +245,11 @@ class ScriptedParams(_Strict):
     preshape_synergy: NonNegFloat
     cushion_distance_m: NonNegFloat
     cushion_time_s: PosFloat
-    lead_time_s: NonNegFloat
+    approach_distance_m: NonNegFloat
+    approach_time_s: PosFloat
+    min_catch_time_s: PosFloat
+    fingers_down: bool
+    aim_offset_m: float
 
 
 class EnvCheckParams(_Strict):
