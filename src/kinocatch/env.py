@@ -21,6 +21,7 @@ The episode ends when the object touches the floor or flies past the robot (term
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import gymnasium as gym
@@ -29,7 +30,7 @@ import numpy as np
 from gymnasium import spaces
 
 from kinocatch.assets import NOMINAL_OBJECT_MASS, SceneIndex, build_model
-from kinocatch.metrics import ContactMonitor, EpisodeRecorder, episode_metrics
+from kinocatch.metrics import NO_CONTACT, ContactMonitor, EpisodeRecorder, episode_metrics
 from kinocatch.objects import get_variant, make_variants, sample_mass
 from kinocatch.params import Params, load_params
 from kinocatch.randomization import ControlRandomizer, DynamicsRandomizer, ObservationRandomizer
@@ -207,6 +208,7 @@ class CatchEnv(gym.Env):
         self.prev_intercept_dist = float(np.linalg.norm(self.intercept - palm))
         self.reward_sums: dict[str, float] = {}
         self._last_contact = (False, False, False)
+        self._near = False
         self.unstable = False
         obs = self._observe(*self.obs_rand.observe(self._proprio(), self.object_state()))
         return obs, {"variant": name, "x0": throw.x0, "mass": mass}
@@ -263,17 +265,23 @@ class CatchEnv(gym.Env):
         peak = 0.0
         hand = arm = floor = False
         cfg_s = self.params.success
-        oq = ix.object_qpos
+        oq, od = ix.object_qpos, ix.object_dof
+        monitor = self.scene.monitor
+        # while the object is far from the palm and touches nothing, substeps are only simulated;
+        # near the palm (soft zone) or once in contact every substep is recorded
+        near = self.rec.first_contact_t is not None or self._near
         for _ in range(self.ctrl_rand.n_substeps()):
             mujoco.mj_step(m, d)
-            s = self.scene.monitor.sample(d)
+            if d.ncon == 0 and not near:
+                continue
+            s = monitor.sample(d) if d.ncon else NO_CONTACT
             palm = d.site_xpos[ix.palm_site]
-            dist = float(np.linalg.norm(d.qpos[oq : oq + 3] - palm))
+            o = d.qpos[oq : oq + 3]
+            dist = math.dist(o, palm)
             pv = self.palm_velocity()
-            ov = d.qvel[ix.object_dof : ix.object_dof + 3]
-            self.rec.add(d.time, s, float(ov[2]), float(np.linalg.norm(ov - pv)), dist)
-            f = float(np.linalg.norm(s.force_robot))
-            peak = max(peak, f)
+            ov = d.qvel[od : od + 3]
+            self.rec.add(d.time, s, float(ov[2]), math.dist(ov, pv), dist)
+            peak = max(peak, self.rec.force_n[-1])
             hand |= s.hand
             arm |= s.arm
             floor |= s.floor
@@ -291,6 +299,9 @@ class CatchEnv(gym.Env):
             self.incoming_vel = obj[3:].copy()
             self.intercept, _ = closest_approach(obj, palm, self.g)
         dist = float(np.linalg.norm(obj[:3] - palm))
+        self._near = dist < self.params.env.soft_zone_m
+        if not self.rec.t or self.rec.t[-1] < d.time:  # keep one sample per control step
+            self.rec.add(d.time, NO_CONTACT, float(obj[5]), float(np.linalg.norm(obj[3:] - palm_vel)), dist)
         intercept_dist = float(np.linalg.norm(self.intercept - palm))
         in_buffer = t_contact is not None and d.time - t_contact <= self.params.env.drag_buffer_s
         if t_contact is None:

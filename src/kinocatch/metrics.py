@@ -6,6 +6,7 @@ Contact forces come from ``mujoco.mj_contactForce`` after *every physics substep
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import mujoco
@@ -27,7 +28,7 @@ class ContactSample:
     floor: bool
 
 
-_NO_CONTACT = ContactSample(np.zeros(3), np.zeros(3), False, False, False)
+NO_CONTACT = ContactSample(np.zeros(3), np.zeros(3), False, False, False)
 
 
 class ContactMonitor:
@@ -42,12 +43,12 @@ class ContactMonitor:
     def sample(self, data: mujoco.MjData) -> ContactSample:
         n = data.ncon
         if n == 0:
-            return _NO_CONTACT
+            return NO_CONTACT
         geom = data.contact.geom[:n]
         og = self.object_geom
         idx = np.nonzero((geom[:, 0] == og) | (geom[:, 1] == og))[0]
         if idx.size == 0:
-            return _NO_CONTACT
+            return NO_CONTACT
         f_robot = np.zeros(3)
         f_total = np.zeros(3)
         hand = arm = floor = False
@@ -92,7 +93,8 @@ class EpisodeRecorder:
 
     def add(self, t: float, s: ContactSample, vz: float, rel_speed: float, dist: float) -> None:
         self.t.append(t)
-        self.force_n.append(float(np.linalg.norm(s.force_robot)))
+        f = s.force_robot
+        self.force_n.append(math.sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]))
         self.obj_vz.append(vz)
         self.rel_speed.append(rel_speed)
         self.palm_dist.append(dist)

@@ -1,0 +1,74 @@
+"""Atomic artifact writes: write to a temporary file beside the target, then rename."""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+
+def _tmp_path(path: Path) -> Path:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=path.suffix, dir=path.parent)
+    os.close(fd)
+    return Path(tmp)
+
+
+def _jsonable(x: Any) -> Any:
+    if isinstance(x, dict):
+        return {str(k): _jsonable(v) for k, v in x.items()}
+    if isinstance(x, list | tuple):
+        return [_jsonable(v) for v in x]
+    if isinstance(x, np.generic):
+        x = x.item()
+    if isinstance(x, np.ndarray):
+        return _jsonable(x.tolist())
+    if isinstance(x, float) and not np.isfinite(x):
+        return None
+    return x
+
+
+def write_json(path: str | Path, obj: Any) -> Path:
+    """Write ``obj`` as JSON (numpy scalars/arrays converted, NaN -> null) atomically."""
+    path = Path(path)
+    tmp = _tmp_path(path)
+    try:
+        tmp.write_text(json.dumps(_jsonable(obj), indent=2, sort_keys=True) + "\n")
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+    return path
+
+
+def save_figure(fig, path_stem: str | Path, dpi: int = 150) -> list[Path]:
+    """Save a matplotlib figure as PNG and PDF (atomically); returns the two paths."""
+    stem = Path(path_stem)
+    out = []
+    for ext in (".png", ".pdf"):
+        path = stem.with_suffix(ext)
+        tmp = _tmp_path(path)
+        try:
+            fig.savefig(tmp, dpi=dpi, bbox_inches="tight", format=ext[1:])
+            os.replace(tmp, path)
+        finally:
+            tmp.unlink(missing_ok=True)
+        out.append(path)
+    return out
+
+
+def write_image(path: str | Path, image: np.ndarray) -> Path:
+    """Write an RGB array as an image file atomically."""
+    import imageio.v3 as iio
+
+    path = Path(path)
+    tmp = _tmp_path(path)
+    try:
+        iio.imwrite(tmp, image, extension=path.suffix)
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+    return path
