@@ -96,8 +96,15 @@ class CatchEnv(gym.Env):
         self.dq_max = e.arm.vel_limit_rad_s * self.dt
         self.dqd_max = e.arm.acc_limit_rad_s2 * self.dt
         rnd = p.randomization
-        self.obs_rand = ObservationRandomizer(rnd.observation if randomize else rnd.observation.model_copy(update={"enabled": False}), self.g, self.dt)
-        self.ctrl_rand = ControlRandomizer(rnd.control if randomize else rnd.control.model_copy(update={"enabled": False}), e.frame_skip)
+        self.obs_rand = ObservationRandomizer(
+            rnd.observation if randomize else rnd.observation.model_copy(update={"enabled": False}),
+            self.g,
+            self.dt,
+        )
+        self.ctrl_rand = ControlRandomizer(
+            rnd.control if randomize else rnd.control.model_copy(update={"enabled": False}),
+            e.frame_skip,
+        )
         self._dyn_enabled = randomize and rnd.dynamics.enabled
 
         self.action_space = spaces.Box(-1.0, 1.0, shape=(ACT_DIM,), dtype=np.float32)
@@ -122,13 +129,17 @@ class CatchEnv(gym.Env):
         return d.site_xpos[s].copy(), d.site_xmat[s].reshape(3, 3)[:, 2].copy()
 
     def palm_velocity(self) -> np.ndarray:
-        mujoco.mj_objectVelocity(self.model, self.data, mujoco.mjtObj.mjOBJ_SITE, self.scene.ix.palm_site, self._res6, 0)
+        mujoco.mj_objectVelocity(
+            self.model, self.data, mujoco.mjtObj.mjOBJ_SITE, self.scene.ix.palm_site, self._res6, 0
+        )
         return self._res6[3:].copy()
 
     def object_state(self) -> np.ndarray:
         """True object state ``[p, v]`` (world frame, linear velocity)."""
         ix, d = self.scene.ix, self.data
-        return np.concatenate([d.qpos[ix.object_qpos : ix.object_qpos + 3], d.qvel[ix.object_dof : ix.object_dof + 3]])
+        return np.concatenate(
+            [d.qpos[ix.object_qpos : ix.object_qpos + 3], d.qvel[ix.object_dof : ix.object_dof + 3]]
+        )
 
     def synergy(self) -> tuple[np.ndarray, np.ndarray]:
         d, t = self.data, self.scene.ix.tendons
@@ -157,7 +168,9 @@ class CatchEnv(gym.Env):
         if name is None:
             name = self.variant_names[int(rng.integers(len(self.variant_names)))]
         elif name not in self.scenes:
-            raise KeyError(f"unknown or unloaded object variant '{name}'; loaded: {self.variant_names}")
+            raise KeyError(
+                f"unknown or unloaded object variant '{name}'; loaded: {self.variant_names}"
+            )
         self.scene = self.scenes[name]
         m, d, ix = self.model, self.data, self.scene.ix
 
@@ -166,7 +179,13 @@ class CatchEnv(gym.Env):
             x0 = np.asarray(options["x0"], dtype=float)
             if x0.shape != (6,) or not np.all(np.isfinite(x0)):
                 raise ValueError(f"options['x0'] must be 6 finite numbers, got {options['x0']!r}")
-            throw = Throw(p0=x0[:3], v0=x0[3:], target=np.full(3, np.nan), flight_time=np.nan, spin=np.zeros(3))
+            throw = Throw(
+                p0=x0[:3],
+                v0=x0[3:],
+                target=np.full(3, np.nan),
+                flight_time=np.nan,
+                spin=np.zeros(3),
+            )
         if throw is None:
             throw = sample_throw(rng, p.throws, self.g)
         self.throw = throw
@@ -176,9 +195,13 @@ class CatchEnv(gym.Env):
         self.mass = mass
 
         # dynamics randomization on top of the exact nominal model, then the object's mass
-        self.dyn_factors = self.scene.dyn.apply(rng) if self._dyn_enabled else (self.scene.dyn.restore() or {})
+        self.dyn_factors = (
+            self.scene.dyn.apply(rng) if self._dyn_enabled else (self.scene.dyn.restore() or {})
+        )
         m.body_mass[ix.object_body] = mass
-        m.body_inertia[ix.object_body] = self.scene.nominal_obj_inertia * (mass / NOMINAL_OBJECT_MASS)
+        m.body_inertia[ix.object_body] = self.scene.nominal_obj_inertia * (
+            mass / NOMINAL_OBJECT_MASS
+        )
 
         mujoco.mj_resetData(m, d)
         d.qpos[ix.arm_qpos] = self.home_q
@@ -231,7 +254,9 @@ class CatchEnv(gym.Env):
         a = np.clip(a, -1.0, 1.0)
         h = self.params.env.hand
         syn = h.open_synergy + 0.5 * (a[7] + 1.0) * (h.closed_synergy - h.open_synergy)
-        qd = np.clip(a[:7] * self.dq_max / self.dt, self.qd_ref - self.dqd_max, self.qd_ref + self.dqd_max)
+        qd = np.clip(
+            a[:7] * self.dq_max / self.dt, self.qd_ref - self.dqd_max, self.qd_ref + self.dqd_max
+        )
         return self._advance(qd, syn)
 
     def step_command(self, q_target: np.ndarray, synergy: float | np.ndarray, qd_ref=None):
@@ -246,7 +271,9 @@ class CatchEnv(gym.Env):
         err = np.asarray(q_target, dtype=float) - self.q_target
         # fastest velocity that can still brake to a stop at the target, then the limits
         v_brake = np.sqrt(2.0 * amax * np.abs(err))
-        qd_new = np.sign(err) * np.minimum.reduce([np.full(7, vmax), v_brake, np.abs(err) / self.dt])
+        qd_new = np.sign(err) * np.minimum.reduce(
+            [np.full(7, vmax), v_brake, np.abs(err) / self.dt]
+        )
         if qd_ref is not None:  # feed-forward velocity of a moving reference
             qd_new = np.clip(qd_new + np.asarray(qd_ref, dtype=float), -vmax, vmax)
         qd_new = np.clip(qd_new, self.qd_ref - self.dqd_max, self.qd_ref + self.dqd_max)
@@ -259,7 +286,9 @@ class CatchEnv(gym.Env):
         self.q_target = np.clip(self.q_target + qd_new * self.dt, rng_q[:, 0], rng_q[:, 1])
         self.qd_ref = qd_new
         syn = np.broadcast_to(np.asarray(synergy, dtype=float), (5,))
-        cmd = self.ctrl_rand.command(np.concatenate([self.q_target, self.qd_ref, syn]), n_backlash=7)
+        cmd = self.ctrl_rand.command(
+            np.concatenate([self.q_target, self.qd_ref, syn]), n_backlash=7
+        )
         self._write_ctrl(cmd)
 
         peak = 0.0
@@ -285,9 +314,14 @@ class CatchEnv(gym.Env):
             hand |= s.hand
             arm |= s.arm
             floor |= s.floor
-        self.rec.max_torque_nm = max(self.rec.max_torque_nm, float(np.abs(d.qfrc_actuator[ix.arm_dof]).max()))
+        self.rec.max_torque_nm = max(
+            self.rec.max_torque_nm, float(np.abs(d.qfrc_actuator[ix.arm_dof]).max())
+        )
         self.steps += 1
-        if not (np.all(np.isfinite(d.qpos)) and np.all(np.isfinite(d.qvel))) or d.warning.number.sum() > 0:
+        if (
+            not (np.all(np.isfinite(d.qpos)) and np.all(np.isfinite(d.qvel)))
+            or d.warning.number.sum() > 0
+        ):
             self.unstable = True
 
         # ---- reward -----------------------------------------------------------------------
@@ -301,7 +335,9 @@ class CatchEnv(gym.Env):
         dist = float(np.linalg.norm(obj[:3] - palm))
         self._near = dist < self.params.env.soft_zone_m
         if not self.rec.t or self.rec.t[-1] < d.time:  # keep one sample per control step
-            self.rec.add(d.time, NO_CONTACT, float(obj[5]), float(np.linalg.norm(obj[3:] - palm_vel)), dist)
+            self.rec.add(
+                d.time, NO_CONTACT, float(obj[5]), float(np.linalg.norm(obj[3:] - palm_vel)), dist
+            )
         intercept_dist = float(np.linalg.norm(self.intercept - palm))
         in_buffer = t_contact is not None and d.time - t_contact <= self.params.env.drag_buffer_s
         if t_contact is None:

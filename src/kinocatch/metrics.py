@@ -137,11 +137,14 @@ def is_success(rec: dict[str, np.ndarray], cfg: SuccessParams) -> bool:
     w = t >= t[-1] - cfg.window_s
     # the object must have stayed near the palm and slow over the whole window
     return bool(
-        np.all(rec["rel_speed"][w] < cfg.rel_speed_m_s) and np.all(rec["palm_dist"][w] <= cfg.palm_radius_m)
+        np.all(rec["rel_speed"][w] < cfg.rel_speed_m_s)
+        and np.all(rec["palm_dist"][w] <= cfg.palm_radius_m)
     )
 
 
-def episode_metrics(rec: dict[str, np.ndarray], first_contact_t: float | None, cfg: SuccessParams) -> dict:
+def episode_metrics(
+    rec: dict[str, np.ndarray], first_contact_t: float | None, cfg: SuccessParams
+) -> dict:
     """Per-episode impact metrics (SPEC 3.7) from the substep record."""
     t = rec["t"]
     out = {

@@ -58,8 +58,13 @@ def run(notebook: str, extra: list[str]) -> None:
     tmp = out.with_name(f".{out.name}.tmp.ipynb")
     try:
         pm.execute_notebook(
-            str(src), str(tmp), parameters=params, kernel_name="python3", cwd=str(REPO_ROOT),
-            progress_bar=False, log_output=True,
+            str(src),
+            str(tmp),
+            parameters=params,
+            kernel_name="python3",
+            cwd=str(REPO_ROOT),
+            progress_bar=False,
+            log_output=True,
         )
         os.replace(tmp, out)
     finally:

@@ -15,7 +15,13 @@ from kinocatch.assets import SceneIndex, build_model
 from kinocatch.objects import make_variants
 from kinocatch.params import Params
 
-SHAPE_LABEL = {"box": "box", "sphere": "sphere", "ellipsoid": "ellipsoid", "cylinder": "cylinder", "capsule": "capsule"}
+SHAPE_LABEL = {
+    "box": "box",
+    "sphere": "sphere",
+    "ellipsoid": "ellipsoid",
+    "cylinder": "cylinder",
+    "capsule": "capsule",
+}
 
 
 def render_variant(params: Params, name: str, width: int, height: int) -> np.ndarray:
@@ -45,7 +51,9 @@ def object_variants_figure(params: Params, width: int, height: int):
     variants = make_variants(params.objects)
     scales = sorted(params.objects.scales, key=lambda s: -params.objects.scales[s])
     shapes = list(params.objects.shapes)
-    fig, axes = plt.subplots(len(scales), len(shapes), figsize=(2.2 * len(shapes), 2.4 * len(scales)))
+    fig, axes = plt.subplots(
+        len(scales), len(shapes), figsize=(2.2 * len(shapes), 2.4 * len(scales))
+    )
     axes = np.atleast_2d(axes)
     for i, sc in enumerate(scales):
         for j, sh in enumerate(shapes):
@@ -53,7 +61,10 @@ def object_variants_figure(params: Params, width: int, height: int):
             ax = axes[i, j]
             ax.imshow(render_variant(params, v.name, width, height))
             dims = " x ".join(f"{x:.1f}" for x in v.dims_mm)
-            ax.set_title(f"({chr(97 + j)}{i + 1}) {SHAPE_LABEL[sh]}\n{sc} x{v.scale:g}: {dims} mm", fontsize=8)
+            ax.set_title(
+                f"({chr(97 + j)}{i + 1}) {SHAPE_LABEL[sh]}\n{sc} x{v.scale:g}: {dims} mm",
+                fontsize=8,
+            )
             ax.axis("off")
     fig.tight_layout()
     return fig

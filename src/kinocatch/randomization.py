@@ -112,14 +112,22 @@ class ObservationRandomizer:
         self.g = np.asarray(gravity, dtype=float)
         self.dt = dt_control
 
-    def reset(self, rng: np.random.Generator, proprio: np.ndarray, obj: np.ndarray) -> ObservationDraw:
+    def reset(
+        self, rng: np.random.Generator, proprio: np.ndarray, obj: np.ndarray
+    ) -> ObservationDraw:
         c = self.cfg
         self.rng = rng
         if c.enabled:
             draw = ObservationDraw(
-                proprio_delay=int(rng.integers(c.proprio_delay_steps[0], c.proprio_delay_steps[1] + 1)),
-                vision_period=int(rng.integers(c.vision_period_steps[0], c.vision_period_steps[1] + 1)),
-                vision_delay=int(rng.integers(c.vision_delay_steps[0], c.vision_delay_steps[1] + 1)),
+                proprio_delay=int(
+                    rng.integers(c.proprio_delay_steps[0], c.proprio_delay_steps[1] + 1)
+                ),
+                vision_period=int(
+                    rng.integers(c.vision_period_steps[0], c.vision_period_steps[1] + 1)
+                ),
+                vision_delay=int(
+                    rng.integers(c.vision_delay_steps[0], c.vision_delay_steps[1] + 1)
+                ),
                 dropout_prob=float(rng.uniform(*c.vision_dropout_prob)),
             )
         else:
@@ -137,8 +145,12 @@ class ObservationRandomizer:
         self.obj_sigma = np.concatenate(
             [np.full(3, c.object_pos_noise_m), np.full(3, c.object_vel_noise_m_s)]
         )
-        self.proprio_buf: deque = deque([proprio.copy()] * (draw.proprio_delay + 1), maxlen=draw.proprio_delay + 1)
-        self.obj_buf: deque = deque([obj.copy()] * (draw.vision_delay + 1), maxlen=draw.vision_delay + 1)
+        self.proprio_buf: deque = deque(
+            [proprio.copy()] * (draw.proprio_delay + 1), maxlen=draw.proprio_delay + 1
+        )
+        self.obj_buf: deque = deque(
+            [obj.copy()] * (draw.vision_delay + 1), maxlen=draw.vision_delay + 1
+        )
         self.step_count = 0
         # the initial estimate is the (noisy) launch state, as a tracker would report it
         self.estimate = self._noisy_obj(obj)
@@ -166,7 +178,10 @@ class ObservationRandomizer:
             self.estimate_age = self.draw.vision_delay * self.dt
         a = self.estimate_age
         est = np.concatenate(
-            [self.estimate[:3] + self.estimate[3:] * a + 0.5 * self.g * a * a, self.estimate[3:] + self.g * a]
+            [
+                self.estimate[:3] + self.estimate[3:] * a + 0.5 * self.g * a * a,
+                self.estimate[3:] + self.g * a,
+            ]
         )
         return p, est
 
@@ -196,7 +211,9 @@ class ControlRandomizer:
         if c.enabled:
             phi = rng.uniform(0, 2 * np.pi)
             draw = ControlDraw(
-                command_delay=int(rng.integers(c.command_delay_steps[0], c.command_delay_steps[1] + 1)),
+                command_delay=int(
+                    rng.integers(c.command_delay_steps[0], c.command_delay_steps[1] + 1)
+                ),
                 packet_loss_prob=float(rng.uniform(*c.packet_loss_prob)),
                 backlash=float(rng.uniform(*c.backlash_rad)),
                 gravity_tilt_rad=float(np.deg2rad(rng.uniform(0.0, c.gravity_tilt_deg))),
@@ -205,7 +222,9 @@ class ControlRandomizer:
         else:
             draw = ControlDraw(0, 0.0, 0.0, 0.0, np.array([1.0, 0.0, 0.0]))
         self.draw = draw
-        self.buf: deque = deque([command.copy()] * (draw.command_delay + 1), maxlen=draw.command_delay + 1)
+        self.buf: deque = deque(
+            [command.copy()] * (draw.command_delay + 1), maxlen=draw.command_delay + 1
+        )
         self.applied = command.copy()
         self.backlash_state = command.copy()
         return draw
@@ -231,7 +250,11 @@ class ControlRandomizer:
         if b > 0:
             s = self.backlash_state
             x = out[:n_backlash]
-            s[:n_backlash] = np.where(x - s[:n_backlash] > b, x - b, np.where(s[:n_backlash] - x > b, x + b, s[:n_backlash]))
+            s[:n_backlash] = np.where(
+                x - s[:n_backlash] > b,
+                x - b,
+                np.where(s[:n_backlash] - x > b, x + b, s[:n_backlash]),
+            )
             out[:n_backlash] = s[:n_backlash]
         self.applied = out
         return out

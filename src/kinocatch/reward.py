@@ -120,7 +120,11 @@ def compute_reward(x: RewardInput, cfg: RewardParams) -> tuple[float, dict[str, 
     if x.stage == 1:
         terms["s1_dist"] = w.dist * r_dist(x.palm_to_intercept_m, cfg.dist_scale_m)
         terms["s1_align"] = w.align * r_align(x.palm_normal, x.obj_vel)
-        terms["s1_progress"] = w.progress * r_progress(x.prev_palm_to_intercept_m, x.palm_to_intercept_m) / cfg.dist_scale_m
+        terms["s1_progress"] = (
+            w.progress
+            * r_progress(x.prev_palm_to_intercept_m, x.palm_to_intercept_m)
+            / cfg.dist_scale_m
+        )
     elif x.stage == 2:
         terms["s2_vel"] = w.vel * r_vel(x.palm_vel, x.obj_vel, cfg.vel_scale_m_s)
         if x.in_contact_buffer:
@@ -130,7 +134,9 @@ def compute_reward(x: RewardInput, cfg: RewardParams) -> tuple[float, dict[str, 
         terms["s3_grasp"] = w.grasp * r_grasp(x.tip_dists_m, cfg.enclosure_radius_m)
         terms["s3_stable"] = w.stable * r_stable(x.rel_speed_m_s, cfg.vel_scale_m_s)
     # the impact penalty counts whenever there is force (also a stage-1 collision)
-    terms["s2_impact"] = w.impact * r_impact(x.peak_force_n, cfg.force_threshold_n, cfg.force_scale_n)
+    terms["s2_impact"] = w.impact * r_impact(
+        x.peak_force_n, cfg.force_threshold_n, cfg.force_scale_n
+    )
     terms["pen_impulse"] = -w.impulse * p_impulse(x.force_change_n, cfg.impulse_scale_n)
     terms["pen_collision"] = -w.collision * p_collision(x.arm_contact)
     terms["pen_limit"] = -w.limit * p_limit(x.q, x.q_lo, x.q_hi, cfg.limit_margin_rad)

@@ -49,19 +49,57 @@ def plan_catch(env: CatchEnv, x0: np.ndarray, cfg: ScriptedParams) -> dict:
     ix = env.scene.ix
     home = env.home_q
     q_c, e_p, e_r = solve_ik(
-        m, scratch, ix.palm_site, ix.arm_qpos, ix.arm_dof, home, ix.arm_range, palm_c, R,
-        iters=cfg.ik_iters, damping=cfg.ik_damping, q_rest=home,
+        m,
+        scratch,
+        ix.palm_site,
+        ix.arm_qpos,
+        ix.arm_dof,
+        home,
+        ix.arm_range,
+        palm_c,
+        R,
+        iters=cfg.ik_iters,
+        damping=cfg.ik_damping,
+        q_rest=home,
     )
     q_cush, _, _ = solve_ik(
-        m, scratch, ix.palm_site, ix.arm_qpos, ix.arm_dof, q_c, ix.arm_range, palm_cushion, R,
-        iters=cfg.ik_iters, damping=cfg.ik_damping, q_rest=q_c,
+        m,
+        scratch,
+        ix.palm_site,
+        ix.arm_qpos,
+        ix.arm_dof,
+        q_c,
+        ix.arm_range,
+        palm_cushion,
+        R,
+        iters=cfg.ik_iters,
+        damping=cfg.ik_damping,
+        q_rest=q_c,
     )
     q_pre, _, _ = solve_ik(
-        m, scratch, ix.palm_site, ix.arm_qpos, ix.arm_dof, q_c, ix.arm_range, palm_pre, R,
-        iters=cfg.ik_iters, damping=cfg.ik_damping, q_rest=q_c,
+        m,
+        scratch,
+        ix.palm_site,
+        ix.arm_qpos,
+        ix.arm_dof,
+        q_c,
+        ix.arm_range,
+        palm_pre,
+        R,
+        iters=cfg.ik_iters,
+        damping=cfg.ik_damping,
+        q_rest=q_c,
     )
-    return {"t_c": t_c, "q_pre": q_pre, "q_c": q_c, "q_cushion": q_cush, "ik_pos_err": e_p, "ik_rot_err": e_r,
-            "palm_c": palm_c, "normal": normal}
+    return {
+        "t_c": t_c,
+        "q_pre": q_pre,
+        "q_c": q_c,
+        "q_cushion": q_cush,
+        "ik_pos_err": e_p,
+        "ik_rot_err": e_r,
+        "palm_c": palm_c,
+        "normal": normal,
+    }
 
 
 class ScriptedCatcher:
@@ -79,7 +117,9 @@ class ScriptedCatcher:
         """Absolute joint target and finger synergy for the next control step."""
         c, plan = self.cfg, self.plan
         t = env.data.time
-        if self.t_start_cushion is None and (env.rec.first_contact_t is not None or t >= plan["t_c"]):
+        if self.t_start_cushion is None and (
+            env.rec.first_contact_t is not None or t >= plan["t_c"]
+        ):
             self.t_start_cushion = t
         t_app = plan["t_c"] - c.approach_time_s
         if self.t_start_cushion is None:
@@ -99,7 +139,10 @@ class ScriptedCatcher:
         c, h = self.cfg, env.params.env.hand
         obj = env.object_state()
         palm, _ = env.palm_pose()
-        near = np.linalg.norm(obj[:3] - palm) < c.close_distance_m or env.rec.first_contact_t is not None
+        near = (
+            np.linalg.norm(obj[:3] - palm) < c.close_distance_m
+            or env.rec.first_contact_t is not None
+        )
         return h.closed_synergy if near else c.preshape_synergy
 
 

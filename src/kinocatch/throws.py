@@ -53,7 +53,9 @@ def sample_throw(rng: np.random.Generator, cfg: ThrowParams, g: np.ndarray) -> T
     target = box(cfg.target)
     T = float(rng.uniform(*cfg.flight_time_s))
     v0 = launch_velocity(p0, target, T, g)
-    spin = rng.uniform(-cfg.spin_rad_s, cfg.spin_rad_s, size=3) if cfg.spin_rad_s > 0 else np.zeros(3)
+    spin = (
+        rng.uniform(-cfg.spin_rad_s, cfg.spin_rad_s, size=3) if cfg.spin_rad_s > 0 else np.zeros(3)
+    )
     return Throw(p0=p0, v0=v0, target=target, flight_time=T, spin=spin)
 
 

@@ -1,0 +1,40 @@
+# kinocatch: one command to set up and run the pipeline, one to set up and run the tests.
+#   make repro   - create/reuse .venv, install pinned deps + the package, run `dvc repro`
+#   make test    - create/reuse .venv, install, ruff + pytest (incl. the ci-profile dvc smoke run)
+#   make lab     - create/reuse .venv, install, start JupyterLab
+VENV ?= .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+BIN := $(abspath $(VENV))/bin
+RUN := env PATH="$(BIN):$$PATH" MUJOCO_GL=egl
+# the CPU torch wheel lies on local disk on the project's machines; never pull a CUDA build
+FIND_LINKS := $(if $(wildcard /opt/wheels),--find-links /opt/wheels,)
+
+.PHONY: setup repro test lab bench clean-venv
+
+$(STAMP): pyproject.toml requirements.lock
+	test -x $(PY) || python3 -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet $(FIND_LINKS) torch==2.13.0
+	$(PY) -m pip install --quiet $(FIND_LINKS) -r requirements.lock
+	$(PY) -m pip install --quiet --no-deps -e .
+	$(PY) -m ipykernel install --sys-prefix --name python3 --display-name "Python 3 (kinocatch)" >/dev/null
+	touch $(STAMP)
+
+setup: $(STAMP)
+
+repro: setup
+	$(RUN) dvc repro
+
+test: setup
+	$(RUN) ruff check src tests benchmarks
+	$(RUN) $(PY) -m pytest -q
+
+lab: setup
+	$(RUN) jupyter lab notebooks
+
+bench: setup
+	$(RUN) $(PY) benchmarks/env_throughput.py
+
+clean-venv:
+	rm -rf $(VENV)

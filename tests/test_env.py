@@ -1,0 +1,112 @@
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env as gym_check_env
+
+import kinocatch
+from kinocatch.env import ACT_DIM, OBS_DIM, CatchEnv
+from kinocatch.scripted import run_scripted_episode
+
+
+@pytest.fixture(scope="module")
+def env(params):
+    e = CatchEnv(params, variants=["sphere_larger", "box_smaller"])
+    yield e
+    e.close()
+
+
+def test_registered_id_and_checkers(params):
+    e = gym.make(kinocatch.ENV_ID, params=params, variants=["sphere_larger"])
+    gym_check_env(e.unwrapped, skip_render_check=True)
+    from stable_baselines3.common.env_checker import check_env as sb3_check_env
+
+    sb3_check_env(CatchEnv(params, variants=["capsule_smaller"]), warn=True)
+    assert e.observation_space.shape == (OBS_DIM,) and e.action_space.shape == (ACT_DIM,)
+    e.close()
+
+
+def _rollout(env, seed):
+    obs, info = env.reset(seed=seed)
+    rng = np.random.default_rng(seed)
+    out = [obs]
+    done = False
+    while not done:
+        obs, r, term, trunc, info = env.step(rng.uniform(-1, 1, ACT_DIM))
+        out.append(obs)
+        out.append(np.array([r]))
+        done = term or trunc
+    return np.concatenate(out), info
+
+
+def test_same_seed_same_episode(env):
+    a, ia = _rollout(env, 5)
+    b, ib = _rollout(env, 5)
+    c, _ = _rollout(env, 6)
+    assert np.array_equal(a, b)
+    assert ia["metrics"] == ib["metrics"] or str(ia["metrics"]) == str(ib["metrics"])
+    assert a.shape != c.shape or not np.array_equal(a, c)
+
+
+def test_episode_ends_with_metrics(env):
+    _, info = _rollout(env, 1)
+    m = info["metrics"]
+    for key in (
+        "success",
+        "peak_contact_force_n",
+        "net_force_n",
+        "peak_velocity_mm_s",
+        "first_contact_time_s",
+        "interception_error_m",
+        "time_to_stabilize_s",
+        "max_joint_torque_nm",
+        "floor_contact",
+        "arm_contact",
+    ):
+        assert key in m
+    assert not m["unstable"]
+    assert "reward_terms" in info
+
+
+def test_bad_actions_and_options(env):
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match="NaN"):
+        env.step(np.full(ACT_DIM, np.nan))
+    with pytest.raises(ValueError, match="shape"):
+        env.step(np.zeros(3))
+    env.step(np.full(ACT_DIM, 7.0))  # documented: clipped to [-1, 1]
+    assert np.all(np.abs(env.qd_ref) <= env.params.env.arm.vel_limit_rad_s + 1e-9)
+    with pytest.raises(KeyError, match="teapot"):
+        env.reset(seed=0, options={"variant": "teapot"})
+    with pytest.raises(ValueError, match="x0"):
+        env.reset(seed=0, options={"x0": [1.0, 2.0]})
+    with pytest.raises(KeyError, match="unknown object variant"):
+        CatchEnv(env.params, variants=["teapot"])
+
+
+def test_given_initial_state_is_used(env):
+    x0 = np.array([2.5, 0.1, 1.0, -3.5, -0.1, 1.5])
+    env.reset(seed=0, options={"x0": x0, "variant": "box_smaller", "mass": 0.05})
+    np.testing.assert_allclose(env.object_state(), x0)
+    assert env.model.body_mass[env.scene.ix.object_body] == 0.05
+
+
+def test_scripted_catcher_catches_some(params):
+    """The world is catchable: the scripted catcher (perfect state) succeeds on some throws."""
+    e = CatchEnv(params, randomize=False)
+    wins = [
+        run_scripted_episode(e, params.scripted, seed=s)["metrics"]["success"]
+        for s in range(1000, 1012)
+    ]
+    assert sum(wins) >= 3
+
+
+def test_no_instability_over_random_episodes(params):
+    e = CatchEnv(params)
+    rng = np.random.default_rng(0)
+    for s in range(30):
+        e.reset(seed=s)
+        done = False
+        while not done:
+            _, _, te, tr, info = e.step(rng.uniform(-1, 1, ACT_DIM))
+            done = te or tr
+        assert not info["metrics"]["unstable"]

@@ -1,0 +1,56 @@
+import pytest
+import yaml
+
+from kinocatch.params import REPO_ROOT, ParamsError, load_params, load_raw, validate_params
+
+
+def test_paper_and_ci_profiles_load():
+    paper = load_params(profile="paper")
+    ci = load_params(profile="ci")
+    assert paper.profile == "paper" and ci.profile == "ci"
+    assert ci.env_check.n_scripted_throws < paper.env_check.n_scripted_throws
+    assert paper.env.timestep_s == 0.002 and paper.env.frame_skip == 10
+
+
+def test_env_variable_selects_profile(monkeypatch):
+    monkeypatch.setenv("KINOCATCH_PROFILE", "ci")
+    assert load_params().profile == "ci"
+
+
+@pytest.mark.parametrize(
+    "key,value,fragment",
+    [
+        ("env.timestep_s", -0.001, "env.timestep_s"),
+        ("env.frame_skip", "ten", "env.frame_skip"),
+        ("randomization.observation.vision_dropout_prob", [0.02, 0.01], "vision_dropout_prob"),
+        ("objects.mass_range_kg", [0.06, 0.05], "mass_range_kg"),
+        ("env.integrator", "leapfrog", "env.integrator"),
+    ],
+)
+def test_bad_values_name_the_key(key, value, fragment):
+    with pytest.raises(ParamsError, match=fragment):
+        load_params(profile="paper", overrides={key: value})
+
+
+def test_unknown_key_is_rejected(tmp_path):
+    raw = load_raw(profile="paper")
+    raw["env"]["time_step"] = 0.002
+    with pytest.raises(ParamsError, match="env.time_step"):
+        validate_params(raw)
+    with pytest.raises(ParamsError, match="unknown key 'env.nope'"):
+        load_params(profile="paper", overrides={"env.nope": 1})
+
+
+def test_unknown_profile_and_missing_file(tmp_path):
+    with pytest.raises(ParamsError, match="unknown profile 'nope'"):
+        load_params(profile="nope")
+    with pytest.raises(ParamsError, match="not found"):
+        load_params(tmp_path / "params.yaml")
+
+
+def test_profile_overriding_unknown_key_fails(tmp_path):
+    (tmp_path / "profiles").mkdir()
+    (tmp_path / "params.yaml").write_text((REPO_ROOT / "params.yaml").read_text())
+    (tmp_path / "profiles" / "bad.yaml").write_text(yaml.safe_dump({"env": {"warp": 9}}))
+    with pytest.raises(ParamsError, match="env.warp"):
+        load_params(tmp_path / "params.yaml", profile="bad")

@@ -1,0 +1,83 @@
+"""End-to-end smoke run of the real ``dvc repro`` on the ci profile, in a copy of the repo."""
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from kinocatch.params import REPO_ROOT
+
+REQUIRED_METRICS = {
+    "metrics/env_check.json": [
+        "env_vs_raw_throughput_ratio",
+        "scripted_success_rate",
+        "throw_speed_m_s",
+        "flight_time_s",
+    ],
+}
+IGNORE = shutil.ignore_patterns(
+    ".venv", ".git", "cache", "tmp", "__pycache__", ".pytest_cache", ".ruff_cache", "runs"
+)
+
+
+def _run(cmd, cwd, env):
+    res = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True, timeout=1500)
+    assert res.returncode == 0, (
+        f"{' '.join(cmd)} failed:\n{res.stdout[-4000:]}\n{res.stderr[-4000:]}"
+    )
+    return res.stdout
+
+
+@pytest.mark.slow
+def test_dvc_repro_ci_profile(tmp_path):
+    work = tmp_path / "repo"
+    shutil.copytree(REPO_ROOT, work, ignore=IGNORE)
+    env = dict(os.environ)
+    env["KINOCATCH_PROFILE"] = "ci"
+    env["PYTHONPATH"] = str(work / "src")  # the copy's package, not the installed checkout
+    env["PATH"] = str(Path(sys.executable).parent) + os.pathsep + env.get("PATH", "")
+    env["MUJOCO_GL"] = "egl"
+    git = ["git", "-c", "user.email=ci@kinocatch", "-c", "user.name=ci"]
+    _run(git + ["init", "-q"], work, env)
+    _run(git + ["add", "-A"], work, env)
+    _run(git + ["commit", "-qm", "snapshot"], work, env)
+    # --force: the committed dvc.lock describes the paper-profile run; the profile comes from
+    # the environment, which DVC does not track
+    _run(["dvc", "repro", "--force"], work, env)
+
+    stages = yaml.safe_load((work / "dvc.yaml").read_text())["stages"]
+    for name, st in stages.items():
+        for entry in st.get("outs", []) + st.get("metrics", []) + st.get("plots", []):
+            path = work / (next(iter(entry)) if isinstance(entry, dict) else entry)
+            assert path.exists() and path.stat().st_size > 0, f"{name}: {path} missing"
+            if path.suffix == ".png":
+                assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+            if path.suffix == ".pdf":
+                assert path.read_bytes()[:4] == b"%PDF"
+            if path.suffix == ".ipynb":
+                nb = json.loads(path.read_text())
+                assert any(c.get("outputs") for c in nb["cells"] if c["cell_type"] == "code")
+    for rel, keys in REQUIRED_METRICS.items():
+        m = json.loads((work / rel).read_text())
+        assert m["profile"] == "ci"
+        for k in keys:
+            assert k in m, f"{rel}: missing {k}"
+    assert (
+        0.0
+        <= json.loads((work / "metrics/env_check.json").read_text())["scripted_success_rate"]
+        <= 1.0
+    )
+    # a second repro does nothing and the workspace is clean
+    out = _run(["dvc", "repro"], work, env)
+    assert (
+        "didn't change" in out
+        or "is up to date" in out
+        or "Data and pipelines are up to date" in out
+    ), out
+    status = _run(["dvc", "status"], work, env)
+    assert "up to date" in status, status

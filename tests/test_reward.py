@@ -1,0 +1,77 @@
+import numpy as np
+import pytest
+
+from kinocatch import reward as R
+
+
+def test_stage1_terms():
+    assert R.r_dist(0.0, 0.15) == 1.0 and R.r_dist(0.3, 0.15) == pytest.approx(np.exp(-2))
+    assert R.r_align(np.array([1.0, 0, 0]), np.array([-4.0, 0, 0])) == pytest.approx(1.0)
+    assert R.r_align(np.array([-1.0, 0, 0]), np.array([-4.0, 0, 0])) == 0.0
+    assert R.r_progress(0.5, 0.4) == pytest.approx(0.1)
+
+
+def test_stage2_terms():
+    v = np.array([-4.0, 0, -2.0])
+    assert R.r_vel(v, v, 1.0) == 1.0 and R.r_vel(np.zeros(3), v, 1.0) < 0.02
+    assert R.r_drag(v / 4, v, np.linalg.norm(v)) == pytest.approx(0.25)
+    assert R.r_drag(-v, v, np.linalg.norm(v)) == 0.0
+    assert R.r_impact(4.0, 5.0, 20.0) == 0.0
+    assert R.r_impact(45.0, 5.0, 20.0) == pytest.approx(-2.0)
+
+
+def test_stage3_and_penalties():
+    assert R.r_grasp(np.array([0.01, 0.02, 0.2, 0.3, 0.05]), 0.07) == pytest.approx(0.6)
+    assert R.r_stable(0.0, 1.0) == 1.0 and R.r_stable(1.0, 1.0) < 0.01
+    assert R.p_impulse(-25.0, 50.0) == 0.5
+    assert R.p_collision(True) == 1.0 and R.p_collision(False) == 0.0
+    lo, hi = np.array([-1.0, -1.0]), np.array([1.0, 1.0])
+    assert R.p_limit(np.array([0.0, 0.0]), lo, hi, 0.1) == 0.0
+    assert R.p_limit(np.array([0.95, -1.0]), lo, hi, 0.1) == pytest.approx(1.5)
+    assert R.p_drop(True) == 1.0
+
+
+def _inp(**kw):
+    base = dict(
+        stage=1,
+        palm_to_intercept_m=0.1,
+        prev_palm_to_intercept_m=0.12,
+        palm_normal=np.array([1.0, 0, 0]),
+        palm_vel=np.zeros(3),
+        obj_vel=np.array([-4.0, 0, 0]),
+        incoming_vel=np.array([-4.0, 0, 0]),
+        in_contact_buffer=False,
+        peak_force_n=0.0,
+        force_change_n=0.0,
+        tip_dists_m=np.full(5, 0.2),
+        rel_speed_m_s=4.0,
+        arm_contact=False,
+        floor_contact=False,
+        q=np.zeros(7),
+        q_lo=-np.ones(7) * 3,
+        q_hi=np.ones(7) * 3,
+        success=False,
+    )
+    base.update(kw)
+    return R.RewardInput(**base)
+
+
+def test_compute_reward_stages_and_weights(params):
+    cfg = params.reward
+    total, terms = R.compute_reward(_inp(), cfg)
+    assert set(terms) >= {"s1_dist", "s1_align", "s1_progress"} and "s3_grasp" not in terms
+    assert total == pytest.approx(sum(terms.values()))
+    _, t2 = R.compute_reward(_inp(stage=2, in_contact_buffer=True), cfg)
+    assert "s2_vel" in t2 and "s2_drag" in t2 and "s1_dist" not in t2
+    _, t3 = R.compute_reward(_inp(stage=3, tip_dists_m=np.zeros(5), rel_speed_m_s=0.0), cfg)
+    assert t3["s3_grasp"] == pytest.approx(cfg.weights.grasp)
+    # the force and arm-contact terms matter: a 100 N impact on the arm costs more than the
+    # best stage-1 shaping a step can earn
+    best, _ = R.compute_reward(_inp(palm_to_intercept_m=0.0), cfg)
+    bad, tb = R.compute_reward(
+        _inp(palm_to_intercept_m=0.0, peak_force_n=100.0, arm_contact=True), cfg
+    )
+    assert best - bad > 2 * best
+    assert tb["pen_collision"] == -cfg.weights.collision
+    _, ts = R.compute_reward(_inp(stage=3, success=True), cfg)
+    assert ts["success"] == cfg.weights.success
