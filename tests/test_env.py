@@ -79,6 +79,8 @@ def test_bad_actions_and_options(env):
         env.reset(seed=0, options={"variant": "teapot"})
     with pytest.raises(ValueError, match="x0"):
         env.reset(seed=0, options={"x0": [1.0, 2.0]})
+    with pytest.raises(ValueError, match="catch zone"):
+        env.reset(seed=0, options={"x0": [2.5, 0.0, 1.0, 4.0, 0.0, 1.0]})  # thrown away
     with pytest.raises(KeyError, match="unknown object variant"):
         CatchEnv(env.params, variants=["teapot"])
 

@@ -35,7 +35,7 @@ from kinocatch.objects import get_variant, make_variants, sample_mass
 from kinocatch.params import Params, load_params
 from kinocatch.randomization import ControlRandomizer, DynamicsRandomizer, ObservationRandomizer
 from kinocatch.reward import RewardInput, compute_reward
-from kinocatch.throws import Throw, closest_approach, sample_throw
+from kinocatch.throws import Throw, closest_approach, sample_throw, validate_throw
 
 OBS_DIM = 50
 ACT_DIM = 8
@@ -158,7 +158,8 @@ class CatchEnv(gym.Env):
 
         ``options`` may fix ``variant`` (name), ``throw`` (a :class:`~kinocatch.throws.Throw`)
         or ``x0`` (initial object state, 6 numbers), and ``mass`` (kg); anything not given is
-        drawn from the episode generator.
+        drawn from the episode generator.  A given throw that never crosses the catch zone raises
+        ``ValueError`` (pass ``validate_throw=False`` to allow it).
         """
         super().reset(seed=seed)
         rng = self.np_random
@@ -188,6 +189,8 @@ class CatchEnv(gym.Env):
             )
         if throw is None:
             throw = sample_throw(rng, p.throws, self.g)
+        elif options.get("validate_throw", True):
+            validate_throw(throw, p.throws, self.g)  # user-given: must cross the catch zone
         self.throw = throw
         mass = float(options.get("mass", sample_mass(rng, p.objects)))
         if not p.objects.mass_range_kg[0] * 0.5 <= mass <= p.objects.mass_range_kg[1] * 2:
