@@ -30,9 +30,9 @@ env:
     open_synergy: 0.0        # summed flexion (rad) of a finger when open
     closed_synergy: 4.8      # summed flexion target when closed (joint limits stop it earlier)
   contact:
-    hand_solref: [0.008, 1.0]   # 4 ms was unstable for small objects squeezed by fingers
+    hand_solref: [0.01, 1.0]    # 4 and 8 ms went unstable for small objects squeezed by fingers
     hand_solimp: [0.95, 0.99, 0.001]
-    object_solref: [0.008, 1.0]
+    object_solref: [0.01, 1.0]
     object_solimp: [0.95, 0.99, 0.001]
     object_condim: 6
     object_friction: [0.9, 0.02, 0.002]

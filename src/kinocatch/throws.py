@@ -9,6 +9,7 @@ exactly at time T.  All positions are in the robot base (= world) frame.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -113,7 +114,17 @@ def closest_approach(
 
     Uses the ballistic prediction from the current state ``x`` on a grid over ``[0, horizon]``.
     """
-    t = np.linspace(0.0, horizon, n)
-    p = ballistic_positions(x, t, g)
+    t, half_t2 = _grid(horizon, n)
+    x = np.asarray(x, dtype=float)
+    p = x[:3] + x[3:] * t + np.asarray(g) * half_t2
     k = int(np.argmin(np.sum((p - point) ** 2, axis=1)))
-    return p[k], float(t[k])
+    return p[k], float(t[k, 0])
+
+
+@lru_cache(maxsize=8)
+def _grid(horizon: float, n: int) -> tuple[np.ndarray, np.ndarray]:
+    t = np.linspace(0.0, horizon, n)[:, None]
+    t.flags.writeable = False
+    half_t2 = 0.5 * t**2
+    half_t2.flags.writeable = False
+    return t, half_t2
