@@ -48,48 +48,26 @@ def plan_catch(env: CatchEnv, x0: np.ndarray, cfg: ScriptedParams) -> dict:
     scratch = mujoco.MjData(m)
     ix = env.scene.ix
     home = env.home_q
-    q_c, e_p, e_r = solve_ik(
-        m,
-        scratch,
-        ix.palm_site,
-        ix.arm_qpos,
-        ix.arm_dof,
-        home,
-        ix.arm_range,
-        palm_c,
-        R,
-        iters=cfg.ik_iters,
-        damping=cfg.ik_damping,
-        q_rest=home,
-    )
-    q_cush, _, _ = solve_ik(
-        m,
-        scratch,
-        ix.palm_site,
-        ix.arm_qpos,
-        ix.arm_dof,
-        q_c,
-        ix.arm_range,
-        palm_cushion,
-        R,
-        iters=cfg.ik_iters,
-        damping=cfg.ik_damping,
-        q_rest=q_c,
-    )
-    q_pre, _, _ = solve_ik(
-        m,
-        scratch,
-        ix.palm_site,
-        ix.arm_qpos,
-        ix.arm_dof,
-        q_c,
-        ix.arm_range,
-        palm_pre,
-        R,
-        iters=cfg.ik_iters,
-        damping=cfg.ik_damping,
-        q_rest=q_c,
-    )
+
+    def ik(target: np.ndarray, q_start: np.ndarray):
+        return solve_ik(
+            m,
+            scratch,
+            ix.palm_site,
+            ix.arm_qpos,
+            ix.arm_dof,
+            q_start,
+            ix.arm_range,
+            target,
+            R,
+            iters=cfg.ik_iters,
+            damping=cfg.ik_damping,
+            q_rest=q_start,
+        )
+
+    q_c, e_p, e_r = ik(palm_c, home)
+    q_cush, _, _ = ik(palm_cushion, q_c)
+    q_pre, _, _ = ik(palm_pre, q_c)
     return {
         "t_c": t_c,
         "q_pre": q_pre,
