@@ -142,3 +142,44 @@ env_check:
   render_height: 320
   filmstrip_frames: 6
   seed: 12345
+
+train:                       # train_rl stage (SPEC 4): PPO, MlpPolicy, VecNormalize
+  action_mode: residual      # joint | cartesian | residual (see README design decisions)
+  total_timesteps: 800000
+  n_envs: 8
+  vec_env: dummy              # subproc measured slower on 2 cores (IPC > a 0.5 ms env step)
+  learning_rate: 3.0e-4
+  lr_final_fraction: 0.1     # linear annealing to lr * this
+  n_steps: 256
+  batch_size: 512
+  n_epochs: 5
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  ent_coef: 0.0
+  vf_coef: 0.5
+  max_grad_norm: 0.5
+  net_arch: [256, 256]
+  log_std_init: -1.0
+  norm_reward: true
+  clip_obs: 10.0
+  checkpoint_every: 50000
+  eval_every: 50000
+  n_val_throws: 60
+  val_seed: 777
+  n_test_throws: 300
+  test_seed: 2024
+  cartesian_lin_m_s: 1.5
+  cartesian_ang_rad_s: 3.0
+  dls_damping: 0.05
+  residual_scale_rad: 0.25
+  residual_synergy: 2.0
+  replan_steps: [3, 6, 10, 15, 20, 25]
+
+dataset:                     # build_dataset stage (SPEC 5)
+  n_throws: 3000
+  seed: 31337
+  horizon_pre: 35            # samples over [0, t_c]
+  horizon_post: 15           # samples over [t_c, t_c + post_window_s]  -> H = 50, D = 700
+  post_window_s: 0.3
+  retime_tol_rad: 0.01

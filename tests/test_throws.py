@@ -66,3 +66,22 @@ def test_throw_outside_catch_zone_is_rejected(params):
         validate_throw(nan, params.throws, params.env.gravity)
     good = sample_throws(1, 0, params.throws, params.env.gravity)[0]
     validate_throw(good, params.throws, params.env.gravity)
+
+
+def test_fit_launch_state_recovers_the_launch_state(params):
+    from kinocatch.throws import fit_launch_state
+
+    g = np.asarray(params.env.gravity)
+    rng = np.random.default_rng(3)
+    x0 = np.array([2.5, 0.1, 1.1, -4.0, -0.2, 1.5])
+    t = np.arange(1, 31) * 0.02
+    clean = np.array([ballistic_state(x0, ti, g) for ti in t])
+    np.testing.assert_allclose(fit_launch_state(t, clean, g), x0, atol=1e-9)
+    noisy = clean + rng.normal(size=clean.shape) * np.r_[[0.015] * 3, [0.1] * 3]
+    est = fit_launch_state(t, noisy, g)
+    single = fit_launch_state(t[:1], noisy[:1], g)
+    # the fit over 30 observations beats the single-observation estimate on velocity
+    assert np.linalg.norm(est[3:] - x0[3:]) < np.linalg.norm(single[3:] - x0[3:])
+    assert np.linalg.norm(est[3:] - x0[3:]) < 0.1
+    with pytest.raises(ValueError, match="non-finite"):
+        fit_launch_state(t, np.full_like(clean, np.nan), g)

@@ -351,9 +351,10 @@ class CatchEnv(gym.Env):
         q = d.qpos[ix.arm_qpos]
         terminated = bool(floor or self.unstable or obj[0] < -self.params.env.far_terminate_m)
         truncated = bool(self.steps >= self.max_steps and not terminated)
-        success = False
-        if truncated:
-            success = episode_metrics(self.rec.arrays(), t_contact, cfg_s)["success"]
+        metrics = None
+        if terminated or truncated:  # computed once, used by the reward and the info
+            metrics = episode_metrics(self.rec.arrays(), t_contact, cfg_s)
+        success = bool(truncated and metrics["success"])
         rin = RewardInput(
             stage=stage,
             palm_to_intercept_m=intercept_dist,
@@ -383,8 +384,7 @@ class CatchEnv(gym.Env):
 
         obs = self._observe(*self.obs_rand.observe(self._proprio(), obj))
         info: dict[str, Any] = {"stage": stage, "peak_force_n": peak}
-        if terminated or truncated:
-            metrics = episode_metrics(self.rec.arrays(), t_contact, cfg_s)
+        if metrics is not None:
             metrics["max_joint_torque_nm"] = self.rec.max_torque_nm
             metrics["unstable"] = self.unstable
             metrics["variant"] = self.scene.variant.name

@@ -11,13 +11,109 @@ from tqdm.auto import tqdm
 
 from kinocatch.env import CatchEnv
 from kinocatch.params import Params
-from kinocatch.scripted import run_scripted_episode
+from kinocatch.scripted import ScriptedCatcher, run_scripted_episode
 from kinocatch.throws import sample_throws
 
 
 def episode_seeds(n: int, seed: int) -> np.ndarray:
     """``n`` episode seeds derived from one seed (the same seed gives the same list)."""
     return np.random.default_rng(seed).integers(0, 2**31 - 1, size=n)
+
+
+class ScriptedMethod:
+    """The scripted catcher (perfect launch state) behind the common method interface."""
+
+    name = "scripted"
+
+    def __init__(self, params: Params):
+        self.catcher = ScriptedCatcher(params.scripted)
+
+    def make_env(self, params: Params, randomize: bool = True, render_mode: str | None = None):
+        return CatchEnv(params, randomize=randomize, render_mode=render_mode)
+
+    def reset(self, env, obs: np.ndarray, info: dict) -> None:
+        self.catcher.reset(env.unwrapped, info["x0"])
+
+    def step(self, env, obs: np.ndarray):
+        q, syn, qd = self.catcher.command(env.unwrapped)
+        return env.unwrapped.step_command(q, syn, qd)
+
+
+def run_episodes(
+    params: Params,
+    method,
+    seeds,
+    x0s: np.ndarray | None = None,
+    variants: list[str] | None = None,
+    randomize: bool = True,
+    record: bool = False,
+    progress: bool = True,
+    env=None,
+    desc: str | None = None,
+):
+    """Run ``method`` on seeded episodes; one row of SPEC 3.7 metrics per episode.
+
+    ``seeds`` fix each episode's throw, variant, mass and randomization draws; ``x0s`` (n, 6)
+    and ``variants`` (n names), when given, override the throw and variant of each episode (the
+    randomization draws still come from the seed).  ``method`` implements ``make_env(params,
+    randomize)``, ``reset(env, obs, info)`` and ``step(env, obs) -> gymnasium step tuple``
+    (see :class:`ScriptedMethod`, :class:`kinocatch.training.PolicyMethod`).  With ``record``
+    the arm's measured ``q``/``qdot`` per control step are returned too, as a list of dicts.
+    """
+    seeds = np.asarray(seeds, dtype=np.int64).reshape(-1)
+    n = seeds.size
+    if x0s is not None:
+        x0s = np.asarray(x0s, dtype=float)
+        if x0s.shape != (n, 6) or not np.all(np.isfinite(x0s)):
+            raise ValueError(f"x0s must be finite with shape ({n}, 6), got {x0s.shape}")
+    if variants is not None and len(variants) != n:
+        raise ValueError(f"variants must have {n} entries, got {len(variants)}")
+    own_env = env is None
+    env = env if env is not None else method.make_env(params, randomize=randomize)
+    base = env.unwrapped
+    rows, trajs = [], []
+    name = getattr(method, "name", type(method).__name__)
+    for k in tqdm(range(n), desc=desc or name, disable=not progress):
+        options = {}
+        if variants is not None:
+            options["variant"] = variants[k]
+        if x0s is not None:
+            options["x0"] = x0s[k]
+        obs, info0 = env.reset(seed=int(seeds[k]), options=options)
+        t0 = time.perf_counter()
+        method.reset(env, obs, info0)
+        plan_ms = (time.perf_counter() - t0) * 1e3
+        ix = base.scene.ix
+        ts, qs, qds = (
+            [base.data.time],
+            [base.data.qpos[ix.arm_qpos].copy()],
+            [base.data.qvel[ix.arm_dof].copy()],
+        )
+        done, info = False, {}
+        while not done:
+            obs, _, term, trunc, info = method.step(env, obs)
+            done = term or trunc
+            if record:
+                ts.append(base.data.time)
+                qs.append(base.data.qpos[ix.arm_qpos].copy())
+                qds.append(base.data.qvel[ix.arm_dof].copy())
+        row = dict(info["metrics"])
+        row["success"] = bool(info["is_success"])
+        row.update(
+            method=name,
+            seed=int(seeds[k]),
+            mass_kg=base.mass,
+            plan_latency_ms=plan_ms,
+            throw_speed_m_s=float(np.linalg.norm(info0["x0"][3:])),
+            **{f"x0_{i}": float(v) for i, v in enumerate(info0["x0"])},
+        )
+        rows.append(row)
+        if record:
+            trajs.append({"t": np.asarray(ts), "q": np.asarray(qs), "qd": np.asarray(qds)})
+    if own_env:
+        env.close()
+    df = pd.DataFrame(rows)
+    return (df, trajs) if record else df
 
 
 def evaluate_scripted(
@@ -92,3 +188,16 @@ def measure_env_throughput(params: Params, n_steps: int, seed: int = 0) -> dict[
         "env_vs_raw_throughput_ratio": env_rate / raw_rate,
         "n_steps": n_steps,
     }
+
+
+def per_variant_table(df: pd.DataFrame) -> pd.DataFrame:
+    """Success rate, peak contact force (mean, median) and episode count per object variant."""
+    g = df.groupby("variant")
+    return pd.DataFrame(
+        {
+            "n": g["success"].size(),
+            "success_rate": g["success"].mean(),
+            "peak_contact_force_n": g["peak_contact_force_n"].mean(),
+            "peak_contact_force_n_median": g["peak_contact_force_n"].median(),
+        }
+    )

@@ -90,11 +90,14 @@ def solve_ik(
     rot_weight: float = 0.3,
     q_rest: np.ndarray | None = None,
     rest_weight: float = 0.02,
+    pos_tol: float = 1e-3,
+    rot_tol: float = 1e-2,
 ) -> tuple[np.ndarray, float, float]:
     """Damped least-squares IK of one site with MuJoCo's Jacobians (``mj_jacSite``).
 
-    Works on a scratch ``data`` (its qpos is overwritten).  Returns (q, position error m,
-    orientation error rad).
+    Stops once the position error is below ``pos_tol`` (m) and the orientation error below
+    ``rot_tol`` (rad).  Works on a scratch ``data`` (its qpos is overwritten).  Returns
+    (q, position error m, orientation error rad).
     """
     import mujoco
 
@@ -122,7 +125,7 @@ def solve_ik(
             e = np.concatenate([e_p, rot_weight * e_r])
         else:
             J, e = Jp, e_p
-        if pos_err < 1e-4 and (target_rot is None or rot_err < 1e-3):
+        if pos_err < pos_tol and (target_rot is None or rot_err < rot_tol):
             break
         JJt = J @ J.T + damping**2 * np.eye(J.shape[0])
         dq = J.T @ np.linalg.solve(JJt, e)

@@ -262,6 +262,63 @@ class EnvCheckParams(_Strict):
     seed: NonNegInt
 
 
+# --------------------------------------------------------------------------------------------
+# train_rl and build_dataset stages (SPEC 4, 5)
+# --------------------------------------------------------------------------------------------
+class TrainParams(_Strict):
+    action_mode: Literal["joint", "cartesian", "residual"]
+    total_timesteps: PosInt
+    n_envs: PosInt
+    vec_env: Literal["dummy", "subproc"]
+    learning_rate: PosFloat
+    lr_final_fraction: Annotated[float, Field(gt=0, le=1)]
+    n_steps: PosInt
+    batch_size: PosInt
+    n_epochs: PosInt
+    gamma: Annotated[float, Field(gt=0, le=1)]
+    gae_lambda: Annotated[float, Field(gt=0, le=1)]
+    clip_range: PosFloat
+    ent_coef: NonNegFloat
+    vf_coef: PosFloat
+    max_grad_norm: PosFloat
+    net_arch: list[PosInt]
+    log_std_init: float
+    norm_reward: bool
+    clip_obs: PosFloat
+    checkpoint_every: PosInt
+    eval_every: PosInt
+    n_val_throws: PosInt
+    val_seed: NonNegInt
+    n_test_throws: PosInt
+    test_seed: NonNegInt
+    cartesian_lin_m_s: PosFloat
+    cartesian_ang_rad_s: PosFloat
+    dls_damping: PosFloat
+    residual_scale_rad: PosFloat
+    residual_synergy: NonNegFloat
+    replan_steps: list[NonNegInt]
+
+    @model_validator(mode="after")
+    def _check(self):
+        if self.batch_size > self.n_steps * self.n_envs:
+            raise ValueError(
+                f"batch_size {self.batch_size} exceeds the rollout size n_steps*n_envs "
+                f"= {self.n_steps * self.n_envs}"
+            )
+        if len({self.val_seed, self.test_seed}) < 2:
+            raise ValueError("val_seed and test_seed must differ (validation != test throws)")
+        return self
+
+
+class DatasetParams(_Strict):
+    n_throws: PosInt
+    seed: NonNegInt
+    horizon_pre: Annotated[int, Field(ge=2)]
+    horizon_post: Annotated[int, Field(ge=2)]
+    post_window_s: PosFloat
+    retime_tol_rad: PosFloat
+
+
 class Params(_Strict):
     profile: str
     seed: NonNegInt
@@ -273,6 +330,8 @@ class Params(_Strict):
     success: SuccessParams
     scripted: ScriptedParams
     env_check: EnvCheckParams
+    train: TrainParams
+    dataset: DatasetParams
     # later stages (train_rl, dataset, manifold, eval, sensitivity) add their sections here;
     # until they exist their keys are accepted untyped so params.yaml can grow stage by stage.
     stages: dict[str, Any] = Field(default_factory=dict)

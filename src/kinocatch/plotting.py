@@ -103,3 +103,61 @@ def throw_statistics_figure(stats: pd.DataFrame, catch_zone=None):
         ax.set_aspect("equal")
     fig.tight_layout()
     return fig
+
+
+def learning_curves_figure(curve: pd.DataFrame, val: pd.DataFrame):
+    """Return, success rate, peak force and per-stage reward shares over training steps."""
+    fig, ax = plt.subplots(1, 4, figsize=(16, 3.4))
+    if len(curve):
+        x = curve["step"]
+        ax[0].plot(x, curve["ep_return"], lw=1)
+        ax[1].plot(x, curve["success_rate"], lw=1, alpha=0.6, label="training episodes")
+        ax[2].plot(x, curve["peak_force_n"], lw=1)
+        for k, lab in (
+            ("s1", "stage 1"),
+            ("s2", "stage 2"),
+            ("s3", "stage 3"),
+            ("pen", "penalties"),
+            ("success", "success bonus"),
+        ):
+            col = f"reward_{k}"
+            if col in curve:
+                ax[3].plot(x, curve[col], lw=1, label=lab)
+    if len(val):
+        ax[1].plot(val["step"], val["val_success_rate"], "o-", label="validation (deterministic)")
+    ax[0].set(title="episode return", xlabel="env steps")
+    ax[1].set(title="strict success rate", xlabel="env steps", ylim=(0, 1))
+    ax[1].legend(fontsize=7)
+    ax[2].set(title="mean peak contact force (N)", xlabel="env steps")
+    ax[3].set(title="reward per episode by stage", xlabel="env steps")
+    ax[3].legend(fontsize=7)
+    for a in ax:
+        a.grid(alpha=0.3)
+    fig.tight_layout()
+    return fig
+
+
+def dataset_coverage_figure(ds, episodes: pd.DataFrame):
+    """Condition-space coverage (kept vs failed launches) and the distribution of t_c."""
+    fig, ax = plt.subplots(1, 4, figsize=(16, 3.6))
+    x0 = episodes[[f"x0_{i}" for i in range(6)]].to_numpy()
+    ok = episodes["success"].to_numpy(dtype=bool)
+    for a, (i, j, lab) in zip(
+        ax[:3],
+        [
+            (1, 2, ("launch y (m)", "launch z (m)")),
+            (3, 5, ("v_x (m/s)", "v_z (m/s)")),
+            (0, 4, ("launch x (m)", "v_y (m/s)")),
+        ],
+        strict=True,
+    ):
+        a.scatter(x0[~ok, i], x0[~ok, j], s=4, c="0.7", label="failed")
+        a.scatter(x0[ok, i], x0[ok, j], s=4, c="tab:blue", label="kept (success)")
+        a.set(xlabel=lab[0], ylabel=lab[1])
+        a.grid(alpha=0.3)
+    ax[0].legend(fontsize=7, markerscale=3)
+    ax[3].hist(ds.t_c, bins=30, color="tab:blue")
+    ax[3].set(title="interception time t_c", xlabel="s", ylabel="count")
+    fig.suptitle(f"dataset: {len(ds)} successful trajectories of {len(episodes)} rollouts")
+    fig.tight_layout()
+    return fig

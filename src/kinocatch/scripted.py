@@ -25,8 +25,14 @@ from kinocatch.params import ScriptedParams
 from kinocatch.throws import ballistic_positions, ballistic_state
 
 
-def plan_catch(env: CatchEnv, x0: np.ndarray, cfg: ScriptedParams) -> dict:
-    """Plan interception time, palm targets and joint targets for initial state ``x0``."""
+def plan_catch(
+    env: CatchEnv, x0: np.ndarray, cfg: ScriptedParams, warm: dict | None = None
+) -> dict:
+    """Plan interception time, palm targets and joint targets for initial state ``x0``.
+
+    ``warm`` (a previous plan of the same episode) warm-starts the IK, which then converges in
+    a few iterations: re-planning from a refined state estimate is cheap.
+    """
     g = env.g
     t = np.linspace(cfg.min_catch_time_s, env.params.env.max_episode_s - 0.4, 200)
     p = ballistic_positions(x0, t, g)
@@ -45,11 +51,13 @@ def plan_catch(env: CatchEnv, x0: np.ndarray, cfg: ScriptedParams) -> dict:
     palm_cushion = palm_c + v_hat * cfg.cushion_distance_m
     palm_pre = palm_c - v_hat * cfg.approach_distance_m
     m = env.model
-    scratch = mujoco.MjData(m)
+    scratch = getattr(env.scene, "ik_scratch", None)
+    if scratch is None:
+        scratch = env.scene.ik_scratch = mujoco.MjData(m)
     ix = env.scene.ix
     home = env.home_q
 
-    def ik(target: np.ndarray, q_start: np.ndarray):
+    def ik(target: np.ndarray, q_start: np.ndarray, q_rest: np.ndarray):
         return solve_ik(
             m,
             scratch,
@@ -62,12 +70,13 @@ def plan_catch(env: CatchEnv, x0: np.ndarray, cfg: ScriptedParams) -> dict:
             R,
             iters=cfg.ik_iters,
             damping=cfg.ik_damping,
-            q_rest=q_start,
+            q_rest=q_rest,
         )
 
-    q_c, e_p, e_r = ik(palm_c, home)
-    q_cush, _, _ = ik(palm_cushion, q_c)
-    q_pre, _, _ = ik(palm_pre, q_c)
+    w = warm or {}
+    q_c, e_p, e_r = ik(palm_c, w.get("q_c", home), home)
+    q_cush, _, _ = ik(palm_cushion, w.get("q_cushion", q_c), q_c)
+    q_pre, _, _ = ik(palm_pre, w.get("q_pre", q_c), q_c)
     return {
         "t_c": t_c,
         "q_pre": q_pre,
@@ -86,13 +95,16 @@ class ScriptedCatcher:
     def __init__(self, cfg: ScriptedParams):
         self.cfg = cfg
 
-    def reset(self, env: CatchEnv, x0: np.ndarray) -> dict:
-        self.plan = plan_catch(env, np.asarray(x0, dtype=float), self.cfg)
+    def reset(self, env: CatchEnv, x0: np.ndarray, warm: dict | None = None) -> dict:
+        self.plan = plan_catch(env, np.asarray(x0, dtype=float), self.cfg, warm)
         self.t_start_cushion = None
         return self.plan
 
-    def command(self, env: CatchEnv) -> tuple[np.ndarray, float]:
-        """Absolute joint target and finger synergy for the next control step."""
+    def command(self, env: CatchEnv, obj: np.ndarray | None = None):
+        """Absolute joint target, finger synergy and feed-forward velocity (or None).
+
+        ``obj`` is the object state used for the closing trigger (default: the true state).
+        """
         c, plan = self.cfg, self.plan
         t = env.data.time
         if self.t_start_cushion is None and (
@@ -106,16 +118,16 @@ class ScriptedCatcher:
             else:  # constant-velocity approach along the incoming direction, through q_c
                 s = (t + env.dt - t_app) / c.approach_time_s
                 q = plan["q_pre"] + s * (plan["q_c"] - plan["q_pre"])
-                return q, self._synergy(env), (plan["q_c"] - plan["q_pre"]) / c.approach_time_s
+                return q, self._synergy(env, obj), (plan["q_c"] - plan["q_pre"]) / c.approach_time_s
         else:
             s = min(1.0, (t - self.t_start_cushion) / c.cushion_time_s)
             s = 0.5 - 0.5 * np.cos(np.pi * s)  # smooth deceleration profile
             q = (1 - s) * plan["q_c"] + s * plan["q_cushion"]
-        return q, self._synergy(env), None
+        return q, self._synergy(env, obj), None
 
-    def _synergy(self, env: CatchEnv) -> float:
+    def _synergy(self, env: CatchEnv, obj: np.ndarray | None = None) -> float:
         c, h = self.cfg, env.params.env.hand
-        obj = env.object_state()
+        obj = env.object_state() if obj is None else obj
         palm, _ = env.palm_pose()
         near = (
             np.linalg.norm(obj[:3] - palm) < c.close_distance_m

@@ -128,3 +128,39 @@ def _grid(horizon: float, n: int) -> tuple[np.ndarray, np.ndarray]:
     half_t2 = 0.5 * t**2
     half_t2.flags.writeable = False
     return t, half_t2
+
+
+def fit_launch_state(
+    times: np.ndarray,
+    states: np.ndarray,
+    g,
+    pos_sigma: float = 0.015,
+    vel_sigma: float = 0.1,
+) -> np.ndarray:
+    """Least-squares ballistic fit of the launch state ``[p0, v0]`` (at ``t = 0``).
+
+    ``states`` (n, 6) are noisy observations ``[p, v]`` at ``times`` (n,); each row is weighted
+    by the inverse of its noise level.  With one observation this is that observation carried
+    back to ``t = 0``.  Raises ``ValueError`` on empty or non-finite input.
+    """
+    t = np.asarray(times, dtype=float).reshape(-1)
+    x = np.asarray(states, dtype=float).reshape(-1, 6)
+    if t.size == 0 or t.size != x.shape[0]:
+        raise ValueError(f"need matching non-empty times and states, got {t.shape}, {x.shape}")
+    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(x))):
+        raise ValueError("fit_launch_state: non-finite observation")
+    g = np.asarray(g, dtype=float)
+    # per axis: p(t) - g t^2/2 = p0 + v0 t ; v(t) - g t = v0
+    n = t.size
+    A = np.zeros((2 * n, 2))
+    A[:n, 0] = 1.0 / pos_sigma
+    A[:n, 1] = t / pos_sigma
+    A[n:, 1] = 1.0 / vel_sigma
+    b = np.concatenate(
+        [
+            (x[:, :3] - 0.5 * g * t[:, None] ** 2) / pos_sigma,
+            (x[:, 3:] - g * t[:, None]) / vel_sigma,
+        ]
+    )
+    sol, *_ = np.linalg.lstsq(A, b, rcond=None)
+    return np.concatenate([sol[0], sol[1]])

@@ -1,0 +1,416 @@
+"""PPO training of the catching policy (SPEC 4), read top to bottom.
+
+1. :func:`make_vec_env` builds ``n_envs`` seeded, randomized catching environments (action mode
+   from :mod:`kinocatch.actions`) under a :class:`VecNormalize` (observation and reward).
+2. :func:`train` runs stable-baselines3 PPO with a linearly annealed learning rate.  Every
+   ``checkpoint_every`` steps it writes a checkpoint (policy + optimizer, VecNormalize statistics,
+   learning-curve history, config hash) into the checkpoint folder; a later call with the same
+   config resumes from the newest one.  Every ``eval_every`` steps it evaluates the deterministic
+   policy on a fixed validation throw set and keeps the best checkpoint by validation success.
+3. :class:`PolicyMethod` loads a saved policy + statistics and acts through the common evaluation
+   interface (:func:`kinocatch.evaluation.run_episodes`).
+
+Resume is not bit-identical to an uninterrupted run: SB3 checkpoints hold the policy, optimizer,
+normalization statistics and step counter, not the mid-episode simulator states or the worker
+RNG streams, so the resumed run re-starts its episodes (see README, design decisions).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import pickle
+import shutil
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from stable_baselines3 import PPO
+from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.monitor import Monitor
+from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecEnv, VecNormalize
+
+from kinocatch.actions import wrap_action_mode
+from kinocatch.env import CatchEnv
+from kinocatch.io import write_json
+from kinocatch.params import Params
+
+POLICY_FILE = "policy.zip"
+VECNORM_FILE = "vecnormalize.pkl"
+CONFIG_FILE = "config.json"
+REWARD_GROUPS = ("s1", "s2", "s3", "pen", "success")  # prefixes of the reward term names
+
+
+def train_config_hash(params: Params) -> str:
+    """Hash of everything that shapes training (a checkpoint is resumed only on a match)."""
+    keys = ("seed", "env", "objects", "throws", "randomization", "reward", "success", "train")
+    blob = json.dumps({k: params.model_dump()[k] for k in keys}, sort_keys=True, default=str)
+    if params.train.action_mode == "residual":
+        blob += json.dumps(params.scripted.model_dump(), sort_keys=True)
+    return hashlib.sha256(blob.encode()).hexdigest()[:16]
+
+
+def make_env(params: Params, randomize: bool = True, render_mode: str | None = None):
+    """One catching env wrapped for the configured action mode."""
+    env = CatchEnv(params, randomize=randomize, render_mode=render_mode)
+    return wrap_action_mode(env, params.train.action_mode, params.train)
+
+
+def _env_factory(params: Params, rank: int):
+    def _init():
+        torch.set_num_threads(1)  # simulation workers: one thread each
+        return Monitor(make_env(params, randomize=True), info_keywords=("is_success",))
+
+    return _init
+
+
+def make_vec_env(params: Params, seed: int, n_envs: int | None = None) -> VecEnv:
+    """``n_envs`` seeded training envs (all randomization on), not yet normalized."""
+    cfg = params.train
+    n = n_envs or cfg.n_envs
+    fns = [_env_factory(params, i) for i in range(n)]
+    venv = (
+        SubprocVecEnv(fns, start_method="fork")
+        if cfg.vec_env == "subproc" and n > 1
+        else (DummyVecEnv(fns))
+    )
+    venv.seed(seed)
+    return venv
+
+
+def _linear(start: float, end_fraction: float):
+    def schedule(progress_remaining: float) -> float:
+        return start * (end_fraction + (1.0 - end_fraction) * progress_remaining)
+
+    return schedule
+
+
+# --------------------------------------------------------------------------------------------
+# learning curves and checkpoints
+# --------------------------------------------------------------------------------------------
+@dataclass
+class History:
+    """Learning-curve rows (per rollout) and validation rows (per evaluation)."""
+
+    train: list[dict] = field(default_factory=list)
+    val: list[dict] = field(default_factory=list)
+    best_val_success: float = -1.0
+    best_step: int = -1
+    wall_s: float = 0.0
+    env_steps_s: float = 0.0  # wall time spent in rollout collection
+
+    def to_json(self) -> dict:
+        return self.__dict__.copy()
+
+    @classmethod
+    def from_json(cls, d: dict) -> History:
+        return cls(**d)
+
+
+def _episode_row(infos: list[dict]) -> dict | None:
+    eps = [i for i in infos if "metrics" in i and "episode" in i]
+    if not eps:
+        return None
+    shares = {k: [] for k in REWARD_GROUPS}
+    for i in eps:
+        terms = i.get("reward_terms", {})
+        for k in REWARD_GROUPS:
+            shares[k].append(sum(v for n, v in terms.items() if n.split("_")[0] == k))
+    return {
+        "episodes": len(eps),
+        "ep_return": float(np.mean([i["episode"]["r"] for i in eps])),
+        "success_rate": float(np.mean([bool(i.get("is_success", False)) for i in eps])),
+        "peak_force_n": float(np.mean([i["metrics"]["peak_contact_force_n"] for i in eps])),
+        "unstable_episodes": int(sum(bool(i["metrics"]["unstable"]) for i in eps)),
+        **{f"reward_{k}": float(np.mean(v)) for k, v in shares.items()},
+    }
+
+
+class TrainingCallback(BaseCallback):
+    """Learning curves, periodic validation (best checkpoint), checkpoints, progress."""
+
+    def __init__(self, params: Params, ckpt_dir: Path, history: History, cfg_hash: str):
+        super().__init__()
+        self.params, self.ckpt_dir, self.history, self.cfg_hash = (
+            params,
+            ckpt_dir,
+            history,
+            cfg_hash,
+        )
+        self.cfg = params.train
+        self._ep_infos: list[dict] = []
+        self._t_last = time.perf_counter()
+        self._t_rollout = 0.0
+        self._next_ckpt = self._next_eval = 0
+
+    def _on_training_start(self) -> None:
+        n = self.num_timesteps
+        self._next_ckpt = (n // self.cfg.checkpoint_every + 1) * self.cfg.checkpoint_every
+        self._next_eval = (n // self.cfg.eval_every + 1) * self.cfg.eval_every
+        self._t_last = time.perf_counter()
+
+    def _on_rollout_start(self) -> None:
+        self._t_rollout = time.perf_counter()
+
+    def _on_step(self) -> bool:
+        for info, done in zip(self.locals["infos"], self.locals["dones"], strict=True):
+            if done:
+                self._ep_infos.append(info)
+        return True
+
+    def _on_rollout_end(self) -> None:
+        self.history.env_steps_s += time.perf_counter() - self._t_rollout
+        row = _episode_row(self._ep_infos)
+        self._ep_infos = []
+        now = time.perf_counter()
+        self.history.wall_s += now - self._t_last
+        self._t_last = now
+        if row is not None:
+            row["step"] = int(self.num_timesteps)
+            row["wall_s"] = round(self.history.wall_s, 2)
+            self.history.train.append(row)
+        if self.num_timesteps >= self._next_eval:
+            self._next_eval += self.cfg.eval_every
+            self._validate()
+        if self.num_timesteps >= self._next_ckpt:
+            self._next_ckpt += self.cfg.checkpoint_every
+            save_checkpoint(self.model, self.ckpt_dir, self.history, self.cfg_hash)
+
+    def _validate(self) -> None:
+        from kinocatch.evaluation import episode_seeds, run_episodes  # noqa: PLC0415
+
+        method = PolicyMethod(self.model, self.model.get_env(), self.params)
+        seeds = episode_seeds(self.cfg.n_val_throws, self.cfg.val_seed)
+        df = run_episodes(self.params, method, seeds, progress=False)
+        sr = float(df["success"].mean())
+        self.history.val.append(
+            {
+                "step": int(self.num_timesteps),
+                "val_success_rate": sr,
+                "val_peak_force_n": float(df["peak_contact_force_n"].median()),
+            }
+        )
+        if sr > self.history.best_val_success:
+            self.history.best_val_success, self.history.best_step = sr, int(self.num_timesteps)
+            save_policy(self.model, self.model.get_env(), self.ckpt_dir / "best", self.params)
+        if self.verbose:
+            print(f"[val] step {self.num_timesteps}: success {sr:.3f}")
+        self._t_last = time.perf_counter()  # validation time is not training time
+
+
+def save_policy(model: PPO, venv: VecNormalize, out_dir: Path, params: Params) -> None:
+    """Policy + VecNormalize statistics + a small config, written atomically."""
+    out_dir = Path(out_dir)
+    tmp = out_dir.with_name(out_dir.name + ".tmp")
+    shutil.rmtree(tmp, ignore_errors=True)
+    tmp.mkdir(parents=True)
+    model.save(tmp / POLICY_FILE)
+    venv.save(str(tmp / VECNORM_FILE))
+    write_json(
+        tmp / CONFIG_FILE,
+        {
+            "format_version": 1,
+            "action_mode": params.train.action_mode,
+            "num_timesteps": int(model.num_timesteps),
+            "config_hash": train_config_hash(params),
+        },
+    )
+    if out_dir.exists():
+        shutil.rmtree(out_dir)
+    os.replace(tmp, out_dir)
+
+
+def save_checkpoint(model: PPO, ckpt_dir: Path, history: History, cfg_hash: str) -> Path:
+    """Checkpoint ``step_<n>`` (policy, optimizer, statistics, history); newest kept + best."""
+    ckpt_dir.mkdir(parents=True, exist_ok=True)
+    name = f"step_{model.num_timesteps:09d}"
+    tmp = ckpt_dir / (name + ".tmp")
+    shutil.rmtree(tmp, ignore_errors=True)
+    tmp.mkdir()
+    model.save(tmp / POLICY_FILE)
+    model.get_env().save(str(tmp / VECNORM_FILE))
+    write_json(tmp / "history.json", history.to_json())
+    write_json(tmp / CONFIG_FILE, {"config_hash": cfg_hash, "num_timesteps": model.num_timesteps})
+    if (ckpt_dir / name).exists():
+        shutil.rmtree(ckpt_dir / name)
+    os.replace(tmp, ckpt_dir / name)
+    for old in sorted(ckpt_dir.glob("step_*")):
+        if old.name != name:
+            shutil.rmtree(old)
+    return ckpt_dir / name
+
+
+def latest_checkpoint(ckpt_dir: Path, cfg_hash: str) -> Path | None:
+    """Newest complete checkpoint written with the same config, else None."""
+    for c in sorted(Path(ckpt_dir).glob("step_*"), reverse=True):
+        if c.name.endswith(".tmp") or not (c / CONFIG_FILE).exists():
+            continue
+        if json.loads((c / CONFIG_FILE).read_text()).get("config_hash") == cfg_hash:
+            return c
+    return None
+
+
+# --------------------------------------------------------------------------------------------
+# training
+# --------------------------------------------------------------------------------------------
+def build_model(params: Params, venv: VecEnv, seed: int) -> PPO:
+    cfg = params.train
+    return PPO(
+        "MlpPolicy",
+        venv,
+        learning_rate=_linear(cfg.learning_rate, cfg.lr_final_fraction),
+        n_steps=cfg.n_steps,
+        batch_size=cfg.batch_size,
+        n_epochs=cfg.n_epochs,
+        gamma=cfg.gamma,
+        gae_lambda=cfg.gae_lambda,
+        clip_range=cfg.clip_range,
+        ent_coef=cfg.ent_coef,
+        vf_coef=cfg.vf_coef,
+        max_grad_norm=cfg.max_grad_norm,
+        policy_kwargs={"net_arch": list(cfg.net_arch), "log_std_init": cfg.log_std_init},
+        seed=seed,
+        device="cpu",
+        verbose=0,
+    )
+
+
+def train(
+    params: Params,
+    ckpt_dir: str | Path,
+    out_dir: str | Path,
+    total_timesteps: int | None = None,
+    progress: bool = True,
+    resume: bool = True,
+    verbose: int = 1,
+) -> tuple[History, dict[str, Any]]:
+    """Train (or resume) PPO; write the best-by-validation policy to ``out_dir``.
+
+    Returns the learning history and a summary (timesteps, wall time, env steps/s).
+    """
+    cfg = params.train
+    total = int(total_timesteps or cfg.total_timesteps)
+    ckpt_dir, out_dir = Path(ckpt_dir), Path(out_dir)
+    cfg_hash = train_config_hash(params) + f"-{total}"
+    torch.set_num_threads(1)
+    torch.manual_seed(params.seed)
+    venv_raw = make_vec_env(params, seed=params.seed)
+    ckpt = latest_checkpoint(ckpt_dir, cfg_hash) if resume else None
+    if ckpt is None:
+        if ckpt_dir.exists():  # stale checkpoints of another config
+            shutil.rmtree(ckpt_dir)
+        venv = VecNormalize(
+            venv_raw,
+            norm_obs=True,
+            norm_reward=cfg.norm_reward,
+            clip_obs=cfg.clip_obs,
+            gamma=cfg.gamma,
+        )
+        model = build_model(params, venv, params.seed)
+        history = History()
+    else:
+        venv = VecNormalize.load(str(ckpt / VECNORM_FILE), venv_raw)
+        venv.training = True
+        model = PPO.load(ckpt / POLICY_FILE, env=venv, device="cpu")
+        history = History.from_json(json.loads((ckpt / "history.json").read_text()))
+        if verbose:
+            print(f"resuming from {ckpt.name} ({model.num_timesteps} steps)")
+    cb = TrainingCallback(params, ckpt_dir, history, cfg_hash)
+    cb.verbose = verbose
+    remaining = total - model.num_timesteps
+    if remaining > 0:
+        model.learn(
+            total_timesteps=remaining,
+            callback=cb,
+            reset_num_timesteps=ckpt is None,
+            progress_bar=progress,
+        )
+    if not history.val or history.val[-1]["step"] != model.num_timesteps:
+        cb._validate()  # final policy is a candidate too
+    save_checkpoint(model, ckpt_dir, history, cfg_hash)
+    venv.close()
+    best = ckpt_dir / "best"
+    if not best.exists():
+        raise RuntimeError(f"no validated policy in {best}")
+    out_dir.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out_dir.with_name(out_dir.name + ".tmp")
+    shutil.rmtree(tmp, ignore_errors=True)
+    shutil.copytree(best, tmp)
+    if out_dir.exists():
+        shutil.rmtree(out_dir)
+    os.replace(tmp, out_dir)
+    summary = {
+        "total_timesteps": int(model.num_timesteps),
+        "train_wall_s": history.wall_s,
+        "env_steps_per_s": model.num_timesteps / max(history.wall_s, 1e-9),
+        "rollout_steps_per_s": model.num_timesteps / max(history.env_steps_s, 1e-9),
+        "best_step": history.best_step,
+        "best_val_success_rate": history.best_val_success,
+    }
+    return history, summary
+
+
+# --------------------------------------------------------------------------------------------
+# the trained policy as an evaluation method
+# --------------------------------------------------------------------------------------------
+class PolicyMethod:
+    """The RL policy executed directly (the paper's baseline), deterministic actions.
+
+    ``model`` is a PPO model and ``vecnorm`` the VecNormalize whose observation statistics it
+    was trained with (only ``normalize_obs`` is used; the statistics are not updated).
+    """
+
+    name = "baseline"
+
+    def __init__(self, model: PPO, vecnorm: VecNormalize, params: Params):
+        self.model, self.vecnorm, self.params = model, vecnorm, params
+
+    @classmethod
+    def load(cls, policy_dir: str | Path, params: Params) -> PolicyMethod:
+        d = Path(policy_dir)
+        for f in (POLICY_FILE, VECNORM_FILE, CONFIG_FILE):
+            if not (d / f).is_file():
+                raise FileNotFoundError(f"policy folder {d} lacks {f}; run the train_rl stage")
+        cfg = json.loads((d / CONFIG_FILE).read_text())
+        if cfg.get("action_mode") != params.train.action_mode:
+            raise ValueError(
+                f"policy in {d} uses action mode {cfg.get('action_mode')!r}, params say "
+                f"{params.train.action_mode!r}"
+            )
+        try:
+            model = PPO.load(d / POLICY_FILE, device="cpu")
+            with open(d / VECNORM_FILE, "rb") as fh:
+                vecnorm = pickle.load(fh)
+        except Exception as err:  # truncated/corrupted files
+            raise ValueError(f"cannot load the policy in {d}: {err}") from err
+        return cls(model, vecnorm, params)
+
+    def make_env(self, params: Params, randomize: bool = True, render_mode: str | None = None):
+        return make_env(params, randomize=randomize, render_mode=render_mode)
+
+    def reset(self, env, obs: np.ndarray, info: dict) -> None:
+        pass
+
+    def step(self, env, obs: np.ndarray):
+        o = self.vecnorm.normalize_obs(obs[None].astype(np.float32))
+        action, _ = self.model.predict(o, deterministic=True)
+        return env.step(action[0])
+
+
+class ZeroActionMethod(PolicyMethod):
+    """The action interface with a zero action: in ``residual`` mode, the base interceptor alone.
+
+    Reported beside the trained policy so the share of the learned correction is visible.
+    """
+
+    name = "residual_base"
+
+    def __init__(self, params: Params):
+        self.params = params
+
+    def step(self, env, obs: np.ndarray):
+        return env.step(np.zeros(env.action_space.shape, dtype=np.float32))

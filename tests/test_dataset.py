@@ -1,0 +1,118 @@
+import numpy as np
+import pandas as pd
+import pytest
+
+from kinocatch import dataset as kd
+from kinocatch.params import DatasetParams
+
+CFG = DatasetParams(
+    n_throws=10, seed=0, horizon_pre=35, horizon_post=15, post_window_s=0.3, retime_tol_rad=0.01
+)
+
+
+def _synthetic(t_c=0.62, dt=0.02, T=1.6, seed=0):
+    """Smooth joint trajectory on the 50 Hz grid (analytic q and qdot)."""
+    rng = np.random.default_rng(seed)
+    a, w, ph = rng.uniform(0.2, 0.6, 7), rng.uniform(1.0, 4.0, 7), rng.uniform(0, 6, 7)
+    t = np.arange(0.0, T + 1e-9, dt)
+    q = a * np.sin(w * t[:, None] + ph)
+    qd = a * w * np.cos(w * t[:, None] + ph)
+    return t, q, qd, (a, w, ph)
+
+
+def test_time_grid_aligned_at_tc():
+    g = kd.time_grid(0.62, CFG)
+    assert g.size == 50 and g[0] == 0.0
+    assert g[CFG.horizon_pre - 1] == pytest.approx(0.62)  # t_c is sample H_pre
+    assert g[-1] == pytest.approx(0.92) and np.all(np.diff(g) > 0)
+
+
+def test_resample_hits_known_values_at_tc():
+    t, q, qd, (a, w, ph) = _synthetic(t_c=0.617)
+    q_h, qd_h = kd.resample(t, q, qd, 0.617, CFG)
+    exact = a * np.sin(w * 0.617 + ph)
+    np.testing.assert_allclose(q_h[CFG.horizon_pre - 1], exact, atol=2e-4)
+    np.testing.assert_allclose(qd_h[0], qd[0], atol=1e-12)
+
+
+def test_retime_round_trip_within_tolerance():
+    for seed, t_c in [(0, 0.55), (1, 0.71), (2, 0.84)]:
+        t, q, qd, _ = _synthetic(t_c=t_c, seed=seed)
+        q_h, qd_h = kd.resample(t, q, qd, t_c, CFG)
+        sel = t <= t_c + CFG.post_window_s
+        q_back, qd_back = kd.retime(q_h, qd_h, t_c, CFG, t[sel])
+        assert np.abs(q_back - q[sel]).max() < CFG.retime_tol_rad
+        assert np.abs(q_back - q[sel]).max() < 1e-3
+
+
+def test_resample_rejects_short_record():
+    t, q, qd, _ = _synthetic(T=0.8)
+    with pytest.raises(ValueError, match="spans"):
+        kd.resample(t, q, qd, 0.7, CFG)
+
+
+def test_pack_unpack_round_trip():
+    rng = np.random.default_rng(0)
+    q, qd = rng.normal(size=(50, 7)), rng.normal(size=(50, 7))
+    q2, qd2 = kd.unpack(kd.pack(q, qd), 50)
+    np.testing.assert_array_equal(q, q2)
+    np.testing.assert_array_equal(qd, qd2)
+    with pytest.raises(ValueError, match="14\\*H"):
+        kd.unpack(np.zeros(10), 50)
+
+
+def _episodes(n=6):
+    rows, trajs = [], []
+    for k in range(n):
+        t, q, qd, _ = _synthetic(seed=k)
+        rows.append(
+            {
+                "success": k % 2 == 0,
+                "first_contact_time_s": 0.6 + 0.01 * k,
+                "variant": ["sphere_larger", "box_smaller"][k % 2],
+                "mass_kg": 0.05,
+                "seed": 100 + k,
+                **{f"x0_{i}": float(k + i) for i in range(6)},
+            }
+        )
+        trajs.append({"t": t, "q": q, "qd": qd})
+    return pd.DataFrame(rows), trajs
+
+
+def test_build_keeps_exactly_the_successes_and_round_trips(tmp_path):
+    df, trajs = _episodes()
+    ds = kd.build(df, trajs, CFG, ["sphere_larger", "box_smaller"])
+    assert len(ds) == int(df["success"].sum())
+    assert ds.seed.tolist() == df.loc[df["success"], "seed"].tolist()
+    np.testing.assert_allclose(ds.t_c, df.loc[df["success"], "first_contact_time_s"])
+    path = kd.save(ds, tmp_path / "d.npz")
+    ds2 = kd.load(path)
+    assert ds2.content_hash() == ds.content_hash() and ds2.variants == ds.variants
+    assert ds2.xi.shape == (3, 700) and np.all(np.isfinite(ds2.xi))
+
+
+def test_load_rejects_nan_truncated_and_missing(tmp_path):
+    df, trajs = _episodes()
+    ds = kd.build(df, trajs, CFG, ["sphere_larger", "box_smaller"])
+    ds.xi[0, 3] = np.nan
+    kd.save(ds, tmp_path / "nan.npz")
+    with pytest.raises(ValueError, match="NaN"):
+        kd.load(tmp_path / "nan.npz")
+    ds.xi[0, 3] = 0.0
+    p = kd.save(ds, tmp_path / "ok.npz")
+    (tmp_path / "trunc.npz").write_bytes(p.read_bytes()[: p.stat().st_size // 2])
+    with pytest.raises(ValueError, match="cannot read"):
+        kd.load(tmp_path / "trunc.npz")
+    with pytest.raises(FileNotFoundError, match="build_dataset"):
+        kd.load(tmp_path / "missing.npz")
+
+
+def test_validate_checks_limits():
+    df, trajs = _episodes()
+    ds = kd.build(df, trajs, CFG, ["sphere_larger", "box_smaller"])
+    rng = np.tile([[-0.1, 0.1]], (7, 1))
+    with pytest.raises(ValueError, match="joint range"):
+        kd.validate(ds, q_range=rng)
+    with pytest.raises(ValueError, match="joint speed"):
+        kd.validate(ds, qd_limit=0.01)
+    kd.validate(ds, q_range=np.tile([[-3.0, 3.0]], (7, 1)), qd_limit=10.0)

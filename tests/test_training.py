@@ -1,0 +1,123 @@
+import json
+
+import numpy as np
+import pandas as pd
+import pytest
+import torch
+
+from kinocatch import training
+from kinocatch.evaluation import ScriptedMethod, episode_seeds, run_episodes
+from kinocatch.params import load_params
+
+
+@pytest.fixture(scope="module")
+def tiny():
+    return load_params(
+        profile="ci",
+        overrides={"train.total_timesteps": 1024, "train.checkpoint_every": 512},
+    )
+
+
+class _Interrupt(Exception):
+    pass
+
+
+def test_resume_after_interruption_continues_from_checkpoint(tiny, tmp_path, monkeypatch):
+    ckpt, out = tmp_path / "ckpt", tmp_path / "policy"
+    orig = training.save_checkpoint
+
+    def save_then_die(model, *a, **k):
+        path = orig(model, *a, **k)
+        raise _Interrupt(path)
+
+    monkeypatch.setattr(training, "save_checkpoint", save_then_die)
+    with pytest.raises(_Interrupt):
+        training.train(tiny, ckpt, out, progress=False, verbose=0)
+    monkeypatch.setattr(training, "save_checkpoint", orig)
+    saved = training.latest_checkpoint(ckpt, training.train_config_hash(tiny) + "-1024")
+    assert saved is not None and saved.name == "step_000000512"
+    saved_params = training.PPO.load(saved / training.POLICY_FILE).policy.state_dict()
+
+    # the resumed run starts from exactly the saved policy and step counter ...
+    loaded = []
+    orig_load = training.PPO.load
+
+    def spy_load(*a, **k):
+        m = orig_load(*a, **k)
+        loaded.append((m.num_timesteps, {n: t.clone() for n, t in m.policy.state_dict().items()}))
+        return m
+
+    monkeypatch.setattr(training.PPO, "load", spy_load)
+    hist, summary = training.train(tiny, ckpt, out, progress=False, verbose=0)
+    assert loaded[0][0] == 512
+    for name, t in saved_params.items():
+        torch.testing.assert_close(loaded[0][1][name], t)
+    # ... and ends where an uninterrupted run ends, with one continuous learning curve
+    assert summary["total_timesteps"] == 1024
+    steps = [r["step"] for r in hist.train]
+    assert steps == sorted(set(steps)) and steps[-1] == 1024
+    assert (out / training.POLICY_FILE).is_file() and (out / training.VECNORM_FILE).is_file()
+    assert json.loads((out / training.CONFIG_FILE).read_text())["action_mode"] == "residual"
+
+
+def test_stale_checkpoint_of_other_config_is_not_resumed(tiny, tmp_path):
+    ckpt = tmp_path / "ckpt"
+    (ckpt / "step_000000512").mkdir(parents=True)
+    (ckpt / "step_000000512" / training.CONFIG_FILE).write_text('{"config_hash": "other"}')
+    assert training.latest_checkpoint(ckpt, training.train_config_hash(tiny)) is None
+
+
+def test_policy_evaluation_is_deterministic_and_loads(tiny, tmp_path):
+    training.train(tiny, tmp_path / "ckpt", tmp_path / "policy", progress=False, verbose=0)
+    method = training.PolicyMethod.load(tmp_path / "policy", tiny)
+    seeds = episode_seeds(3, 99)
+    a = run_episodes(tiny, method, seeds, progress=False)
+    b = run_episodes(
+        tiny, training.PolicyMethod.load(tmp_path / "policy", tiny), seeds, progress=False
+    )
+    pd.testing.assert_frame_equal(
+        a.drop(columns="plan_latency_ms"), b.drop(columns="plan_latency_ms")
+    )
+    assert set(a["seed"]) == set(int(s) for s in seeds)
+
+
+def test_policy_load_errors(tiny, tmp_path):
+    with pytest.raises(FileNotFoundError, match="train_rl"):
+        training.PolicyMethod.load(tmp_path, tiny)
+    training.train(tiny, tmp_path / "ckpt", tmp_path / "p", progress=False, verbose=0)
+    (tmp_path / "p" / training.POLICY_FILE).write_bytes(b"truncated")
+    with pytest.raises(ValueError, match="cannot load"):
+        training.PolicyMethod.load(tmp_path / "p", tiny)
+
+
+def test_run_episodes_given_states_and_variants(params):
+    seeds = episode_seeds(2, 5)
+    x0s = np.array([[2.5, 0.0, 1.1, -3.5, 0.0, 1.8], [2.2, 0.2, 1.0, -3.0, -0.3, 2.0]])
+    df, trajs = run_episodes(
+        params,
+        ScriptedMethod(params),
+        seeds,
+        x0s=x0s,
+        variants=["sphere_larger", "box_smaller"],
+        record=True,
+        progress=False,
+    )
+    assert df["variant"].tolist() == ["sphere_larger", "box_smaller"]
+    np.testing.assert_allclose(df[[f"x0_{i}" for i in range(6)]].to_numpy(), x0s)
+    assert trajs[0]["q"].shape[1] == 7 and trajs[0]["t"][0] == 0.0
+    with pytest.raises(ValueError, match="x0s"):
+        run_episodes(params, ScriptedMethod(params), seeds, x0s=x0s[:1], progress=False)
+
+
+def test_action_modes_step(params):
+    from kinocatch.actions import wrap_action_mode
+    from kinocatch.env import CatchEnv
+
+    for mode, dim in (("joint", 8), ("cartesian", 7), ("residual", 8)):
+        env = wrap_action_mode(CatchEnv(params, variants=["sphere_larger"]), mode, params.train)
+        obs, _ = env.reset(seed=1)
+        assert env.action_space.shape == (dim,)
+        obs, r, *_ = env.step(np.zeros(dim, dtype=np.float32))
+        assert np.all(np.isfinite(obs)) and np.isfinite(r)
+    with pytest.raises(ValueError, match="unknown action mode"):
+        wrap_action_mode(CatchEnv(params, variants=["sphere_larger"]), "torque", params.train)
