@@ -173,3 +173,224 @@ stages:
     metrics:
       - metrics/dataset.json:
           cache: false
+  fit_manifold:
+    cmd: python -m kinocatch.notebook notebooks/03_fit_manifold.ipynb
+    deps:
+      - notebooks/03_fit_manifold.ipynb
+      - src/kinocatch/__init__.py
+      - src/kinocatch/params.py
+      - src/kinocatch/assets.py
+      - src/kinocatch/objects.py
+      - src/kinocatch/throws.py
+      - src/kinocatch/randomization.py
+      - src/kinocatch/reward.py
+      - src/kinocatch/metrics.py
+      - src/kinocatch/env.py
+      - src/kinocatch/kinematics.py
+      - src/kinocatch/scripted.py
+      - src/kinocatch/evaluation.py
+      - src/kinocatch/io.py
+      - src/kinocatch/notebook.py
+      - src/kinocatch/plotting.py
+      - src/kinocatch/dataset.py
+      - src/kinocatch/manifold.py
+      - src/kinocatch/geometry.py
+      - src/kinocatch/manifold_plots.py
+      - data/dataset.npz
+    params:
+      - seed
+      - env
+      - objects
+      - dataset
+      - manifold
+    outs:
+      - models/manifold:
+          cache: false
+      - notebooks/executed/03_fit_manifold.ipynb:
+          cache: false
+      - figures/manifold_training.png:
+          cache: false
+      - figures/manifold_training.pdf:
+          cache: false
+      - figures/manifold_latent.png:
+          cache: false
+      - figures/manifold_latent.pdf:
+          cache: false
+      - figures/manifold_reconstructions.png:
+          cache: false
+      - figures/manifold_reconstructions.pdf:
+          cache: false
+      - figures/manifold_interpolation.png:
+          cache: false
+      - figures/manifold_interpolation.pdf:
+          cache: false
+    plots:
+      - plots/manifold/history.csv:
+          cache: false
+          x: epoch
+          y: val_gen
+    metrics:
+      - metrics/manifold.json:
+          cache: false
+  evaluate:
+    cmd: python -m kinocatch.notebook notebooks/04_evaluate.ipynb
+    deps:
+      - notebooks/04_evaluate.ipynb
+      - src/kinocatch/__init__.py
+      - src/kinocatch/params.py
+      - src/kinocatch/assets.py
+      - src/kinocatch/objects.py
+      - src/kinocatch/throws.py
+      - src/kinocatch/randomization.py
+      - src/kinocatch/reward.py
+      - src/kinocatch/metrics.py
+      - src/kinocatch/env.py
+      - src/kinocatch/kinematics.py
+      - src/kinocatch/scripted.py
+      - src/kinocatch/evaluation.py
+      - src/kinocatch/io.py
+      - src/kinocatch/notebook.py
+      - src/kinocatch/plotting.py
+      - src/kinocatch/actions.py
+      - src/kinocatch/training.py
+      - src/kinocatch/dataset.py
+      - src/kinocatch/manifold.py
+      - src/kinocatch/synthesis.py
+      - src/kinocatch/baselines.py
+      - src/kinocatch/control.py
+      - src/kinocatch/methods.py
+      - src/kinocatch/online_opt.py
+      - src/kinocatch/fk_torch.py
+      - src/kinocatch/reporting.py
+      - src/kinocatch/eval_plots.py
+      - models/policy
+      - models/manifold
+      - data/dataset.npz
+    params:
+      - seed
+      - env
+      - objects
+      - throws
+      - randomization
+      - reward
+      - success
+      - scripted
+      - train
+      - dataset
+      - manifold
+      - control
+      - online_opt
+      - evaluate
+    outs:
+      - notebooks/executed/04_evaluate.ipynb:
+          cache: false
+      - results/eval_episodes.csv:
+          cache: false
+      - tables/table1.md:
+          cache: false
+      - tables/table1.csv:
+          cache: false
+      - tables/table1.tex:
+          cache: false
+      - tables/per_variant.md:
+          cache: false
+      - tables/per_variant.csv:
+          cache: false
+      - figures/impact_profiles.png:
+          cache: false
+      - figures/impact_profiles.pdf:
+          cache: false
+      - figures/catch_sequences.png:
+          cache: false
+      - figures/catch_sequences.pdf:
+          cache: false
+    metrics:
+      - metrics/eval.json:
+          cache: false
+  sensitivity:
+    cmd: python -m kinocatch.notebook notebooks/05_sensitivity.ipynb
+    deps:
+      - notebooks/05_sensitivity.ipynb
+      - src/kinocatch/__init__.py
+      - src/kinocatch/params.py
+      - src/kinocatch/assets.py
+      - src/kinocatch/objects.py
+      - src/kinocatch/throws.py
+      - src/kinocatch/randomization.py
+      - src/kinocatch/reward.py
+      - src/kinocatch/metrics.py
+      - src/kinocatch/env.py
+      - src/kinocatch/kinematics.py
+      - src/kinocatch/scripted.py
+      - src/kinocatch/evaluation.py
+      - src/kinocatch/io.py
+      - src/kinocatch/notebook.py
+      - src/kinocatch/plotting.py
+      - src/kinocatch/actions.py
+      - src/kinocatch/training.py
+      - src/kinocatch/dataset.py
+      - src/kinocatch/manifold.py
+      - src/kinocatch/synthesis.py
+      - src/kinocatch/baselines.py
+      - src/kinocatch/control.py
+      - src/kinocatch/methods.py
+      - src/kinocatch/online_opt.py
+      - src/kinocatch/fk_torch.py
+      - src/kinocatch/sensitivity.py
+      - models/policy
+      - models/manifold
+      - data/dataset.npz
+    params:
+      - seed
+      - env
+      - objects
+      - throws
+      - randomization
+      - reward
+      - success
+      - scripted
+      - train
+      - dataset
+      - manifold
+      - control
+      - evaluate.estimate_steps
+      - evaluate.promp_basis
+      - evaluate.promp_ridge
+      - online_opt
+      - sensitivity
+    outs:
+      - notebooks/executed/05_sensitivity.ipynb:
+          cache: false
+      - results/sensitivity_runs.csv:
+          cache: false
+      - figures/sensitivity.png:
+          cache: false
+      - figures/sensitivity.pdf:
+          cache: false
+    metrics:
+      - metrics/sensitivity.json:
+          cache: false
+  report:
+    cmd: python -m kinocatch.report
+    deps:
+      - src/kinocatch/report.py
+      - src/kinocatch/reporting.py
+      - src/kinocatch/io.py
+      - src/kinocatch/params.py
+      - metrics/env_check.json
+      - metrics/train.json
+      - metrics/dataset.json
+      - metrics/manifold.json
+      - metrics/eval.json
+      - metrics/sensitivity.json
+      - tables/table1.md
+      - benchmarks/results/synthesis.json
+      - notebooks/executed/00_env_check.ipynb
+      - notebooks/executed/01_train_rl.ipynb
+      - notebooks/executed/02_build_dataset.ipynb
+      - notebooks/executed/03_fit_manifold.ipynb
+      - notebooks/executed/04_evaluate.ipynb
+      - notebooks/executed/05_sensitivity.ipynb
+    outs:
+      - REPORT.md:
+          cache: false

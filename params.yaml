@@ -183,3 +183,88 @@ dataset:                     # build_dataset stage (SPEC 5)
   horizon_post: 15           # samples over [t_c, t_c + post_window_s]  -> H = 50, D = 700
   post_window_s: 0.3
   retime_tol_rad: 0.01
+
+manifold:                    # fit_manifold stage (SPEC 6): conditional autoencoder + geometry
+  latent_dim: 6
+  enc_hidden: [256, 256]
+  dec_hidden: [256, 256, 256]
+  map_hidden: [128, 128]
+  epochs: 300
+  batch_size: 256
+  lr: 1.0e-3
+  weight_decay: 0.0
+  w_q: 1.0                   # channel weighting W (normalized space): joint positions
+  w_qd: 0.5                  #   joint velocities
+  w_tc: 0.5                  # interception-time head
+  w_gen: 1.0                 # generation loss G(M(c), c)
+  w_map: 1.0                 # ||M(c) - E(xi, c)||^2
+  w_latent: 1.0e-3           # keeps the latent scale fixed
+  l_smooth: 0.1              # l1
+  l_dyn: 1.0                 # l2
+  l_geo: 0.1                 # l3 (0 in the no_geo variant)
+  l_tan: 0.1                 # l4 (0 in the no_geo variant)
+  n_neighbors: 5             # kNN pairs in (xi, c) for L_geo / L_tan
+  pairs_per_batch: 128
+  geo_segments: 6            # K
+  acc_limit_rad_s2: 40.0     # decoded-trajectory acceleration limit (see README)
+  val_fraction: 0.15
+  test_fraction: 0.15
+  split_seed: 0
+  torch_threads: 2
+  geodesic_points: 24        # exact discrete geodesics (figures, evaluation)
+  geodesic_iters: 150
+  n_geodesic_pairs: 40
+  ood_threshold: 4.5         # Mahalanobis distance of x_o0 beyond which a query is flagged
+  refine_steps: 3            # optional latent refinement (natural gradient)
+  refine_rho: 0.5
+  refine_lambda: 1.0e-2
+  refine_beta: 0.1
+  refine_fd_eps: 1.0e-3
+
+control:                     # compliant tracking controller (SPEC 7)
+  soft_outer_m: 0.3          # stiffness starts dropping at this perceived palm-object distance
+  soft_inner_m: 0.1          # ... and reaches soft_scale here
+  soft_scale: 0.35
+  contact_scale: 0.2         # after first contact
+  recover_s: 0.25            # then back to stiff over recover_ramp_s
+  recover_ramp_s: 0.3
+  close_distance_m: 0.12
+  close_lead_s: 0.02
+  preshape_synergy: 1.2
+
+online_opt:                  # the CasADi + IPOPT direct-transcription baseline (SPEC 8)
+  n_nodes: 30                # nodes over [0, t_c]
+  n_post: 10
+  post_time_s: 0.25
+  w_acc: 1.0e-3
+  w_pos: 1.0e+3
+  w_normal: 10.0
+  w_vel: 1.0
+  velocity_match: 0.3        # palm velocity at t_c = this x object velocity
+  standoff_m: 0.01
+  max_iter: 100
+  tol: 1.0e-4
+
+evaluate:                    # evaluate stage (SPEC 8): Table I on the test throws
+  estimate_steps: 5          # launch-state estimate: LS fit of the first 5+1 observations (0.1 s)
+  methods: [baseline, ours, ours_refined, ours_stiff, ours_no_geo, ours_replan, nearest, promp, online_opt]
+  n_test_throws: 300         # the same seeded test throws as train.test_seed (never trained on)
+  test_seed: 2024
+  n_bootstrap: 2000
+  bootstrap_seed: 7
+  promp_basis: 12
+  promp_ridge: 1.0e-6
+  n_profile_episodes: 60     # episodes per method recorded for the impact-profile figure
+  filmstrip_throws: 3
+  filmstrip_frames: 5
+  render_width: 240
+  render_height: 240
+
+sensitivity:                 # sensitivity stage (SPEC 9)
+  methods: [baseline, ours, ours_stiff, ours_no_geo, ours_replan]
+  n_levels: 6
+  n_eval_seeds: 5
+  n_throws: 40               # per (method, level, evaluation seed)
+  seed: 9000                 # evaluation seeds 9000..9004: throws never used in training
+  pos_max_m: 0.05
+  vel_max_m_s: 0.3

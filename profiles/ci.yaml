@@ -20,3 +20,30 @@ train:
   n_test_throws: 4
 dataset:
   n_throws: 6
+manifold:
+  enc_hidden: [32]
+  dec_hidden: [32, 32]
+  map_hidden: [16]
+  epochs: 3
+  batch_size: 32
+  n_neighbors: 2
+  pairs_per_batch: 16
+  geodesic_points: 6
+  geodesic_iters: 5
+  n_geodesic_pairs: 2
+online_opt:
+  n_nodes: 8
+  max_iter: 20
+evaluate:
+  n_test_throws: 2
+  n_bootstrap: 50
+  n_profile_episodes: 2
+  filmstrip_throws: 1
+  filmstrip_frames: 2
+  render_width: 64
+  render_height: 64
+sensitivity:
+  methods: [baseline, ours]
+  n_levels: 2
+  n_eval_seeds: 2
+  n_throws: 1

@@ -319,6 +319,111 @@ class DatasetParams(_Strict):
     retime_tol_rad: PosFloat
 
 
+# --------------------------------------------------------------------------------------------
+# fit_manifold stage and synthesis (SPEC 6)
+# --------------------------------------------------------------------------------------------
+class ManifoldParams(_Strict):
+    latent_dim: Annotated[int, Field(ge=1, le=16)]
+    enc_hidden: list[PosInt]
+    dec_hidden: list[PosInt]
+    map_hidden: list[PosInt]
+    epochs: PosInt
+    batch_size: PosInt
+    lr: PosFloat
+    weight_decay: NonNegFloat
+    w_q: PosFloat
+    w_qd: PosFloat
+    w_tc: NonNegFloat
+    w_gen: NonNegFloat
+    w_map: NonNegFloat
+    w_latent: NonNegFloat
+    l_smooth: NonNegFloat
+    l_dyn: NonNegFloat
+    l_geo: NonNegFloat
+    l_tan: NonNegFloat
+    n_neighbors: PosInt
+    pairs_per_batch: PosInt
+    geo_segments: Annotated[int, Field(ge=1, le=64)]
+    acc_limit_rad_s2: PosFloat
+    val_fraction: Annotated[float, Field(gt=0, lt=0.5)]
+    test_fraction: Annotated[float, Field(gt=0, lt=0.5)]
+    split_seed: NonNegInt
+    torch_threads: PosInt
+    geodesic_points: Annotated[int, Field(ge=4)]
+    geodesic_iters: PosInt
+    n_geodesic_pairs: PosInt
+    ood_threshold: PosFloat
+    refine_steps: NonNegInt
+    refine_rho: PosFloat
+    refine_lambda: PosFloat
+    refine_beta: NonNegFloat
+    refine_fd_eps: PosFloat
+
+
+# --------------------------------------------------------------------------------------------
+# compliant controller (SPEC 7)
+# --------------------------------------------------------------------------------------------
+class ControlParams(_Strict):
+    soft_outer_m: PosFloat
+    soft_inner_m: PosFloat
+    soft_scale: Annotated[float, Field(gt=0, le=1)]
+    contact_scale: Annotated[float, Field(gt=0, le=1)]
+    recover_s: NonNegFloat
+    recover_ramp_s: PosFloat
+    close_distance_m: PosFloat
+    close_lead_s: float
+    preshape_synergy: NonNegFloat
+
+    @model_validator(mode="after")
+    def _check(self):
+        if self.soft_inner_m >= self.soft_outer_m:
+            raise ValueError("control.soft_inner_m must be below control.soft_outer_m")
+        return self
+
+
+# --------------------------------------------------------------------------------------------
+# evaluate stage (SPEC 8) and the online-optimization baseline
+# --------------------------------------------------------------------------------------------
+class OnlineOptParams(_Strict):
+    n_nodes: Annotated[int, Field(ge=2)]
+    n_post: PosInt
+    post_time_s: PosFloat
+    w_acc: NonNegFloat
+    w_pos: PosFloat
+    w_normal: NonNegFloat
+    w_vel: NonNegFloat
+    velocity_match: float
+    standoff_m: float
+    max_iter: PosInt
+    tol: PosFloat
+
+
+class EvaluateParams(_Strict):
+    methods: list[str]
+    estimate_steps: NonNegInt
+    n_test_throws: PosInt
+    test_seed: NonNegInt
+    n_bootstrap: PosInt
+    bootstrap_seed: NonNegInt
+    promp_basis: Annotated[int, Field(ge=2)]
+    promp_ridge: PosFloat
+    n_profile_episodes: PosInt
+    filmstrip_throws: PosInt
+    filmstrip_frames: PosInt
+    render_width: PosInt
+    render_height: PosInt
+
+
+class SensitivityParams(_Strict):
+    methods: list[str]
+    n_levels: Annotated[int, Field(ge=2)]
+    n_eval_seeds: PosInt
+    n_throws: PosInt
+    seed: NonNegInt
+    pos_max_m: NonNegFloat
+    vel_max_m_s: NonNegFloat
+
+
 class Params(_Strict):
     profile: str
     seed: NonNegInt
@@ -332,6 +437,11 @@ class Params(_Strict):
     env_check: EnvCheckParams
     train: TrainParams
     dataset: DatasetParams
+    manifold: ManifoldParams
+    control: ControlParams
+    online_opt: OnlineOptParams
+    evaluate: EvaluateParams
+    sensitivity: SensitivityParams
     # later stages (train_rl, dataset, manifold, eval, sensitivity) add their sections here;
     # until they exist their keys are accepted untyped so params.yaml can grow stage by stage.
     stages: dict[str, Any] = Field(default_factory=dict)

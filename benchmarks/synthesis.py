@@ -1,0 +1,122 @@
+"""Benchmark: synthesis latency on one CPU thread (SPEC 11), against kNN lookup and a ProMP mean.
+
+    python benchmarks/synthesis.py [--n 20000]
+
+Uses the committed artifacts (models/manifold/ours, data/dataset.npz).  Single queries are timed
+one call at a time over held-out conditions (p50 / p99), the batch as one call over 1024 states.
+Prints a table and writes benchmarks/results/synthesis.json.
+"""
+
+from __future__ import annotations
+
+import os
+
+for _v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ[_v] = "1"  # one thread, set before numpy loads its BLAS
+
+import argparse  # noqa: E402
+import platform  # noqa: E402
+import time  # noqa: E402
+
+import numpy as np  # noqa: E402
+import torch  # noqa: E402
+
+from kinocatch import dataset as kd  # noqa: E402
+from kinocatch.baselines import ConditionalProMP, NearestTrajectory  # noqa: E402
+from kinocatch.io import write_json  # noqa: E402
+from kinocatch.manifold import ManifoldModel, split_indices  # noqa: E402
+from kinocatch.params import REPO_ROOT, load_params  # noqa: E402
+from kinocatch.synthesis import Synthesizer  # noqa: E402
+
+
+def _time_single(fn, queries: np.ndarray, n: int) -> dict:
+    for q in queries[:200]:
+        fn(q)  # warm up
+    ts = np.empty(n)
+    for k in range(n):
+        q = queries[k % len(queries)]
+        t0 = time.perf_counter()
+        fn(q)
+        ts[k] = time.perf_counter() - t0
+    ms = ts * 1e3
+    return {
+        "single_p50_ms": float(np.median(ms)),
+        "single_p99_ms": float(np.percentile(ms, 99)),
+        "single_mean_ms": float(ms.mean()),
+    }
+
+
+def _time_batch(fn, batch: np.ndarray, reps: int = 30) -> float:
+    fn(batch)
+    ts = []
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        fn(batch)
+        ts.append(time.perf_counter() - t0)
+    return float(np.median(ts) * 1e3)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--n", type=int, default=20000)
+    ap.add_argument("--profile", default=None)
+    args = ap.parse_args()
+    torch.set_num_threads(1)
+    p = load_params(profile=args.profile)
+    ds = kd.load(REPO_ROOT / "data" / "dataset.npz")
+    tr, _, te = split_indices(
+        len(ds), p.manifold.val_fraction, p.manifold.test_fraction, p.manifold.split_seed
+    )
+    model = ManifoldModel.load(REPO_ROOT / "models" / "manifold" / "ours")
+    syn = Synthesizer(model, p.manifold.ood_threshold)
+    queries = ds.cond[te] if len(te) else ds.cond
+    rng = np.random.default_rng(0)
+    batch = queries[rng.integers(len(queries), size=1024)]
+    knn = NearestTrajectory(ds, tr)
+    promp = ConditionalProMP(ds, p.evaluate.promp_basis, p.evaluate.promp_ridge, tr)
+
+    def torch_eager(q):
+        with torch.no_grad():
+            model.generate(q)
+
+    out = {
+        "machine": f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores",
+        "threads": 1,
+        "n_queries": args.n,
+        "latent_dim": model.config["latent_dim"],
+        "dec_hidden": model.config["dec_hidden"],
+        "dim": model.config["dim"],
+    }
+    out.update(_time_single(syn.synthesize, queries, args.n))
+    out["batch1024_ms"] = _time_batch(syn.synthesize, batch)
+    out["core"] = _time_single(syn.fast_xi, queries, args.n)
+    out["torch_eager"] = _time_single(torch_eager, queries, min(args.n, 5000))
+    out["knn"] = _time_single(knn.synthesize, queries, args.n)
+    out["knn"]["batch1024_ms"] = _time_batch(knn.synthesize, batch)
+    out["knn"]["n_library"] = int(len(tr))
+    out["promp"] = _time_single(promp.synthesize, queries, args.n)
+    out["promp"]["batch1024_ms"] = _time_batch(promp.synthesize, batch)
+    out["goals"] = {"single_p50_ms": 0.05, "single_p99_ms": 0.2, "batch1024_ms": 5.0}
+    print(f"{'method':<22} {'p50 ms':>9} {'p99 ms':>9} {'batch1024 ms':>13}")
+    print(
+        f"{'manifold (API)':<22} {out['single_p50_ms']:9.4f} {out['single_p99_ms']:9.4f} "
+        f"{out['batch1024_ms']:13.2f}"
+    )
+    print(
+        f"{'manifold (core xi)':<22} {out['core']['single_p50_ms']:9.4f} "
+        f"{out['core']['single_p99_ms']:9.4f}"
+    )
+    print(
+        f"{'manifold (torch eager)':<22} {out['torch_eager']['single_p50_ms']:9.4f} "
+        f"{out['torch_eager']['single_p99_ms']:9.4f}"
+    )
+    for k in ("knn", "promp"):
+        print(
+            f"{k:<22} {out[k]['single_p50_ms']:9.4f} {out[k]['single_p99_ms']:9.4f} "
+            f"{out[k]['batch1024_ms']:13.2f}"
+        )
+    write_json(REPO_ROOT / "benchmarks" / "results" / "synthesis.json", out)
+
+
+if __name__ == "__main__":
+    main()

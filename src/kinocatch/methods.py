@@ -1,0 +1,208 @@
+"""Every catching method behind one interface (SPEC 8), for ``evaluation.run_episodes``.
+
+A method implements ``make_env(params, randomize, render_mode)``, ``reset(env, obs, info)``
+and ``step(env, obs) -> gymnasium step tuple``.  It sees only what a real system would see:
+the estimated initial object state is the first (noisy) observation ``obs[:6]``; the replanning
+method also sees the later observations.  To add a method, write such a class and put it in
+:func:`build_methods`.
+
+* ``baseline``: the RL policy executed directly (:class:`kinocatch.training.PolicyMethod`);
+* ``ours``, ``ours_no_geo``, ``ours_stiff``, ``ours_refined``, ``ours_replan``, ``nearest``,
+  ``promp``: a reference from a planner + the compliant controller (:class:`ReferenceMethod`);
+* ``online_opt``: the CasADi/IPOPT direct-transcription planner + the same controller.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from kinocatch.baselines import ConditionalProMP, NearestTrajectory
+from kinocatch.control import CompliantController
+from kinocatch.dataset import Dataset
+from kinocatch.env import CatchEnv
+from kinocatch.fk_torch import ArmFK
+from kinocatch.manifold import ManifoldModel, split_indices
+from kinocatch.online_opt import OnlineOptPlanner
+from kinocatch.params import Params
+from kinocatch.synthesis import Synthesizer
+from kinocatch.throws import ballistic_state, fit_launch_state
+
+
+class ReferenceMethod:
+    """Plan a reference from the estimated launch state, track it compliantly.
+
+    ``planner.synthesize(x0) -> Reference``.  The launch-state estimate is the least-squares
+    ballistic fit of the first ``estimate_steps`` + 1 observations (0: the first observation
+    alone, planned at launch); until then the arm holds its start pose.  With ``replan`` the fit
+    is redone from all observations so far and the planner re-queried at every control step
+    until first contact (same time base: seconds since launch).
+    """
+
+    def __init__(
+        self,
+        name: str,
+        params: Params,
+        planner,
+        stiff: bool = False,
+        replan: bool = False,
+        estimate_steps: int | None = None,
+    ):
+        self.name, self.params, self.planner = name, params, planner
+        self.ctrl = CompliantController(params.control, stiff=stiff)
+        self.replan = replan
+        self.estimate_steps = (
+            params.evaluate.estimate_steps if estimate_steps is None else estimate_steps
+        )
+        self.replan_ms: list[float] = []
+        self.plan_ms: list[float] = []  # one per episode: the planning query
+        self.ood_flags: list[bool] = []
+
+    def make_env(self, params: Params, randomize: bool = True, render_mode: str | None = None):
+        return CatchEnv(params, randomize=randomize, render_mode=render_mode)
+
+    def _estimate(self, base) -> np.ndarray:
+        return fit_launch_state(np.asarray(self._t), np.asarray(self._obs), base.g)
+
+    def _plan(self, base, x0: np.ndarray):
+        return self.planner.synthesize(x0)
+
+    def reset(self, env, obs: np.ndarray, info: dict) -> None:
+        base = env.unwrapped
+        self._t, self._obs = [base.data.time], [np.asarray(obs[:6], dtype=float)]
+        self._q_start = base.data.qpos[base.scene.ix.arm_qpos].copy()
+        self.planned = False
+        if self.estimate_steps == 0:
+            self._start(base, self._obs[0])
+
+    def _start(self, base, x0: np.ndarray) -> None:
+        t0 = time.perf_counter()
+        ref = self._plan(base, x0)
+        self.plan_ms.append((time.perf_counter() - t0) * 1e3)
+        self.ood_flags.append(bool(ref.out_of_distribution[0]))
+        self.ctrl.reset(base, ref.times[0], ref.q[0], ref.qd[0], ref.t_c[0])
+        self.planned = True
+
+    def step(self, env, obs: np.ndarray):
+        base = env.unwrapped
+        if base.steps > 0:
+            self._t.append(base.data.time)
+            self._obs.append(np.asarray(obs[:6], dtype=float))
+        if not self.planned:
+            if len(self._obs) > self.estimate_steps:
+                self._start(base, self._estimate(base))
+            else:  # still estimating the launch state: hold the start pose, hand pre-shaped
+                return base.step_command(self._q_start, self.params.control.preshape_synergy)
+        elif self.replan and base.rec.first_contact_t is None:
+            t0 = time.perf_counter()
+            ref = self.planner.synthesize(self._estimate(base))
+            self.ctrl.set_reference(ref.times[0], ref.q[0], ref.qd[0], ref.t_c[0])
+            self.replan_ms.append((time.perf_counter() - t0) * 1e3)
+        return self.ctrl.step(base, obs[:6])
+
+
+class RefinedPlanner:
+    """Manifold synthesis + natural-gradient latent refinement (``ours_refined``)."""
+
+    def __init__(self, synth: Synthesizer, params: Params, fk: ArmFK, palm_object_dist_m: float):
+        self.synth, self.params, self.fk, self.r = synth, params, fk, palm_object_dist_m
+
+    def synthesize(self, x0):
+        m = self.params.manifold
+        return self.synth.refine(
+            x0,
+            self.fk,
+            np.asarray(self.params.env.gravity),
+            self.r,
+            m.refine_steps,
+            m.refine_rho,
+            m.refine_lambda,
+            m.refine_beta,
+            m.refine_fd_eps,
+        )
+
+
+class OnlineOptMethod(ReferenceMethod):
+    """``online_opt``: plan with IPOPT from the estimated launch state, then track compliantly."""
+
+    def __init__(self, params: Params, planner: OnlineOptPlanner):
+        super().__init__("online_opt", params, planner)
+
+    def _plan(self, base, x0: np.ndarray):
+        q0 = base.data.qpos[base.scene.ix.arm_qpos].copy()
+        ref, _ = self.planner.plan(x0, q0, base.scene.variant.bounding_radius, base.data.time)
+        return ref
+
+
+def palm_object_distance(ds: Dataset, fk: ArmFK, g, idx: np.ndarray) -> float:
+    """Median palm-site to object-center distance at t_c in the dataset (refinement target)."""
+    q, _ = ds.q_qd()
+    qc = q[idx, ds.horizon_pre - 1].astype(np.float64)
+    with torch.no_grad():
+        palm = fk(torch.as_tensor(qc))[0].numpy()
+    obj = np.stack([ballistic_state(ds.cond[i], ds.t_c[i], g)[:3] for i in idx])
+    return float(np.median(np.linalg.norm(palm - obj, axis=1)))
+
+
+def build_methods(params: Params, root: Path, ds: Dataset, names: list[str]) -> dict:
+    """Construct the named methods from the committed artifacts (policy, manifolds, dataset)."""
+    from kinocatch.training import PolicyMethod  # noqa: PLC0415
+
+    m = params.manifold
+    env = CatchEnv(params, variants=[next(iter(ds.variants))])
+    ix = env.scene.ix
+    fk = ArmFK(env.model, ix.palm_site, ix.arm_qpos)
+    train_idx, _, _ = split_indices(len(ds), m.val_fraction, m.test_fraction, m.split_seed)
+    out: dict = {}
+    synths: dict[str, Synthesizer] = {}
+
+    def synth(variant: str) -> Synthesizer:
+        if variant not in synths:
+            model = ManifoldModel.load(root / "models" / "manifold" / variant)
+            synths[variant] = Synthesizer(model, m.ood_threshold)
+        return synths[variant]
+
+    for name in names:
+        if name == "baseline":
+            meth = PolicyMethod.load(root / "models" / "policy", params)
+        elif name == "ours":
+            meth = ReferenceMethod(name, params, synth("ours"))
+        elif name == "ours_no_geo":
+            meth = ReferenceMethod(name, params, synth("no_geo"))
+        elif name == "ours_stiff":
+            meth = ReferenceMethod(name, params, synth("ours"), stiff=True)
+        elif name == "ours_replan":
+            meth = ReferenceMethod(name, params, synth("ours"), replan=True)
+        elif name == "ours_refined":
+            r = palm_object_distance(ds, fk, np.asarray(params.env.gravity), train_idx)
+            meth = ReferenceMethod(name, params, RefinedPlanner(synth("ours"), params, fk, r))
+        elif name == "nearest":
+            meth = ReferenceMethod(name, params, NearestTrajectory(ds, train_idx))
+        elif name == "promp":
+            pm = params.evaluate
+            meth = ReferenceMethod(
+                name, params, ConditionalProMP(ds, pm.promp_basis, pm.promp_ridge, train_idx)
+            )
+        elif name == "online_opt":
+            s = params.scripted
+            planner = OnlineOptPlanner(
+                params.online_opt,
+                fk,
+                ix.arm_range,
+                params.env.arm.vel_limit_rad_s,
+                params.env.arm.acc_limit_rad_s2,
+                params.env.gravity,
+                s.nominal_catch_point,
+                s.min_catch_time_s,
+                params.env.max_episode_s - 0.4,
+            )
+            meth = OnlineOptMethod(params, planner)
+        else:
+            raise ValueError(f"unknown method '{name}'")
+        meth.name = name
+        out[name] = meth
+    env.close()
+    return out

@@ -1,0 +1,245 @@
+"""REPORT.md: the paper's claims, this reproduction's numbers and a verdict, from the metrics.
+
+Run by the ``report`` stage (``python -m kinocatch.report``); nothing in the report is typed by
+hand except the paper's own numbers (:data:`kinocatch.reporting.PAPER_TABLE1` and the claims
+below).  Stage wall times come from papermill's record in the executed notebooks.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+from kinocatch.io import write_text
+from kinocatch.params import REPO_ROOT
+
+STAGES = [
+    ("env_check", "00_env_check"),
+    ("train_rl", "01_train_rl"),
+    ("build_dataset", "02_build_dataset"),
+    ("fit_manifold", "03_fit_manifold"),
+    ("evaluate", "04_evaluate"),
+    ("sensitivity", "05_sensitivity"),
+]
+
+
+def _load(root: Path, rel: str) -> dict:
+    path = root / rel
+    if not path.is_file():
+        raise FileNotFoundError(f"{rel} is missing; run the stage that writes it (dvc repro)")
+    try:
+        return json.loads(path.read_text())
+    except json.JSONDecodeError as err:
+        raise ValueError(f"{rel} is not valid JSON: {err}") from err
+
+
+def _ci(r: dict, key: str, scale: float = 1.0, digits: int = 1) -> str:
+    v, ci = r.get(key), r.get(f"{key}_ci95") or [None, None]
+    if v is None:
+        return "-"
+    s = f"{v * scale:.{digits}f}"
+    if ci[0] is not None:
+        s += f" [{ci[0] * scale:.{digits}f}, {ci[1] * scale:.{digits}f}]"
+    return s
+
+
+def _verdict(ok: bool | None) -> str:
+    return {True: "reproduced", False: "**not reproduced**", None: "n/a"}[ok]
+
+
+def stage_durations(root: Path) -> dict[str, float]:
+    out = {}
+    for stage, nb in STAGES:
+        p = root / "notebooks" / "executed" / f"{nb}.ipynb"
+        if p.is_file():
+            meta = json.loads(p.read_text()).get("metadata", {}).get("papermill", {})
+            if meta.get("duration") is not None:
+                out[stage] = float(meta["duration"])
+    return out
+
+
+def build_report(root: Path = REPO_ROOT) -> str:
+    env = _load(root, "metrics/env_check.json")
+    train = _load(root, "metrics/train.json")
+    data = _load(root, "metrics/dataset.json")
+    man = _load(root, "metrics/manifold.json")
+    ev = _load(root, "metrics/eval.json")
+    sens = _load(root, "metrics/sensitivity.json")
+    syn_path = root / "benchmarks" / "results" / "synthesis.json"
+    syn = json.loads(syn_path.read_text()) if syn_path.is_file() else {}
+    M = ev["methods"]
+    ours, base = M.get("ours", {}), M.get("baseline", {})
+    paper = ev.get("paper", {})
+    pb, po = paper.get("baseline", {}), paper.get("ours", {})
+
+    def lower_better(key):
+        if key not in ours or ours.get(key) is None:
+            return None
+        return ours[key] <= po[key]
+
+    def beats_baseline(key, higher=False):
+        a, b = ours.get(f"{key}_ci95"), base.get(f"{key}_ci95")
+        if not a or not b or None in a or None in b:
+            return None
+        return a[0] > b[1] if higher else a[1] < b[0]
+
+    claims = []
+    sr = ours.get("success_rate")
+    claims.append(
+        (
+            "Baseline (RL policy executed directly) success",
+            f"{pb['success_rate']:.1%}",
+            _ci(base, "success_rate", 100) + " %",
+            _verdict(base.get("success_rate", 0) >= pb["success_rate"]),
+        )
+    )
+    claims.append(
+        (
+            "Ours success",
+            f"{po['success_rate']:.1%}",
+            _ci(ours, "success_rate", 100) + " %",
+            _verdict(None if sr is None else sr >= po["success_rate"]),
+        )
+    )
+    for key, lab, unit in (
+        ("peak_contact_force_n", "Ours peak contact force", "N"),
+        ("net_force_n", "Ours net force", "N"),
+        ("peak_velocity_mm_s", "Ours peak velocity", "mm/s"),
+    ):
+        claims.append(
+            (lab, f"{po[key]} {unit}", _ci(ours, key) + f" {unit}", _verdict(lower_better(key)))
+        )
+    claims.append(
+        (
+            "Ours better than the baseline (95 % CIs apart): success",
+            "85.1 vs 54.7 %",
+            "yes" if beats_baseline("success_rate", True) else "no",
+            _verdict(beats_baseline("success_rate", True)),
+        )
+    )
+    claims.append(
+        (
+            "Ours better than the baseline (95 % CIs apart): peak force",
+            "32.1 vs 120.7 N",
+            "yes" if beats_baseline("peak_contact_force_n") else "no",
+            _verdict(beats_baseline("peak_contact_force_n")),
+        )
+    )
+    top = sens["methods"].get("ours", {}).get("success_mean", [None])[-1]
+    claims.append(
+        (
+            "Sensitivity: ours above 70 % at the largest perturbation (0.05 m, 0.3 m/s)",
+            "> 70 %",
+            "-" if top is None else f"{top:.1%}",
+            _verdict(None if top is None else top > 0.7),
+        )
+    )
+    p50 = syn.get("single_p50_ms")
+    claims.append(
+        (
+            "Synthesis in microseconds (single query p50 <= 0.05 ms, 1 thread)",
+            "microseconds",
+            "-" if p50 is None else f"{p50 * 1000:.1f} us",
+            _verdict(None if p50 is None else p50 <= 0.05),
+        )
+    )
+    sp = ev.get("online_opt_over_ours_plan_time")
+    oo_sr = M.get("online_opt", {}).get("success_rate", 1.0)
+    fast = None if sp is None or sr is None else bool(sp >= 500 and sr >= oo_sr)
+    claims.append(
+        (
+            "No online optimization needed: >= 500x faster than online_opt at >= its success",
+            ">= 500x",
+            "-" if sp is None else f"{sp:.0f}x; success {sr:.1%} vs {oo_sr:.1%}",
+            _verdict(fast),
+        )
+    )
+
+    lines = [
+        "# Reproduction report",
+        "",
+        "Generated by the `report` stage from the metrics files (`python -m kinocatch.report`); "
+        "do not edit by hand.",
+        f"Profile: `{ev.get('profile')}`; test throws per method: {ev.get('n_test_throws')}.",
+        "",
+        "## The paper's claims",
+        "",
+        "| claim | paper | this reproduction (95 % CI) | verdict |",
+        "|---|---|---|---|",
+    ]
+    lines += [f"| {a} | {b} | {c} | {d} |" for a, b, c, d in claims]
+    lines += ["", "## Table I (all methods)", ""]
+    t1 = root / "tables" / "table1.md"
+    lines += [t1.read_text() if t1.is_file() else "(tables/table1.md missing)", ""]
+    lines += [
+        "## Where this reproduction falls short",
+        "",
+    ]
+    short = [c for c in claims if "not" in c[3]]
+    if short:
+        lines += [f"- {c[0]}: paper {c[1]}, here {c[2]}." for c in short]
+    else:
+        lines.append("- Every claim above is reproduced.")
+    lines += [
+        "",
+        "See the README (sections *Results* and *Design decisions*) for why, and for what "
+        "was tried.",
+        "",
+        "## What this artifact adds beyond the paper",
+        "",
+        "- Ablations behind the same interface: `ours_stiff` (manifold + stiff tracking), "
+        "`ours_no_geo` (no L_geo / L_tan), `ours_refined` (latent refinement), `ours_replan` "
+        "(re-querying the manifold every control step from a refit launch state).",
+        "- Extra baselines: `nearest` (nearest stored trajectory), `promp` (conditional ProMP), "
+        "`online_opt` (CasADi + IPOPT direct transcription, solve time per throw).",
+        f"- Latency benchmarks (`benchmarks/results/synthesis.json`): manifold p50 "
+        f"{syn.get('single_p50_ms', float('nan')):.4f} ms, p99 "
+        f"{syn.get('single_p99_ms', float('nan')):.4f} ms, "
+        f"batch 1024 {syn.get('batch1024_ms', float('nan')):.2f} ms; kNN p50 "
+        f"{syn.get('knn', {}).get('single_p50_ms', float('nan')):.4f} ms; ProMP p50 "
+        f"{syn.get('promp', {}).get('single_p50_ms', float('nan')):.4f} ms.",
+        "",
+        "## Pipeline numbers",
+        "",
+        f"- env check: scripted catcher {env['scripted_success_rate']:.1%}, env/raw throughput "
+        f"{env['env_vs_raw_throughput_ratio']:.2f}",
+        f"- RL: {train['total_timesteps']} steps in {train['train_wall_s'] / 60:.1f} min "
+        f"({train['env_steps_per_s']:.0f} env steps/s), action mode `{train.get('action_mode')}`; "
+        f"test success {train['test_success_rate']:.1%}",
+        f"- dataset: {data['n_trajectories']} trajectories (policy success "
+        f"{data['policy_success_rate']:.1%}), H = {data['horizon']}",
+        f"- manifold (held out): generation RMSE {man['gen_rmse_q_rad']:.4f} rad / "
+        f"{man['gen_rmse_qdot_rad_s']:.3f} rad/s (no_geo: {man['no_geo']['gen_rmse_q_rad']:.4f} / "
+        f"{man['no_geo']['gen_rmse_qdot_rad_s']:.3f}); limit violations "
+        f"{man['limit_violation_rate']:.1%} (no_geo {man['no_geo']['limit_violation_rate']:.1%})",
+    ]
+    dur = stage_durations(root)
+    if dur:
+        lines += ["", "| stage | wall time (min) |", "|---|---|"]
+        lines += [f"| {k} | {v / 60:.1f} |" for k, v in dur.items()]
+        lines.append(f"| total | {sum(dur.values()) / 60:.1f} |")
+    lines += ["", "## Figures", ""]
+    for fig, cap in (
+        ("catch_sequences", "Catch sequences, ours and baseline"),
+        ("impact_profiles", "Impact profiles (force peak-aligned, object vertical velocity)"),
+        ("sensitivity", "Sensitivity to the initial-state estimate"),
+        ("manifold_interpolation", "Geodesic vs linear latent interpolation"),
+        ("manifold_latent", "Latent space"),
+        ("train_curves", "RL learning curves"),
+        ("object_variants", "The ten object variants"),
+    ):
+        if (root / "figures" / f"{fig}.png").is_file():
+            lines += [f"**{cap}**", "", f"![{cap}](figures/{fig}.png)", ""]
+    return "\n".join(lines) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    root = Path(argv[0]) if argv else REPO_ROOT
+    write_text(root / "REPORT.md", build_report(root))
+    print(f"wrote {root / 'REPORT.md'}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main(sys.argv[1:]))

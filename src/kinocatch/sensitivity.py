@@ -1,0 +1,115 @@
+"""Sensitivity to errors in the estimated initial object state (SPEC 9).
+
+A shared level ``s`` in [0, 1] scales a bounded uniform perturbation
+``delta = [U(-s p_max, s p_max)^3, U(-s v_max, s v_max)^3]`` of the launch state.  It is injected
+into the perception: every object estimate the method receives is shifted by the ballistic
+propagation of ``delta`` (``delta_p + delta_v t``, ``delta_v``), i.e. the estimator believes the
+object was launched from ``x_o0 + delta``.  One mechanism for every method: the RL policy's
+observation features, the launch-state fit of the planning methods and the re-planning fits all
+see the same biased estimate.  ``delta`` is drawn from the episode seed and the level, so every
+method gets the same perturbations.
+"""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+import pandas as pd
+
+from kinocatch.evaluation import episode_seeds, run_episodes
+from kinocatch.params import Params
+
+
+class PerturbedPerception(gym.Wrapper):
+    """Shifts the perceived object state by a per-episode launch-state error (see module)."""
+
+    def __init__(self, env: gym.Env, level: float, pos_max_m: float, vel_max_m_s: float, salt: int):
+        super().__init__(env)
+        self.level, self.pos_max, self.vel_max, self.salt = level, pos_max_m, vel_max_m_s, salt
+        self.delta = np.zeros(6)
+        base = env.unwrapped
+        orig = base.obs_rand.observe
+
+        def observe(proprio, obj):
+            p, est = orig(proprio, obj)
+            t = base.data.time
+            shift = np.concatenate([self.delta[:3] + self.delta[3:] * t, self.delta[3:]])
+            return p, est + shift
+
+        base.obs_rand.observe = observe
+
+    def reset(self, *, seed=None, options=None):
+        rng = np.random.default_rng([int(seed or 0), self.salt])
+        u = rng.uniform(-1.0, 1.0, 6)
+        self.delta = self.level * u * np.r_[[self.pos_max] * 3, [self.vel_max] * 3]
+        return self.env.reset(seed=seed, options=options)
+
+
+def run_sensitivity(params: Params, methods: dict, progress: bool = True) -> pd.DataFrame:
+    """Success rate per (method, level, evaluation seed); one row each."""
+    c = params.sensitivity
+    levels = np.linspace(0.0, 1.0, c.n_levels)
+    rows = []
+    for name, meth in methods.items():
+        env = PerturbedPerception(
+            meth.make_env(params, randomize=True), 0.0, c.pos_max_m, c.vel_max_m_s, salt=0
+        )
+        for li, level in enumerate(levels):
+            env.level, env.salt = float(level), 1000 + li
+            for k in range(c.n_eval_seeds):
+                seeds = episode_seeds(c.n_throws, c.seed + k)
+                df = run_episodes(
+                    params,
+                    meth,
+                    seeds,
+                    env=env,
+                    progress=progress,
+                    desc=f"{name} s={level:.2f} seed {k}",
+                )
+                rows.append(
+                    {
+                        "method": name,
+                        "level": float(level),
+                        "eval_seed": k,
+                        "success_rate": float(df["success"].mean()),
+                        "peak_contact_force_n": float(df["peak_contact_force_n"].mean()),
+                        "n": int(len(df)),
+                    }
+                )
+        env.close()
+    return pd.DataFrame(rows)
+
+
+def summarize(df: pd.DataFrame) -> dict:
+    """``levels`` and per method ``success_mean`` / ``success_std`` lists (SPEC 14)."""
+    levels = sorted(df["level"].unique().tolist())
+    out = {"levels": levels, "methods": {}}
+    for name, g in df.groupby("method", sort=False):
+        agg = g.groupby("level")["success_rate"]
+        out["methods"][str(name)] = {
+            "success_mean": [float(agg.mean()[lv]) for lv in levels],
+            "success_std": [float(agg.std(ddof=0)[lv]) for lv in levels],
+        }
+    return out
+
+
+def sensitivity_figure(summary: dict, pos_max: float, vel_max: float):
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.5, 4))
+    x = np.asarray(summary["levels"])
+    for name, r in summary["methods"].items():
+        mu, sd = np.asarray(r["success_mean"]), np.asarray(r["success_std"])
+        ax.plot(x, 100 * mu, "o-", label=name)
+        ax.fill_between(x, 100 * (mu - sd), 100 * (mu + sd), alpha=0.15)
+    ax.axhline(70, color="0.5", ls=":", lw=1, label="paper's claim: > 70 %")
+    ax.set(
+        xlabel=f"perturbation level s (position up to {pos_max} m, velocity up to {vel_max} m/s)",
+        ylabel="success (%)",
+        ylim=(0, 100),
+        title="sensitivity to the initial-state estimate",
+    )
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, ncol=2)
+    fig.tight_layout()
+    return fig

@@ -1,0 +1,214 @@
+"""Online synthesis: initial object state -> timed reference trajectory, in one call (SPEC 6).
+
+:class:`Synthesizer` exports the condition map and decoder of a fitted
+:class:`~kinocatch.manifold.ManifoldModel` to a plain numpy forward pass (torch's per-call
+overhead is larger than the whole network at batch size 1), answers single and batched queries,
+rejects NaN/inf and wrong shapes, and flags initial states outside the training distribution
+(Mahalanobis distance of ``x_o0`` beyond ``ood_threshold``).  :meth:`Synthesizer.refine`
+optionally polishes the latent with natural-gradient steps on the interception error
+(differentiable-free: one batched forward over 2d finite-difference points, FK in torch).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from kinocatch.dataset import N_JOINTS, time_grid
+from kinocatch.manifold import ManifoldModel
+from kinocatch.params import DatasetParams
+from kinocatch.throws import ballistic_state
+
+
+@dataclass
+class Reference:
+    """A batch of timed reference trajectories."""
+
+    q: np.ndarray  # (B, H, 7) rad
+    qd: np.ndarray  # (B, H, 7) rad/s
+    t_c: np.ndarray  # (B,) interception time, s after launch
+    times: np.ndarray  # (B, H) sample times, s after launch
+    mahalanobis: np.ndarray  # (B,)
+    out_of_distribution: np.ndarray  # (B,) bool
+
+    def __getitem__(self, k: int) -> Reference:
+        return Reference(
+            self.q[k : k + 1],
+            self.qd[k : k + 1],
+            self.t_c[k : k + 1],
+            self.times[k : k + 1],
+            self.mahalanobis[k : k + 1],
+            self.out_of_distribution[k : k + 1],
+        )
+
+
+def _silu(x: np.ndarray) -> np.ndarray:
+    return x / (1.0 + np.exp(-x))
+
+
+def _layers(seq: torch.nn.Sequential, dtype) -> list[tuple[np.ndarray, np.ndarray]]:
+    out = []
+    for m in seq:
+        if isinstance(m, torch.nn.Linear):
+            out.append(
+                (
+                    m.weight.detach().numpy().T.astype(dtype).copy(),
+                    m.bias.detach().numpy().astype(dtype).copy(),
+                )
+            )
+    return out
+
+
+def _forward(layers, x: np.ndarray) -> np.ndarray:
+    for k, (W, b) in enumerate(layers):
+        x = x @ W + b
+        if k < len(layers) - 1:
+            x = _silu(x)
+    return x
+
+
+class Synthesizer:
+    """Numpy forward pass of ``xi = G(M(c), c)`` with validation and an OOD flag."""
+
+    def __init__(self, model: ManifoldModel, ood_threshold: float, dtype=np.float32):
+        self.model = model
+        self.dtype = dtype
+        self.threshold = float(ood_threshold)
+        n = model.norm
+        self.c_mean = n.c_mean.astype(dtype)
+        self.c_inv_std = (1.0 / n.c_std).astype(dtype)
+        self.xi_mean = n.xi_mean.astype(dtype)
+        self.xi_scale = n.xi_scale.astype(dtype)
+        self.tc_mean, self.tc_std = n.tc_mean, n.tc_std
+        self.map_layers = _layers(model.net.cmap, dtype)
+        self.dec_layers = _layers(model.net.dec, dtype)
+        self.D = model.config["dim"]
+        self.H = model.horizon
+        cov = np.asarray(model.config["cond_cov"]) + 1e-9 * np.eye(6)
+        self.cond_mean = np.asarray(model.config["cond_mean"])
+        self.cond_prec = np.linalg.inv(cov)
+        self.grid_cfg = DatasetParams(
+            n_throws=1,
+            seed=0,
+            horizon_pre=model.h_pre,
+            horizon_post=model.h_post,
+            post_window_s=model.post_window,
+            retime_tol_rad=1.0,
+        )
+
+    # ---------------------------------------------------------------------------------------
+    def _check(self, x0) -> np.ndarray:
+        x = np.asarray(x0, dtype=float)
+        if x.ndim == 1:
+            x = x[None]
+        if x.ndim != 2 or x.shape[1] != 6:
+            raise ValueError(
+                f"initial object state must have shape (6,) or (B, 6), got {np.shape(x0)}"
+            )
+        if not np.all(np.isfinite(x)):
+            raise ValueError("initial object state contains NaN or inf")
+        return x
+
+    def mahalanobis(self, x0) -> np.ndarray:
+        d = self._check(x0) - self.cond_mean
+        return np.sqrt(np.einsum("bi,ij,bj->b", d, self.cond_prec, d))
+
+    def decode_raw(self, x: np.ndarray, z: np.ndarray | None = None) -> tuple[np.ndarray, ...]:
+        """Flat xi (B, D) and t_c (B,) for validated states ``x`` (latent from M unless ``z``)."""
+        cn = (x.astype(self.dtype) - self.c_mean) * self.c_inv_std
+        if z is None:
+            z = _forward(self.map_layers, cn)
+        out = _forward(self.dec_layers, np.concatenate([z.astype(self.dtype), cn], axis=1))
+        xi = out[:, : self.D] * self.xi_scale + self.xi_mean
+        tc = out[:, self.D] * self.tc_std + self.tc_mean
+        return xi, tc, z
+
+    def fast_xi(self, x0: np.ndarray) -> np.ndarray:
+        """The bare hot path for one validated state (6,): flat xi, no checks (benchmarks)."""
+        cn = (x0.astype(self.dtype) - self.c_mean) * self.c_inv_std
+        z = _forward(self.map_layers, cn[None])
+        return _forward(self.dec_layers, np.concatenate([z, cn[None]], axis=1))
+
+    def _reference(self, x: np.ndarray, xi: np.ndarray, tc: np.ndarray) -> Reference:
+        B = x.shape[0]
+        d = self.H * N_JOINTS
+        q = xi[:, :d].reshape(B, self.H, N_JOINTS).astype(float)
+        qd = xi[:, d:].reshape(B, self.H, N_JOINTS).astype(float)
+        tc = np.maximum(tc.astype(float), 0.05)
+        times = np.stack([time_grid(t, self.grid_cfg) for t in tc])
+        m = self.mahalanobis(x)
+        return Reference(q, qd, tc, times, m, m > self.threshold)
+
+    def synthesize(self, x0) -> Reference:
+        """Reference trajectory (or a batch) for initial object state(s) ``x0`` (6,) / (B, 6)."""
+        x = self._check(x0)
+        xi, tc, _ = self.decode_raw(x)
+        return self._reference(x, xi, tc)
+
+    # ---------------------------------------------------------------------------------------
+    def refine(
+        self,
+        x0,
+        fk,
+        g: np.ndarray,
+        palm_object_dist_m: float,
+        steps: int,
+        rho: float,
+        lam: float,
+        beta: float,
+        eps: float,
+    ) -> Reference:
+        """Latent refinement z <- z - rho (G(z; c) + lam I)^-1 grad J, one state at a time.
+
+        ``J(z) = (||palm(q(t_c)) - p_obj(t_c)|| - palm_object_dist_m)^2 + beta * C_dyn`` with the
+        palm from the torch FK ``fk`` and ``p_obj`` the ballistic prediction from ``x0``;
+        ``C_dyn`` the squared excess over the velocity limit.  The gradient and the decoder
+        Jacobian (for G = J^T W J) come from one batched forward over 2d central differences.
+        """
+        x = self._check(x0)
+        refs = []
+        w = np.concatenate(
+            [
+                np.full(self.H * N_JOINTS, self.model.config.get("w_q", 1.0)),
+                np.full(self.H * N_JOINTS, self.model.config.get("w_qd", 0.5)),
+            ]
+        )
+        qd_max = self.model.lim.qd_max
+        for row in x:
+            xr = row[None]
+            _, _, z = self.decode_raw(xr)
+            z = z.astype(float)
+            d = z.shape[1]
+            for _ in range(steps):
+                E = np.concatenate([np.zeros((1, d)), np.eye(d) * eps, -np.eye(d) * eps])
+                zs = z + E  # (2d+1, d)
+                xi, tc, _ = self.decode_raw(np.repeat(xr, len(zs), 0), zs)
+                cost = self._cost(xi, tc, row, fk, g, palm_object_dist_m, beta, qd_max)
+                grad = (cost[1 : d + 1] - cost[d + 1 :]) / (2 * eps)
+                xin = (xi - self.xi_mean) / self.xi_scale
+                Jd = (xin[1 : d + 1] - xin[d + 1 :]).T / (2 * eps)  # (D, d)
+                Gm = (Jd * w[:, None]).T @ Jd / self.D
+                z = z - rho * np.linalg.solve(Gm + lam * np.eye(d), grad)[None]
+            xi, tc, _ = self.decode_raw(xr, z)
+            refs.append(self._reference(xr, xi, tc))
+        return Reference(
+            *(
+                np.concatenate([getattr(r, f) for r in refs])
+                for f in ("q", "qd", "t_c", "times", "mahalanobis", "out_of_distribution")
+            )
+        )
+
+    def _cost(self, xi, tc, x0, fk, g, r_ref, beta, qd_max) -> np.ndarray:
+        B = xi.shape[0]
+        d = self.H * N_JOINTS
+        q = xi[:, :d].reshape(B, self.H, N_JOINTS)
+        qd = xi[:, d:].reshape(B, self.H, N_JOINTS)
+        q_c = q[:, self.model.h_pre - 1].astype(np.float64)  # the sample at t_c
+        with torch.no_grad():
+            palm = fk(torch.as_tensor(q_c))[0].numpy()
+        obj = np.stack([ballistic_state(x0, float(t), g)[:3] for t in tc])
+        err = (np.linalg.norm(palm - obj, axis=1) - r_ref) ** 2
+        dyn = (np.maximum(np.abs(qd) - qd_max, 0.0) ** 2).mean(axis=(1, 2))
+        return err + beta * dyn

@@ -1,0 +1,77 @@
+import numpy as np
+import pytest
+
+from kinocatch.control import CompliantController
+from kinocatch.env import CatchEnv
+from kinocatch.throws import Throw
+
+# a throw that lands far in front of the robot: nothing touches the arm for the first 0.5 s
+FAR = Throw(
+    p0=np.array([3.0, 1.5, 1.0]),
+    v0=np.array([-1.0, 0.0, 1.0]),
+    target=np.full(3, np.nan),
+    flight_time=np.nan,
+    spin=np.zeros(3),
+)
+
+
+@pytest.fixture(scope="module")
+def env(params):
+    e = CatchEnv(params, variants=["sphere_larger"], randomize=False)
+    yield e
+    e.close()
+
+
+def _run(env, ctrl, times, q, qd, n_steps):
+    env.reset(seed=0, options={"throw": FAR, "validate_throw": False})
+    ctrl.reset(env, times, q, qd, t_c=10.0)
+    far_obj = np.array([5.0, 5.0, 5.0, 0, 0, 0])
+    errs = []
+    for _ in range(n_steps):
+        ctrl.step(env, far_obj)
+        q_ref, _ = ctrl.reference_at(env.data.time)
+        errs.append(np.abs(q_ref - env.data.qpos[env.scene.ix.arm_qpos]).max())
+    return np.asarray(errs)
+
+
+def test_holds_pose_against_gravity(env, params):
+    home = np.asarray(params.env.arm.home_q)
+    times = np.array([0.0, 2.0])
+    ctrl = CompliantController(params.control)
+    errs = _run(env, ctrl, times, np.stack([home, home]), np.zeros((2, 7)), 25)
+    assert errs.max() < 0.01  # rad
+
+
+def test_tracks_a_feasible_reference(env, params):
+    home = np.asarray(params.env.arm.home_q)
+    t = np.linspace(0, 1.0, 51)
+    amp, w = 0.25, 2 * np.pi * 0.8  # peak 1.26 rad/s, 15.8 rad/s^2: inside the limits
+    q = home + amp * (1 - np.cos(w * t))[:, None] * np.ones(7) * 0.5
+    qd = amp * w * np.sin(w * t)[:, None] * np.ones(7) * 0.5
+    ctrl = CompliantController(params.control, stiff=True)
+    errs = _run(env, ctrl, t, q, qd, 45)
+    assert errs.max() < 0.05
+
+
+def test_stiffness_drops_in_soft_zone_and_on_contact(env, params):
+    c = params.control
+    ctrl = CompliantController(c)
+    assert ctrl.stiffness_scale(1.0, 0.5, None) == 1.0
+    mid = ctrl.stiffness_scale(0.5 * (c.soft_outer_m + c.soft_inner_m), 0.5, None)
+    assert c.soft_scale < mid < 1.0
+    assert ctrl.stiffness_scale(0.05, 0.5, None) == pytest.approx(c.soft_scale)
+    assert ctrl.stiffness_scale(0.05, 0.6, 0.55) == pytest.approx(c.contact_scale)
+    assert ctrl.stiffness_scale(0.05, 0.55 + c.recover_s + c.recover_ramp_s + 0.1, 0.55) == 1.0
+    assert CompliantController(c, stiff=True).stiffness_scale(0.05, 0.6, 0.55) == 1.0
+    # the servo gains in the model follow the schedule
+    env.reset(seed=0, options={"throw": FAR, "validate_throw": False})
+    ix = env.scene.ix
+    k0 = env.model.actuator_gainprm[ix.kp_act, 0].copy()
+    home = np.asarray(params.env.arm.home_q)
+    ctrl.reset(env, np.array([0.0, 2.0]), np.stack([home, home]), np.zeros((2, 7)), 10.0)
+    palm, _ = env.palm_pose()
+    ctrl.step(env, np.concatenate([palm + [0.05, 0, 0], np.zeros(3)]))
+    np.testing.assert_allclose(env.model.actuator_gainprm[ix.kp_act, 0], k0 * c.soft_scale)
+    np.testing.assert_allclose(env.model.actuator_biasprm[ix.kp_act, 1], -k0 * c.soft_scale)
+    env.reset(seed=0, options={"throw": FAR, "validate_throw": False})
+    np.testing.assert_allclose(env.model.actuator_gainprm[ix.kp_act, 0], k0)  # restored at reset

@@ -1,0 +1,210 @@
+import numpy as np
+import pytest
+import torch
+
+from kinocatch import geometry
+from kinocatch.dataset import Dataset, pack, time_grid
+from kinocatch.manifold import (
+    CondAutoencoder,
+    Limits,
+    ManifoldModel,
+    channel_weights,
+    fit,
+    loss_dyn,
+    loss_tan,
+    segment_length,
+    split_indices,
+    time_steps,
+    w_sqnorm,
+)
+from kinocatch.params import DatasetParams, load_params
+from kinocatch.synthesis import Synthesizer
+
+H_PRE, H_POST = 8, 4
+GRID = DatasetParams(
+    n_throws=1,
+    seed=0,
+    horizon_pre=H_PRE,
+    horizon_post=H_POST,
+    post_window_s=0.3,
+    retime_tol_rad=0.01,
+)
+LIM = Limits(np.full(7, -3.0), np.full(7, 3.0), 3.14, 40.0)
+
+
+def synthetic_dataset(n=120, seed=0) -> Dataset:
+    """Trajectories that depend smoothly on a 6-D condition (analytic q and qdot)."""
+    rng = np.random.default_rng(seed)
+    cond = rng.normal(size=(n, 6)) * 0.3 + np.array([2.5, 0, 1.1, -4, 0, 1.5])
+    xi, tc = [], []
+    for c in cond:
+        t_c = 0.7 + 0.05 * (c[0] - 2.5)
+        t = time_grid(t_c, GRID)
+        amp = 0.3 + 0.1 * np.tanh(c[:6].sum() - 1.1)
+        w = np.linspace(1.0, 2.0, 7)
+        q = amp * np.sin(w * t[:, None] + c[1])
+        qd = amp * w * np.cos(w * t[:, None] + c[1])
+        xi.append(pack(q, qd))
+        tc.append(t_c)
+    return Dataset(
+        xi=np.asarray(xi, np.float32),
+        cond=cond,
+        t_c=np.asarray(tc),
+        variant_id=np.zeros(n, np.int64),
+        mass_kg=np.full(n, 0.05),
+        seed=np.arange(n),
+        variants=["sphere_larger"],
+        horizon_pre=H_PRE,
+        horizon_post=H_POST,
+        post_window_s=0.3,
+    )
+
+
+@pytest.fixture(scope="module")
+def cfg():
+    return load_params(
+        profile="ci",
+        overrides={"manifold.epochs": 40, "manifold.batch_size": 32, "manifold.latent_dim": 3},
+    ).manifold
+
+
+@pytest.fixture(scope="module")
+def fitted(cfg):
+    ds = synthetic_dataset()
+    tr, va, te = split_indices(len(ds), 0.15, 0.15, 0)
+    model, hist = fit(ds, cfg, LIM, tr, va, use_geo=True, seed=0, progress=False)
+    return ds, model, hist, (tr, va, te)
+
+
+def test_jvp_term_equals_full_jacobian_product():
+    torch.manual_seed(0)
+    net = CondAutoencoder(dim=20, latent=3, enc=[16], dec=[16], cmap=[8])
+    w = channel_weights(horizon=1, w_q=1.0, w_qd=0.5)[:14].repeat(2)[:20]
+    xi_i, xi_j = torch.randn(5, 20, dtype=torch.float64), torch.randn(5, 20, dtype=torch.float64)
+    c_i, c_j = torch.randn(5, 6, dtype=torch.float64), torch.randn(5, 6, dtype=torch.float64)
+    got = loss_tan(net, xi_i, c_i, xi_j, c_j, w)
+    z_i, z_j = net.encode(xi_i, c_i), net.encode(xi_j, c_j)
+    res = []
+    for k in range(5):
+        J = torch.autograd.functional.jacobian(
+            lambda z, k=k: net.decode(z[None], c_i[k : k + 1])[0][0], z_i[k]
+        )
+        res.append((xi_j[k] - xi_i[k]) - J @ (z_j[k] - z_i[k]))
+    expect = w_sqnorm(torch.stack(res), w).mean()
+    torch.testing.assert_close(got, expect)
+
+
+def test_segment_length_converges_and_is_bounded():
+    torch.manual_seed(1)
+    net = CondAutoencoder(dim=14, latent=2, enc=[8], dec=[32, 32], cmap=[8])
+    w = torch.ones(14, dtype=torch.float64)
+    za, zb = (
+        torch.tensor([[-2.0, 0.5]], dtype=torch.float64),
+        torch.tensor([[2.0, -1.0]], dtype=torch.float64),
+    )
+    c = torch.zeros(1, 6, dtype=torch.float64)
+    with torch.no_grad():
+        lens = [float(segment_length(net, za, zb, c, w, K)) for K in (1, 2, 4, 8, 32, 256)]
+        xa, _ = net.decode(za, c)
+        xb, _ = net.decode(zb, c)
+        chord = float(torch.sqrt(w_sqnorm(xb - xa, w)))
+        # a longer curve: detour through a far point
+        zm = torch.tensor([[0.0, 4.0]], dtype=torch.float64)
+        detour = float(
+            segment_length(net, za, zm, c, w, 128) + segment_length(net, zm, zb, c, w, 128)
+        )
+    assert lens[0] == pytest.approx(chord)
+    assert all(b >= a - 1e-12 for a, b in zip(lens, lens[1:], strict=False))  # refinement grows
+    assert abs(lens[-1] - lens[-2]) < 0.01 * lens[-1]  # converged
+    assert chord <= lens[-1] <= detour
+
+
+def _feasible(B=3, T=12):
+    dt = torch.full((B, T - 1), 0.02, dtype=torch.float64)
+    qd = 0.5 * torch.sin(torch.linspace(0, 1, T, dtype=torch.float64))[None, :, None].expand(
+        B, T, 7
+    )
+    q = torch.zeros(B, T, 7, dtype=torch.float64)
+    for k in range(1, T):  # trapezoid integration: exactly consistent
+        q[:, k] = q[:, k - 1] + dt[:, k - 1, None] * 0.5 * (qd[:, k] + qd[:, k - 1])
+    return q, qd.clone(), dt
+
+
+def test_loss_dyn_zero_when_feasible_positive_for_each_violation():
+    q, qd, dt = _feasible()
+    assert float(loss_dyn(q, qd, dt, LIM)) == pytest.approx(0.0, abs=1e-20)
+    bad = q.clone()
+    bad[:, 5, 0] += 0.05  # inconsistent with qd
+    assert float(loss_dyn(bad, qd, dt, LIM)) > 0
+    lim = Limits(np.full(7, -3.0), np.full(7, 0.001), 3.14, 40.0)  # position limit
+    assert float(loss_dyn(q, qd, dt, lim)) > 0
+    assert float(loss_dyn(q, qd, dt, Limits(LIM.q_lo, LIM.q_hi, 0.1, 40.0))) > 0  # velocity
+    assert float(loss_dyn(q, qd, dt, Limits(LIM.q_lo, LIM.q_hi, 3.14, 0.1))) > 0  # acceleration
+
+
+def test_time_steps_match_the_dataset_grid():
+    t_c = torch.tensor([0.63], dtype=torch.float64)
+    dt = time_steps(t_c, H_PRE, H_POST, 0.3)
+    np.testing.assert_allclose(dt[0].numpy(), np.diff(time_grid(0.63, GRID)))
+
+
+def test_tiny_fit_drives_loss_down(fitted):
+    _, _, hist, _ = fitted
+    first, last = hist[0], hist[-1]
+    assert last["train_rec"] < 0.5 * first["train_rec"]
+    assert last["val_gen"] < first["val_gen"]
+    assert "train_geo" in last and "train_tan" in last
+
+
+def test_save_load_round_trip_and_numpy_export(fitted, tmp_path):
+    ds, model, _, _ = fitted
+    model.save(tmp_path / "m")
+    m2 = ManifoldModel.load(tmp_path / "m")
+    a = model.generate(ds.cond[:5])
+    b = m2.generate(ds.cond[:5])
+    np.testing.assert_array_equal(a[0], b[0])
+    np.testing.assert_array_equal(a[1], b[1])
+    syn = Synthesizer(m2, ood_threshold=4.5)
+    ref = syn.synthesize(ds.cond[:5])
+    H = H_PRE + H_POST
+    np.testing.assert_allclose(ref.q.reshape(5, -1), a[0][:, : H * 7], atol=1e-4)
+    np.testing.assert_allclose(ref.t_c, a[1], atol=1e-4)
+    syn64 = Synthesizer(m2, ood_threshold=4.5, dtype=np.float64)
+    np.testing.assert_allclose(
+        syn64.synthesize(ds.cond[:5]).qd.reshape(5, -1), a[0][:, H * 7 :], atol=1e-10
+    )
+    assert ref.times.shape == (5, H) and ref.q.shape == (5, H, 7)
+
+
+def test_load_errors(tmp_path, fitted):
+    with pytest.raises(FileNotFoundError, match="fit_manifold"):
+        ManifoldModel.load(tmp_path / "none")
+    _, model, _, _ = fitted
+    model.save(tmp_path / "m")
+    (tmp_path / "m" / "model.pt").write_bytes(b"junk")
+    with pytest.raises(ValueError, match="cannot load"):
+        ManifoldModel.load(tmp_path / "m")
+
+
+def test_synthesis_rejects_bad_input_and_flags_ood(fitted):
+    ds, model, _, _ = fitted
+    syn = Synthesizer(model, ood_threshold=4.5)
+    with pytest.raises(ValueError, match="NaN"):
+        syn.synthesize([np.nan, 0, 0, 0, 0, 0])
+    with pytest.raises(ValueError, match="shape"):
+        syn.synthesize(np.zeros(5))
+    far = ds.cond[0] + np.array([5.0, 0, 0, 0, 0, 0])
+    ref = syn.synthesize(np.stack([ds.cond[0], far]))
+    assert ref.out_of_distribution.tolist() == [False, True]
+
+
+def test_geodesic_no_longer_than_straight_line(fitted):
+    ds, model, _, _ = fitted
+    c = model.norm_c(torch.as_tensor((ds.cond[0] + ds.cond[1]) / 2))
+    za = torch.as_tensor(model.encode(ds.xi[0], ds.cond[0])[0])
+    zb = torch.as_tensor(model.encode(ds.xi[1], ds.cond[1])[0])
+    g = geometry.geodesic(model, za, zb, c, n_points=10, iters=30)
+    assert g["chord"] - 1e-9 <= g["length"] <= g["straight_length"] + 1e-9
+    G = geometry.pullback_metric(model, za[None], c[None])
+    assert G.shape == (1, 3, 3)
+    assert torch.all(torch.linalg.eigvalsh(G[0]) > -1e-10)  # positive semi-definite

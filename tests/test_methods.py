@@ -1,0 +1,131 @@
+"""Every method through the common interface, on tiny artifacts built here (ci profile)."""
+
+import json
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from kinocatch import dataset as kd
+from kinocatch import training
+from kinocatch.evaluation import episode_seeds, run_episodes
+from kinocatch.manifold import Limits, fit, split_indices
+from kinocatch.methods import build_methods
+from kinocatch.params import load_params
+from kinocatch.reporting import bootstrap_ci, method_summary, table1, to_latex, to_markdown
+from kinocatch.sensitivity import PerturbedPerception
+
+ALL = ["baseline", "ours", "ours_refined", "ours_stiff", "ours_no_geo", "ours_replan",
+       "nearest", "promp", "online_opt"]
+
+
+def _dataset(params, n=60, seed=0):
+    rng = np.random.default_rng(seed)
+    home = np.asarray(params.env.arm.home_q)
+    D = params.dataset
+    cond = np.column_stack([rng.uniform(2, 3, n), rng.uniform(-.5, .5, n), rng.uniform(.8, 1.4, n),
+                            rng.uniform(-5, -3, n), rng.uniform(-.5, .5, n), rng.uniform(1, 3, n)])
+    xi, tc = [], []
+    for c in cond:
+        t_c = 0.6 + 0.05 * (c[0] - 2.5)
+        t = kd.time_grid(t_c, D)
+        a = 0.2 * (c[1] + 1)
+        q = home + a * np.sin(2 * t)[:, None] * np.ones(7)
+        qd = a * 2 * np.cos(2 * t)[:, None] * np.ones(7)
+        xi.append(kd.pack(q, qd))
+        tc.append(t_c)
+    return kd.Dataset(xi=np.asarray(xi, np.float32), cond=cond, t_c=np.asarray(tc),
+                      variant_id=np.zeros(n, np.int64), mass_kg=np.full(n, .05),
+                      seed=np.arange(n), variants=["sphere_larger"], horizon_pre=D.horizon_pre,
+                      horizon_post=D.horizon_post, post_window_s=D.post_window_s)
+
+
+@pytest.fixture(scope="module")
+def artifacts(tmp_path_factory):
+    root = tmp_path_factory.mktemp("root")
+    p = load_params(profile="ci")
+    training.train(p, root / "ckpt", root / "models" / "policy", progress=False, verbose=0)
+    ds = _dataset(p)
+    m = p.manifold
+    tr, va, _ = split_indices(len(ds), m.val_fraction, m.test_fraction, m.split_seed)
+    lim = Limits(np.full(7, -6.3), np.full(7, 6.3), 3.14, 40.0)
+    for name, geo in (("ours", True), ("no_geo", False)):
+        model, _ = fit(ds, m, lim, tr, va, use_geo=geo, seed=0, progress=False)
+        model.save(root / "models" / "manifold" / name)
+    return p, root, ds
+
+
+def test_every_method_runs_one_episode_with_valid_metrics(artifacts):
+    p, root, ds = artifacts
+    methods = build_methods(p, root, ds, ALL)
+    assert list(methods) == ALL
+    seeds = episode_seeds(1, 3)
+    rows = []
+    for name, meth in methods.items():
+        df = run_episodes(p, meth, seeds, progress=False)
+        assert df["method"].tolist() == [name]
+        r = df.iloc[0]
+        assert isinstance(bool(r["success"]), bool)
+        assert r["peak_contact_force_n"] >= 0 and r["duration_s"] > 0
+        assert not r["unstable"]
+        rows.append(df)
+    assert len(methods["online_opt"].planner.solve_times_ms) == 1
+    assert len(methods["ours"].plan_ms) == 1 and len(methods["ours_replan"].replan_ms) > 0
+    with pytest.raises(ValueError, match="unknown method"):
+        build_methods(p, root, ds, ["teleport"])
+
+
+def test_same_throws_and_draws_for_every_method(artifacts):
+    p, root, ds = artifacts
+    methods = build_methods(p, root, ds, ["ours", "nearest"])
+    seeds = episode_seeds(2, 11)
+    a = run_episodes(p, methods["ours"], seeds, progress=False)
+    b = run_episodes(p, methods["nearest"], seeds, progress=False)
+    cols = ["seed", "variant", "mass_kg"] + [f"x0_{i}" for i in range(6)]
+    pd.testing.assert_frame_equal(a[cols], b[cols])
+
+
+def test_perturbed_perception_shifts_the_estimate(artifacts):
+    p, root, ds = artifacts
+    meth = build_methods(p, root, ds, ["ours"])["ours"]
+    env0 = meth.make_env(p)
+    obs0, _ = env0.reset(seed=5)
+    env = PerturbedPerception(meth.make_env(p), 1.0, 0.05, 0.3, salt=1)
+    obs1, _ = env.reset(seed=5)
+    np.testing.assert_allclose(obs1[:6] - obs0[:6], env.delta, atol=1e-5)  # t = 0
+    assert np.all(np.abs(env.delta[:3]) <= 0.05) and np.all(np.abs(env.delta[3:]) <= 0.3)
+    env.level = 0.0
+    obs2, _ = env.reset(seed=5)
+    np.testing.assert_allclose(obs2, obs0)
+
+
+def test_bootstrap_interval_covers_the_true_mean_at_nominal_rate():
+    rng = np.random.default_rng(0)
+    hits = 0
+    n_rep = 200
+    for k in range(n_rep):
+        x = rng.binomial(1, 0.6, size=120).astype(float)
+        _, lo, hi = bootstrap_ci(x, 400, seed=k)
+        hits += lo <= 0.6 <= hi
+    assert 0.88 <= hits / n_rep <= 0.99
+
+
+def test_tables_from_episode_frame():
+    df = pd.DataFrame({
+        "method": ["ours"] * 4 + ["baseline"] * 4,
+        "success": [1, 1, 0, 1, 0, 1, 0, 0],
+        "peak_contact_force_n": [30.0, 31, 29, 32, 100, 120, 110, 0],
+        "net_force_n": [4.0, 4, 5, 4, 9, 10, 9, np.nan],
+        "peak_velocity_mm_s": [80.0, 90, 85, 70, 180, 200, 190, np.nan],
+        "first_contact_time_s": [.6, .6, .6, .6, .6, .6, .6, np.nan],
+        "plan_latency_ms": [.05] * 4 + [np.nan] * 4,
+        "variant": ["a", "b"] * 4,
+    })
+    s = method_summary(df, 100, 0)
+    assert s["ours"]["success_rate"] == pytest.approx(0.75)
+    assert s["baseline"]["peak_contact_force_n"] == pytest.approx(110.0)  # contact episodes only
+    t = table1(s)
+    assert "paper Succ. (%)" in t.columns and "85.1" in t.to_string()
+    assert to_markdown(t).startswith("| method")
+    assert "\\begin{tabular}" in to_latex(t, "x")
+    json.dumps(s)
