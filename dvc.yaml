@@ -384,7 +384,6 @@ stages:
       - metrics/eval.json
       - metrics/sensitivity.json
       - tables/table1.md
-      - benchmarks/results/synthesis.json
       - notebooks/executed/00_env_check.ipynb
       - notebooks/executed/01_train_rl.ipynb
       - notebooks/executed/02_build_dataset.ipynb

@@ -15,16 +15,33 @@ from kinocatch.params import load_params
 from kinocatch.reporting import bootstrap_ci, method_summary, table1, to_latex, to_markdown
 from kinocatch.sensitivity import PerturbedPerception
 
-ALL = ["baseline", "ours", "ours_refined", "ours_stiff", "ours_no_geo", "ours_replan",
-       "nearest", "promp", "online_opt"]
+ALL = [
+    "baseline",
+    "ours",
+    "ours_refined",
+    "ours_stiff",
+    "ours_no_geo",
+    "ours_replan",
+    "nearest",
+    "promp",
+    "online_opt",
+]
 
 
 def _dataset(params, n=60, seed=0):
     rng = np.random.default_rng(seed)
     home = np.asarray(params.env.arm.home_q)
     D = params.dataset
-    cond = np.column_stack([rng.uniform(2, 3, n), rng.uniform(-.5, .5, n), rng.uniform(.8, 1.4, n),
-                            rng.uniform(-5, -3, n), rng.uniform(-.5, .5, n), rng.uniform(1, 3, n)])
+    cond = np.column_stack(
+        [
+            rng.uniform(2, 3, n),
+            rng.uniform(-0.5, 0.5, n),
+            rng.uniform(0.8, 1.4, n),
+            rng.uniform(-5, -3, n),
+            rng.uniform(-0.5, 0.5, n),
+            rng.uniform(1, 3, n),
+        ]
+    )
     xi, tc = [], []
     for c in cond:
         t_c = 0.6 + 0.05 * (c[0] - 2.5)
@@ -34,10 +51,18 @@ def _dataset(params, n=60, seed=0):
         qd = a * 2 * np.cos(2 * t)[:, None] * np.ones(7)
         xi.append(kd.pack(q, qd))
         tc.append(t_c)
-    return kd.Dataset(xi=np.asarray(xi, np.float32), cond=cond, t_c=np.asarray(tc),
-                      variant_id=np.zeros(n, np.int64), mass_kg=np.full(n, .05),
-                      seed=np.arange(n), variants=["sphere_larger"], horizon_pre=D.horizon_pre,
-                      horizon_post=D.horizon_post, post_window_s=D.post_window_s)
+    return kd.Dataset(
+        xi=np.asarray(xi, np.float32),
+        cond=cond,
+        t_c=np.asarray(tc),
+        variant_id=np.zeros(n, np.int64),
+        mass_kg=np.full(n, 0.05),
+        seed=np.arange(n),
+        variants=["sphere_larger"],
+        horizon_pre=D.horizon_pre,
+        horizon_post=D.horizon_post,
+        post_window_s=D.post_window_s,
+    )
 
 
 @pytest.fixture(scope="module")
@@ -111,16 +136,18 @@ def test_bootstrap_interval_covers_the_true_mean_at_nominal_rate():
 
 
 def test_tables_from_episode_frame():
-    df = pd.DataFrame({
-        "method": ["ours"] * 4 + ["baseline"] * 4,
-        "success": [1, 1, 0, 1, 0, 1, 0, 0],
-        "peak_contact_force_n": [30.0, 31, 29, 32, 100, 120, 110, 0],
-        "net_force_n": [4.0, 4, 5, 4, 9, 10, 9, np.nan],
-        "peak_velocity_mm_s": [80.0, 90, 85, 70, 180, 200, 190, np.nan],
-        "first_contact_time_s": [.6, .6, .6, .6, .6, .6, .6, np.nan],
-        "plan_latency_ms": [.05] * 4 + [np.nan] * 4,
-        "variant": ["a", "b"] * 4,
-    })
+    df = pd.DataFrame(
+        {
+            "method": ["ours"] * 4 + ["baseline"] * 4,
+            "success": [1, 1, 0, 1, 0, 1, 0, 0],
+            "peak_contact_force_n": [30.0, 31, 29, 32, 100, 120, 110, 0],
+            "net_force_n": [4.0, 4, 5, 4, 9, 10, 9, np.nan],
+            "peak_velocity_mm_s": [80.0, 90, 85, 70, 180, 200, 190, np.nan],
+            "first_contact_time_s": [0.6, 0.6, 0.6, 0.6, 0.6, 0.6, 0.6, np.nan],
+            "plan_latency_ms": [0.05] * 4 + [np.nan] * 4,
+            "variant": ["a", "b"] * 4,
+        }
+    )
     s = method_summary(df, 100, 0)
     assert s["ours"]["success_rate"] == pytest.approx(0.75)
     assert s["baseline"]["peak_contact_force_n"] == pytest.approx(110.0)  # contact episodes only

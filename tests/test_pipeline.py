@@ -12,16 +12,49 @@ import yaml
 
 from kinocatch.params import REPO_ROOT
 
-REQUIRED_METRICS = {
+REQUIRED_METRICS = {  # SPEC 14
     "metrics/env_check.json": [
         "env_vs_raw_throughput_ratio",
         "scripted_success_rate",
         "throw_speed_m_s",
         "flight_time_s",
     ],
+    "metrics/train.json": [
+        "test_success_rate",
+        "test_peak_contact_force_n",
+        "env_steps_per_s",
+        "train_wall_s",
+        "total_timesteps",
+    ],
+    "metrics/dataset.json": ["n_trajectories", "policy_success_rate", "horizon", "n_per_variant"],
+    "metrics/manifold.json": [
+        "rec_rmse_q_rad",
+        "rec_rmse_qdot_rad_s",
+        "gen_rmse_q_rad",
+        "gen_rmse_qdot_rad_s",
+        "limit_violation_rate",
+        "no_geo",
+    ],
+    "metrics/eval.json": ["methods"],
+    "metrics/sensitivity.json": ["levels", "methods"],
 }
+EVAL_KEYS = [
+    "success_rate",
+    "peak_contact_force_n",
+    "net_force_n",
+    "peak_velocity_mm_s",
+    "plan_latency_ms",
+]
 IGNORE = shutil.ignore_patterns(
-    ".venv", ".git", "cache", "tmp", "__pycache__", ".pytest_cache", ".ruff_cache", "runs"
+    ".venv",
+    ".git",
+    "cache",
+    "tmp",
+    "__pycache__",
+    ".pytest_cache",
+    ".ruff_cache",
+    "runs",
+    "checkpoints",
 )
 
 
@@ -72,6 +105,31 @@ def test_dvc_repro_ci_profile(tmp_path):
         <= json.loads((work / "metrics/env_check.json").read_text())["scripted_success_rate"]
         <= 1.0
     )
+    ev = json.loads((work / "metrics/eval.json").read_text())["methods"]
+    for name, r in ev.items():
+        for k in EVAL_KEYS:
+            assert k in r and f"{k}_ci95" in r, f"eval.json {name}: missing {k}"
+    sens = json.loads((work / "metrics/sensitivity.json").read_text())
+    for r in sens["methods"].values():
+        assert len(r["success_mean"]) == len(r["success_std"]) == len(sens["levels"])
+    assert "## The paper's claims" in (work / "REPORT.md").read_text()
+    # the command-line entry point on the ci artifacts, with a video
+    cli = _run(
+        [
+            sys.executable,
+            "-m",
+            "kinocatch.cli",
+            "--seed",
+            "3",
+            "--variant",
+            "sphere_larger",
+            "--video",
+            str(work / "catch.gif"),
+        ],
+        work,
+        env,
+    )
+    assert '"success"' in cli and (work / "catch.gif").stat().st_size > 0
     # a second repro does nothing and the workspace is clean
     out = _run(["dvc", "repro"], work, env)
     assert (
