@@ -35,6 +35,8 @@ lab: setup
 
 bench: setup
 	$(RUN) $(PY) benchmarks/env_throughput.py
+	$(RUN) $(PY) benchmarks/stability.py
+	$(RUN) $(PY) benchmarks/synthesis.py
 
 clean-venv:
 	rm -rf $(VENV)

@@ -145,10 +145,10 @@ env_check:
 
 train:                       # train_rl stage (SPEC 4): PPO, MlpPolicy, VecNormalize
   action_mode: residual      # joint | cartesian | residual (see README design decisions)
-  total_timesteps: 800000
+  total_timesteps: 600000
   n_envs: 8
   vec_env: dummy              # subproc measured slower on 2 cores (IPC > a 0.5 ms env step)
-  learning_rate: 3.0e-4
+  learning_rate: 1.0e-4
   lr_final_fraction: 0.1     # linear annealing to lr * this
   n_steps: 256
   batch_size: 512
@@ -172,12 +172,12 @@ train:                       # train_rl stage (SPEC 4): PPO, MlpPolicy, VecNorma
   cartesian_lin_m_s: 1.5
   cartesian_ang_rad_s: 3.0
   dls_damping: 0.05
-  residual_scale_rad: 0.25
-  residual_synergy: 2.0
+  residual_scale_rad: 0.1
+  residual_synergy: 1.0
   replan_steps: [3, 6, 10, 15, 20, 25]
 
 dataset:                     # build_dataset stage (SPEC 5)
-  n_throws: 3000
+  n_throws: 3500
   seed: 31337
   horizon_pre: 35            # samples over [0, t_c]
   horizon_post: 15           # samples over [t_c, t_c + post_window_s]  -> H = 50, D = 700
@@ -189,7 +189,7 @@ manifold:                    # fit_manifold stage (SPEC 6): conditional autoenco
   enc_hidden: [256, 256]
   dec_hidden: [256, 256, 256]
   map_hidden: [128, 128]
-  epochs: 300
+  epochs: 150
   batch_size: 256
   lr: 1.0e-3
   weight_decay: 0.0
@@ -204,8 +204,8 @@ manifold:                    # fit_manifold stage (SPEC 6): conditional autoenco
   l_geo: 0.1                 # l3 (0 in the no_geo variant)
   l_tan: 0.1                 # l4 (0 in the no_geo variant)
   n_neighbors: 5             # kNN pairs in (xi, c) for L_geo / L_tan
-  pairs_per_batch: 128
-  geo_segments: 6            # K
+  pairs_per_batch: 64
+  geo_segments: 4            # K
   acc_limit_rad_s2: 40.0     # decoded-trajectory acceleration limit (see README)
   val_fraction: 0.15
   test_fraction: 0.15
