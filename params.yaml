@@ -183,6 +183,7 @@ dataset:                     # build_dataset stage (SPEC 5)
   horizon_post: 15           # samples over [t_c, t_c + post_window_s]  -> H = 50, D = 700
   post_window_s: 0.3
   retime_tol_rad: 0.01
+  interpolation: linear      # keeps the recorded reference inside the velocity/acceleration limits
 
 manifold:                    # fit_manifold stage (SPEC 6): conditional autoencoder + geometry
   latent_dim: 6
@@ -206,7 +207,7 @@ manifold:                    # fit_manifold stage (SPEC 6): conditional autoenco
   n_neighbors: 5             # kNN pairs in (xi, c) for L_geo / L_tan
   pairs_per_batch: 64
   geo_segments: 4            # K
-  acc_limit_rad_s2: 40.0     # decoded-trajectory acceleration limit (see README)
+  acc_limit_rad_s2: 22.5     # 20 rad/s^2 per control step; timing jitter (9 substeps) -> 22.2
   val_fraction: 0.15
   test_fraction: 0.15
   split_seed: 0

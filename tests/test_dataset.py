@@ -116,3 +116,21 @@ def test_validate_checks_limits():
     with pytest.raises(ValueError, match="joint speed"):
         kd.validate(ds, qd_limit=0.01)
     kd.validate(ds, q_range=np.tile([[-3.0, 3.0]], (7, 1)), qd_limit=10.0)
+
+
+def test_linear_resampling_keeps_velocity_and_acceleration_bounds():
+    """A reference that obeys |qd| <= 3.14 and |dqd| <= 0.4 per 20 ms step stays inside."""
+    cfg = CFG.model_copy(update={"interpolation": "linear"})
+    rng = np.random.default_rng(4)
+    dt = 0.02
+    t = np.arange(0, 1.6 + 1e-9, dt)
+    qd = np.zeros((t.size, 7))
+    for k in range(1, t.size):
+        qd[k] = np.clip(qd[k - 1] + rng.uniform(-0.4, 0.4, 7), -3.14, 3.14)
+    q = np.cumsum(qd * dt, axis=0)
+    q_h, qd_h = kd.resample(t, q, qd, 0.66, cfg)
+    g = kd.time_grid(0.66, cfg)
+    assert np.abs(qd_h).max() <= 3.14 + 1e-9
+    assert np.abs(np.diff(qd_h, axis=0) / np.diff(g)[:, None]).max() <= 20.0 + 1e-6
+    q_back, _ = kd.retime(q_h, qd_h, 0.66, cfg, t[t <= 0.96])
+    assert np.abs(q_back - q[t <= 0.96]).max() < cfg.retime_tol_rad

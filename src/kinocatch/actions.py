@@ -102,7 +102,10 @@ class ResidualScripted(gym.Wrapper):
         self._obs.append(obs[:6].astype(float))
         if self._k in self.replan_steps and base.rec.first_contact_t is None:
             cushion = self.catcher.t_start_cushion
-            self._replan(warm=self.catcher.plan)
+            # cold-started IK: the same target always gives the same joint solution (no path
+            # dependence through the redundant 7th DoF), so the recorded catches form one
+            # consistent family for the manifold
+            self._replan()
             self.catcher.t_start_cushion = cushion
         return obs, r, term, trunc, info
 

@@ -2,10 +2,11 @@
 
 Each successful policy rollout is aligned at its interception instant ``t_c`` (first robot-object
 contact) and resampled to a fixed horizon: ``horizon_pre`` samples over ``[0, t_c]`` (both ends
-included) and ``horizon_post`` over ``(t_c, t_c + post_window_s]``.  Positions and velocities are
-interpolated with cubic Hermite splines (each segment uses both ``q`` and ``qdot``), so a stored
-trajectory can be re-timed onto any clock, e.g. back onto the 50 Hz control grid
-(:func:`retime`); the round trip is tested.
+included) and ``horizon_post`` over ``(t_c, t_c + post_window_s]``.  ``interpolation`` is either
+``hermite`` (cubic Hermite splines through ``q`` and ``qdot``) or ``linear`` (each linear: a
+resampled reference keeps the velocity and acceleration bounds of the recorded one), and the
+same interpolation re-times a stored trajectory onto any clock, e.g. back onto the 50 Hz control
+grid (:func:`retime`); the round trip is tested.
 
 A sample is ``xi = [q_1..q_H, qdot_1..qdot_H]`` (``D = 14 H``, each ``q_h`` a 7-vector), the
 condition ``x_o0`` (6), ``t_c``, variant id, mass and the episode seed.
@@ -36,11 +37,18 @@ def time_grid(t_c: float, cfg: DatasetParams) -> np.ndarray:
     return np.concatenate([pre, post])
 
 
-def _hermite(t: np.ndarray, q: np.ndarray, qd: np.ndarray, t_new: np.ndarray):
+def _interp(t: np.ndarray, q: np.ndarray, qd: np.ndarray, t_new: np.ndarray, method: str):
+    """``hermite``: cubic Hermite spline through (q, qd); ``linear``: q and qd each linear."""
     t = np.asarray(t, dtype=float)
     keep = np.concatenate([[True], np.diff(t) > 1e-12])  # drop repeated time stamps
-    spl = CubicHermiteSpline(t[keep], q[keep], qd[keep], axis=0, extrapolate=False)
-    tn = np.clip(t_new, t[keep][0], t[keep][-1])
+    t, q, qd = t[keep], np.asarray(q)[keep], np.asarray(qd)[keep]
+    tn = np.clip(t_new, t[0], t[-1])
+    if method == "linear":
+        lin = lambda y: np.stack([np.interp(tn, t, y[:, j]) for j in range(y.shape[1])], 1)  # noqa: E731
+        return lin(q), lin(qd)
+    if method != "hermite":
+        raise ValueError(f"unknown interpolation '{method}' (hermite or linear)")
+    spl = CubicHermiteSpline(t, q, qd, axis=0, extrapolate=False)
     return spl(tn), spl(tn, 1)
 
 
@@ -57,14 +65,15 @@ def resample(t: np.ndarray, q: np.ndarray, qd: np.ndarray, t_c: float, cfg: Data
         raise ValueError(
             f"trajectory spans [{t[0]:.3f}, {t[-1]:.3f}] s, need [0, {t_c + cfg.post_window_s:.3f}]"
         )
-    return _hermite(t, np.asarray(q), np.asarray(qd), time_grid(t_c, cfg))
+    return _interp(t, q, qd, time_grid(t_c, cfg), cfg.interpolation)
 
 
 def retime(
     q_h: np.ndarray, qd_h: np.ndarray, t_c: float, cfg: DatasetParams, t_new: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
     """Inverse of :func:`resample`: evaluate a stored trajectory at times ``t_new``."""
-    return _hermite(time_grid(t_c, cfg), q_h, qd_h, np.asarray(t_new, dtype=float))
+    return _interp(time_grid(t_c, cfg), q_h, qd_h, np.asarray(t_new, dtype=float),
+                   cfg.interpolation)
 
 
 def pack(q_h: np.ndarray, qd_h: np.ndarray) -> np.ndarray:
@@ -98,6 +107,7 @@ class Dataset:
     horizon_pre: int
     horizon_post: int
     post_window_s: float
+    interpolation: str = "hermite"  # how the samples were resampled / are re-timed
 
     @property
     def horizon(self) -> int:
@@ -149,6 +159,7 @@ def build(
         horizon_pre=cfg.horizon_pre,
         horizon_post=cfg.horizon_post,
         post_window_s=cfg.post_window_s,
+        interpolation=cfg.interpolation,
     )
 
 
@@ -169,6 +180,7 @@ def save(ds: Dataset, path: str | Path) -> Path:
         variants=np.asarray(ds.variants),
         horizon=np.asarray([ds.horizon_pre, ds.horizon_post]),
         post_window_s=ds.post_window_s,
+        interpolation=ds.interpolation,
     )
     os.replace(tmp, path)
     return path
@@ -224,6 +236,7 @@ def load(path: str | Path) -> Dataset:
                 horizon_pre=hp,
                 horizon_post=hq,
                 post_window_s=float(z["post_window_s"]),
+                interpolation=str(z["interpolation"]) if "interpolation" in z else "hermite",
             )
     except (OSError, KeyError, ValueError, EOFError, zipfile.BadZipFile) as err:
         raise ValueError(f"cannot read dataset {path}: {err}") from err
@@ -269,3 +282,41 @@ def dataset_card(ds: Dataset, metrics: dict, per_variant: pd.DataFrame) -> str:
         lines.append(f"| t_c (s) | {ds.t_c.min():.3f} | {ds.t_c.mean():.3f} | {ds.t_c.max():.3f} |")
     lines += ["", "![coverage](../figures/dataset_coverage.png)", ""]
     return "\n".join(lines)
+
+
+class CommandRecorder:
+    """Wraps an evaluation method and records the arm's commanded reference per control step.
+
+    The stored trajectories are the joint targets ``q_target`` and velocity references
+    ``qd_ref`` the env's limiter produced (velocity <= the joint velocity limit, acceleration <=
+    the acceleration limit by construction): the reference a controller tracks to reproduce the
+    catch, not the measured joint motion, which overshoots the velocity limit by 5-10 % under
+    the servos and is jolted at impact.  ``trajs[k]`` holds ``t``, ``q``, ``qd`` of episode k.
+    """
+
+    def __init__(self, method):
+        self.method = method
+        self.name = getattr(method, "name", type(method).__name__)
+        self.trajs: list[dict] = []
+
+    def make_env(self, params, randomize: bool = True, render_mode: str | None = None):
+        return self.method.make_env(params, randomize=randomize, render_mode=render_mode)
+
+    def _add(self, base) -> None:
+        tr = self.trajs[-1]
+        tr["t"].append(base.data.time)
+        tr["q"].append(base.q_target.copy())
+        tr["qd"].append(base.qd_ref.copy())
+
+    def reset(self, env, obs, info) -> None:
+        self.method.reset(env, obs, info)
+        self.trajs.append({"t": [], "q": [], "qd": []})
+        self._add(env.unwrapped)
+
+    def step(self, env, obs):
+        out = self.method.step(env, obs)
+        self._add(env.unwrapped)
+        return out
+
+    def arrays(self) -> list[dict]:
+        return [{k: np.asarray(v) for k, v in tr.items()} for tr in self.trajs]

@@ -317,6 +317,7 @@ class DatasetParams(_Strict):
     horizon_post: Annotated[int, Field(ge=2)]
     post_window_s: PosFloat
     retime_tol_rad: PosFloat
+    interpolation: Literal["hermite", "linear"] = "hermite"
 
 
 # --------------------------------------------------------------------------------------------

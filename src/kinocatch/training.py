@@ -51,6 +51,11 @@ def train_config_hash(params: Params) -> str:
     blob = json.dumps({k: params.model_dump()[k] for k in keys}, sort_keys=True, default=str)
     if params.train.action_mode == "residual":
         blob += json.dumps(params.scripted.model_dump(), sort_keys=True)
+    # the code of the action interface and of the scripted base shapes training too
+    from kinocatch import actions, scripted  # noqa: PLC0415
+
+    for mod in (actions, scripted):
+        blob += hashlib.sha256(Path(mod.__file__).read_bytes()).hexdigest()
     return hashlib.sha256(blob.encode()).hexdigest()[:16]
 
 
