@@ -72,8 +72,9 @@ def retime(
     q_h: np.ndarray, qd_h: np.ndarray, t_c: float, cfg: DatasetParams, t_new: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
     """Inverse of :func:`resample`: evaluate a stored trajectory at times ``t_new``."""
-    return _interp(time_grid(t_c, cfg), q_h, qd_h, np.asarray(t_new, dtype=float),
-                   cfg.interpolation)
+    return _interp(
+        time_grid(t_c, cfg), q_h, qd_h, np.asarray(t_new, dtype=float), cfg.interpolation
+    )
 
 
 def pack(q_h: np.ndarray, qd_h: np.ndarray) -> np.ndarray:

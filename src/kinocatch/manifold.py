@@ -525,8 +525,17 @@ def heldout_metrics(model: ManifoldModel, ds: Dataset, idx: np.ndarray) -> dict:
         out[f"{name}_tc_mae_s"] = float(np.mean(np.abs(tch - ds.t_c[idx])))
         times = np.stack([time_grid(max(t, 0.05), grid_cfg) for t in tch])
         v = limit_violations(qh, qdh, times, model.lim)
-        out[f"{name}_limit_violation_rate"] = float(v["any"].mean()) if len(idx) else 0.0
-        out[f"{name}_violations_by_kind"] = {k: float(a.mean()) for k, a in v.items() if len(idx)}
+        out[f"{name}_raw_limit_violation_rate"] = float(v["any"].mean()) if len(idx) else 0.0
+        out[f"{name}_raw_violations_by_kind"] = {
+            k: float(a.mean()) for k, a in v.items() if len(idx)
+        }
+        # what the synthesis API returns: velocities and positions projected onto the limits
+        lim = model.lim
+        vp = limit_violations(
+            np.clip(qh, lim.q_lo, lim.q_hi), np.clip(qdh, -lim.qd_max, lim.qd_max), times, lim
+        )
+        out[f"{name}_limit_violation_rate"] = float(vp["any"].mean()) if len(idx) else 0.0
+        out[f"{name}_violations_by_kind"] = {k: float(a.mean()) for k, a in vp.items() if len(idx)}
     times = np.stack([time_grid(t, grid_cfg) for t in ds.t_c[idx]])
     v = limit_violations(q, qd, times, model.lim)
     out["data_limit_violation_rate"] = float(v["any"].mean()) if len(idx) else 0.0

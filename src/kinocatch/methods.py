@@ -28,7 +28,7 @@ from kinocatch.fk_torch import ArmFK
 from kinocatch.manifold import ManifoldModel, split_indices
 from kinocatch.online_opt import OnlineOptPlanner
 from kinocatch.params import Params
-from kinocatch.synthesis import Synthesizer
+from kinocatch.synthesis import Synthesizer, velocity_frame
 from kinocatch.throws import ballistic_state, fit_launch_state
 
 
@@ -107,8 +107,8 @@ class ReferenceMethod:
 class RefinedPlanner:
     """Manifold synthesis + natural-gradient latent refinement (``ours_refined``)."""
 
-    def __init__(self, synth: Synthesizer, params: Params, fk: ArmFK, palm_object_dist_m: float):
-        self.synth, self.params, self.fk, self.r = synth, params, fk, palm_object_dist_m
+    def __init__(self, synth: Synthesizer, params: Params, fk: ArmFK, target_offset: np.ndarray):
+        self.synth, self.params, self.fk, self.offset = synth, params, fk, target_offset
 
     def synthesize(self, x0):
         m = self.params.manifold
@@ -116,7 +116,7 @@ class RefinedPlanner:
             x0,
             self.fk,
             np.asarray(self.params.env.gravity),
-            self.r,
+            self.offset,
             m.refine_steps,
             m.refine_rho,
             m.refine_lambda,
@@ -137,14 +137,17 @@ class OnlineOptMethod(ReferenceMethod):
         return ref
 
 
-def palm_object_distance(ds: Dataset, fk: ArmFK, g, idx: np.ndarray) -> float:
-    """Median palm-site to object-center distance at t_c in the dataset (refinement target)."""
+def palm_object_offset(ds: Dataset, fk: ArmFK, g, idx: np.ndarray) -> np.ndarray:
+    """Mean palm offset from the object at t_c in the dataset, in the object's velocity frame."""
     q, _ = ds.q_qd()
     qc = q[idx, ds.horizon_pre - 1].astype(np.float64)
     with torch.no_grad():
         palm = fk(torch.as_tensor(qc))[0].numpy()
-    obj = np.stack([ballistic_state(ds.cond[i], ds.t_c[i], g)[:3] for i in idx])
-    return float(np.median(np.linalg.norm(palm - obj, axis=1)))
+    offs = []
+    for k, i in enumerate(idx):
+        xs = ballistic_state(ds.cond[i], ds.t_c[i], g)
+        offs.append(velocity_frame(xs[3:]).T @ (palm[k] - xs[:3]))
+    return np.mean(offs, axis=0)
 
 
 def build_methods(params: Params, root: Path, ds: Dataset, names: list[str]) -> dict:
@@ -177,8 +180,8 @@ def build_methods(params: Params, root: Path, ds: Dataset, names: list[str]) -> 
         elif name == "ours_replan":
             meth = ReferenceMethod(name, params, synth("ours"), replan=True)
         elif name == "ours_refined":
-            r = palm_object_distance(ds, fk, np.asarray(params.env.gravity), train_idx)
-            meth = ReferenceMethod(name, params, RefinedPlanner(synth("ours"), params, fk, r))
+            off = palm_object_offset(ds, fk, np.asarray(params.env.gravity), train_idx)
+            meth = ReferenceMethod(name, params, RefinedPlanner(synth("ours"), params, fk, off))
         elif name == "nearest":
             meth = ReferenceMethod(name, params, NearestTrajectory(ds, train_idx))
         elif name == "promp":

@@ -220,9 +220,14 @@ def build_report(root: Path = REPO_ROOT) -> str:
         train_s = float(train.get("train_wall_s", 0.0))
         if "train_rl" in dur and dur["train_rl"] < train_s:
             dur["train_rl"] += train_s
-        lines += ["", "Stage wall times of the last run of each stage (papermill; train_rl "
-                  "includes the training wall time accumulated over resumes):", "",
-                  "| stage | wall time (min) |", "|---|---|"]
+        lines += [
+            "",
+            "Stage wall times of the last run of each stage (papermill; train_rl "
+            "includes the training wall time accumulated over resumes):",
+            "",
+            "| stage | wall time (min) |",
+            "|---|---|",
+        ]
         lines += [f"| {k} | {v / 60:.1f} |" for k, v in dur.items()]
         lines.append(f"| total | {sum(dur.values()) / 60:.1f} |")
     lines += ["", "## Figures", ""]

@@ -69,6 +69,15 @@ def _forward(layers, x: np.ndarray) -> np.ndarray:
     return x
 
 
+def velocity_frame(v: np.ndarray) -> np.ndarray:
+    """Columns: incoming direction, horizontal normal, 'up' orthogonal to the direction."""
+    e1 = np.asarray(v, dtype=float) / (np.linalg.norm(v) + 1e-12)
+    up = np.array([0.0, 0.0, 1.0])
+    e3 = up - e1 * (e1 @ up)
+    e3 /= np.linalg.norm(e3) + 1e-12
+    return np.stack([e1, np.cross(e3, e1), e3], axis=1)
+
+
 class Synthesizer:
     """Numpy forward pass of ``xi = G(M(c), c)`` with validation and an OOD flag."""
 
@@ -135,7 +144,10 @@ class Synthesizer:
         B = x.shape[0]
         d = self.H * N_JOINTS
         q = xi[:, :d].reshape(B, self.H, N_JOINTS).astype(float)
-        qd = xi[:, d:].reshape(B, self.H, N_JOINTS).astype(float)
+        # project onto the joint limits: velocities to +-qd_max, positions into the range
+        lim = self.model.lim
+        qd = np.clip(xi[:, d:].reshape(B, self.H, N_JOINTS).astype(float), -lim.qd_max, lim.qd_max)
+        q = np.clip(q, lim.q_lo, lim.q_hi)
         tc = np.maximum(tc.astype(float), 0.05)
         times = np.stack([time_grid(t, self.grid_cfg) for t in tc])
         m = self.mahalanobis(x)
@@ -153,7 +165,7 @@ class Synthesizer:
         x0,
         fk,
         g: np.ndarray,
-        palm_object_dist_m: float,
+        target_offset: np.ndarray,
         steps: int,
         rho: float,
         lam: float,
@@ -162,8 +174,10 @@ class Synthesizer:
     ) -> Reference:
         """Latent refinement z <- z - rho (G(z; c) + lam I)^-1 grad J, one state at a time.
 
-        ``J(z) = (||palm(q(t_c)) - p_obj(t_c)|| - palm_object_dist_m)^2 + beta * C_dyn`` with the
-        palm from the torch FK ``fk`` and ``p_obj`` the ballistic prediction from ``x0``;
+        ``J(z) = ||palm(q(t_c)) - (p_obj(t_c) + F(v_obj) target_offset)||^2 + beta * C_dyn``
+        with the palm from the torch FK ``fk``, ``p_obj`` / ``v_obj`` the ballistic prediction
+        from ``x0`` and ``F`` the frame of :func:`velocity_frame` (``target_offset``: the
+        dataset's mean palm offset from the object at t_c in that frame);
         ``C_dyn`` the squared excess over the velocity limit.  The gradient and the decoder
         Jacobian (for G = J^T W J) come from one batched forward over 2d central differences.
         """
@@ -185,7 +199,7 @@ class Synthesizer:
                 E = np.concatenate([np.zeros((1, d)), np.eye(d) * eps, -np.eye(d) * eps])
                 zs = z + E  # (2d+1, d)
                 xi, tc, _ = self.decode_raw(np.repeat(xr, len(zs), 0), zs)
-                cost = self._cost(xi, tc, row, fk, g, palm_object_dist_m, beta, qd_max)
+                cost = self._cost(xi, tc, row, fk, g, target_offset, beta, qd_max)
                 grad = (cost[1 : d + 1] - cost[d + 1 :]) / (2 * eps)
                 xin = (xi - self.xi_mean) / self.xi_scale
                 Jd = (xin[1 : d + 1] - xin[d + 1 :]).T / (2 * eps)  # (D, d)
@@ -200,7 +214,7 @@ class Synthesizer:
             )
         )
 
-    def _cost(self, xi, tc, x0, fk, g, r_ref, beta, qd_max) -> np.ndarray:
+    def _cost(self, xi, tc, x0, fk, g, offset, beta, qd_max) -> np.ndarray:
         B = xi.shape[0]
         d = self.H * N_JOINTS
         q = xi[:, :d].reshape(B, self.H, N_JOINTS)
@@ -208,7 +222,10 @@ class Synthesizer:
         q_c = q[:, self.model.h_pre - 1].astype(np.float64)  # the sample at t_c
         with torch.no_grad():
             palm = fk(torch.as_tensor(q_c))[0].numpy()
-        obj = np.stack([ballistic_state(x0, float(t), g)[:3] for t in tc])
-        err = (np.linalg.norm(palm - obj, axis=1) - r_ref) ** 2
+        target = []
+        for t in tc:
+            xs = ballistic_state(x0, float(t), g)
+            target.append(xs[:3] + velocity_frame(xs[3:]) @ offset)
+        err = np.sum((palm - np.asarray(target)) ** 2, axis=1)
         dyn = (np.maximum(np.abs(qd) - qd_max, 0.0) ** 2).mean(axis=(1, 2))
         return err + beta * dyn
