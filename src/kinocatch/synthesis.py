@@ -98,6 +98,22 @@ class Synthesizer:
         cov = np.asarray(model.config["cond_cov"]) + 1e-9 * np.eye(6)
         self.cond_mean = np.asarray(model.config["cond_mean"])
         self.cond_prec = np.linalg.inv(cov)
+        # time_grid(t_c) = t_c * scale + offset (pre part scales with t_c, post part shifts)
+        g0, g1 = (
+            time_grid(
+                t,
+                DatasetParams(
+                    n_throws=1,
+                    seed=0,
+                    horizon_pre=model.h_pre,
+                    horizon_post=model.h_post,
+                    post_window_s=model.post_window,
+                    retime_tol_rad=1.0,
+                ),
+            )
+            for t in (0.0, 1.0)
+        )
+        self._grid_offset, self._grid_scale = g0, g1 - g0
         self.grid_cfg = DatasetParams(
             n_throws=1,
             seed=0,
@@ -122,7 +138,7 @@ class Synthesizer:
 
     def mahalanobis(self, x0) -> np.ndarray:
         d = self._check(x0) - self.cond_mean
-        return np.sqrt(np.einsum("bi,ij,bj->b", d, self.cond_prec, d))
+        return np.sqrt(np.sum((d @ self.cond_prec) * d, axis=1))
 
     def decode_raw(self, x: np.ndarray, z: np.ndarray | None = None) -> tuple[np.ndarray, ...]:
         """Flat xi (B, D) and t_c (B,) for validated states ``x`` (latent from M unless ``z``)."""
@@ -149,7 +165,7 @@ class Synthesizer:
         qd = np.clip(xi[:, d:].reshape(B, self.H, N_JOINTS).astype(float), -lim.qd_max, lim.qd_max)
         q = np.clip(q, lim.q_lo, lim.q_hi)
         tc = np.maximum(tc.astype(float), 0.05)
-        times = np.stack([time_grid(t, self.grid_cfg) for t in tc])
+        times = tc[:, None] * self._grid_scale + self._grid_offset  # == time_grid, vectorized
         m = self.mahalanobis(x)
         return Reference(q, qd, tc, times, m, m > self.threshold)
 
