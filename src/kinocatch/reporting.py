@@ -53,8 +53,11 @@ def bootstrap_ci(
 def method_summary(df: pd.DataFrame, n_boot: int, seed: int) -> dict:
     """Per method: each Table-I metric with its 95 % bootstrap interval, plus latency.
 
-    Success is over all episodes; force and velocity metrics over episodes with contact
-    (``net_force_n`` / ``peak_velocity_mm_s`` are undefined without one).
+    Success is over all episodes (an unstable episode is a failure).  Peak and net contact
+    force are over the episodes with contact, the peak (rebound) velocity over the successful
+    catches: after a miss it measures the object falling past the hand, not the impact.
+    Episodes flagged unstable (MuJoCo bad-velocity warning) are left out of the force and
+    velocity statistics; their count is reported.
     """
     out = {}
     for name, g in df.groupby("method", sort=False):
@@ -62,9 +65,14 @@ def method_summary(df: pd.DataFrame, n_boot: int, seed: int) -> dict:
         succ = g["success"].to_numpy(dtype=float)
         row["success_rate"], *ci = bootstrap_ci(succ, n_boot, seed)
         row["success_rate_ci95"] = ci
-        touched = g[np.isfinite(g["first_contact_time_s"])]
+        unstable = g["unstable"].to_numpy(dtype=bool) if "unstable" in g else np.zeros(len(g), bool)
+        row["n_unstable"] = int(unstable.sum())
+        stable = g[~unstable]
+        touched = stable[np.isfinite(stable["first_contact_time_s"])]
+        caught = stable[stable["success"].astype(bool)]
         for m in METRICS[1:]:
-            row[m], *ci = bootstrap_ci(touched[m].to_numpy(), n_boot, seed)
+            src = caught if m == "peak_velocity_mm_s" else touched
+            row[m], *ci = bootstrap_ci(src[m].to_numpy(), n_boot, seed)
             row[f"{m}_ci95"] = ci
         lat = g["plan_latency_ms"].to_numpy()
         row["plan_latency_ms"], *ci = bootstrap_ci(lat, n_boot, seed, stat=np.median)
