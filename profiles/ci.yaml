@@ -19,7 +19,7 @@ train:
   n_val_throws: 2
   n_test_throws: 4
 dataset:
-  n_throws: 6
+  n_throws: 12
 manifold:
   enc_hidden: [32]
   dec_hidden: [32, 32]

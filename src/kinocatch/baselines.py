@@ -30,6 +30,15 @@ def _grid_cfg(ds: Dataset) -> DatasetParams:
     )
 
 
+def _safe_cov(cond: np.ndarray) -> np.ndarray:
+    """Condition covariance, regularized (diagonal fallback for very few samples)."""
+    if len(cond) > cond.shape[1]:
+        cov = np.cov(cond.T)
+    else:
+        cov = np.diag(np.maximum(cond.var(axis=0), 1e-6))
+    return cov + 1e-6 * (np.trace(cov) / cov.shape[0] + 1e-12) * np.eye(cov.shape[0])
+
+
 def _check(x0) -> np.ndarray:
     x = np.atleast_2d(np.asarray(x0, dtype=float))
     if x.shape[1:] != (6,) or x.ndim != 2:
@@ -47,8 +56,10 @@ class NearestTrajectory:
         self.xi = ds.xi[idx].astype(np.float64)
         self.t_c = ds.t_c[idx].astype(np.float64)
         cond = ds.cond[idx]
+        if len(idx) == 0:
+            raise ValueError("NearestTrajectory needs at least one stored trajectory")
         self.mean = cond.mean(0)
-        cov = np.cov(cond.T) + 1e-9 * np.eye(6)
+        cov = _safe_cov(cond)
         self.L = np.linalg.cholesky(np.linalg.inv(cov))  # whitening: |L^T (c - mean)|
         self.keys = (cond - self.mean) @ self.L
         self.key_sq = (self.keys**2).sum(1)
