@@ -71,6 +71,8 @@ stages:
       - metrics/env_check.json:
           cache: false
   train_rl:
+    # checkpoints/train_rl/ (git-ignored) is deliberately not an output: DVC leaves it alone,
+    # so an interrupted run resumes from it; a fresh clone does not need it
     cmd: python -m kinocatch.notebook notebooks/01_train_rl.ipynb
     deps:
       - notebooks/01_train_rl.ipynb
@@ -103,9 +105,6 @@ stages:
       - scripted
       - train
     outs:
-      - checkpoints/train_rl:
-          cache: false
-          persist: true       # kept between runs: an interrupted run resumes from it
       - models/policy:
           cache: false
       - notebooks/executed/01_train_rl.ipynb:
