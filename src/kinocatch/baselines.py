@@ -19,17 +19,6 @@ from kinocatch.params import DatasetParams
 from kinocatch.synthesis import Reference
 
 
-def _grid_cfg(ds: Dataset) -> DatasetParams:
-    return DatasetParams(
-        n_throws=1,
-        seed=0,
-        horizon_pre=ds.horizon_pre,
-        horizon_post=ds.horizon_post,
-        post_window_s=ds.post_window_s,
-        retime_tol_rad=1.0,
-    )
-
-
 def _safe_cov(cond: np.ndarray) -> np.ndarray:
     """Condition covariance, regularized (diagonal fallback for very few samples)."""
     if len(cond) > cond.shape[1]:
@@ -64,7 +53,7 @@ class NearestTrajectory:
         self.keys = (cond - self.mean) @ self.L
         self.key_sq = (self.keys**2).sum(1)
         self.H = ds.horizon
-        self.grid = _grid_cfg(ds)
+        self.grid = ds.grid
 
     def lookup(self, x: np.ndarray) -> np.ndarray:
         k = (x - self.mean) @ self.L
@@ -88,7 +77,7 @@ class ConditionalProMP:
         width = 1.0 / (n_basis - 1) if n_basis > 1 else 1.0
         Phi = np.exp(-0.5 * ((s[:, None] - centers[None]) / width) ** 2)
         self.Phi = Phi / Phi.sum(1, keepdims=True)  # (H, n_b), normalized RBFs
-        self.n_basis, self.H, self.grid = n_basis, H, _grid_cfg(ds)
+        self.n_basis, self.H, self.grid = n_basis, H, ds.grid
         xi = ds.xi[idx].astype(np.float64)
         Y = xi.reshape(len(idx), 2, H, N_JOINTS)  # [q | qd] blocks
         pinv = np.linalg.solve(self.Phi.T @ self.Phi + ridge * np.eye(n_basis), self.Phi.T)

@@ -30,6 +30,18 @@ N_JOINTS = 7
 DATASET_VERSION = 1
 
 
+def grid_params(horizon_pre: int, horizon_post: int, post_window_s: float) -> DatasetParams:
+    """The part of DatasetParams that :func:`time_grid` uses, for code holding only a horizon."""
+    return DatasetParams(
+        n_throws=1,
+        seed=0,
+        horizon_pre=horizon_pre,
+        horizon_post=horizon_post,
+        post_window_s=post_window_s,
+        retime_tol_rad=1.0,
+    )
+
+
 def time_grid(t_c: float, cfg: DatasetParams) -> np.ndarray:
     """The ``H = horizon_pre + horizon_post`` sample times of a trajectory intercepting at t_c."""
     pre = np.linspace(0.0, t_c, cfg.horizon_pre)
@@ -116,6 +128,11 @@ class Dataset:
 
     def __len__(self) -> int:
         return int(self.xi.shape[0])
+
+    @property
+    def grid(self) -> DatasetParams:
+        """Time-grid parameters of the stored trajectories (for :func:`time_grid`)."""
+        return grid_params(self.horizon_pre, self.horizon_post, self.post_window_s)
 
     def q_qd(self) -> tuple[np.ndarray, np.ndarray]:
         return unpack(self.xi, self.horizon)

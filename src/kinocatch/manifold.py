@@ -26,7 +26,7 @@ import torch
 from torch import nn
 from tqdm.auto import tqdm
 
-from kinocatch.dataset import N_JOINTS, Dataset
+from kinocatch.dataset import N_JOINTS, Dataset, grid_params, time_grid
 from kinocatch.params import ManifoldParams
 
 FORMAT_VERSION = 1
@@ -231,6 +231,7 @@ class ManifoldModel:
         self.h_pre, self.h_post = config["horizon_pre"], config["horizon_post"]
         self.horizon = self.h_pre + self.h_post
         self.post_window = config["post_window_s"]
+        self.grid = grid_params(self.h_pre, self.h_post, self.post_window)
         self._t = {
             k: torch.as_tensor(np.asarray(v), dtype=torch.float64) for k, v in norm.__dict__.items()
         }
@@ -504,12 +505,10 @@ def limit_violations(
 
 def heldout_metrics(model: ManifoldModel, ds: Dataset, idx: np.ndarray) -> dict:
     """Reconstruction and generation RMSE per channel, t_c error and limit-violation rates."""
-    from kinocatch.dataset import time_grid  # noqa: PLC0415
-
     xi, cond = ds.xi[idx].astype(np.float64), ds.cond[idx]
     q, qd = model.split(torch.as_tensor(xi))
     q, qd = q.numpy(), qd.numpy()
-    grid_cfg = _grid_cfg(model)
+    grid_cfg = model.grid
     out: dict = {"n": int(len(idx))}
     for name, (xh, tch) in (
         ("rec", model.reconstruct(xi, cond)),
@@ -540,16 +539,3 @@ def heldout_metrics(model: ManifoldModel, ds: Dataset, idx: np.ndarray) -> dict:
     v = limit_violations(q, qd, times, model.lim)
     out["data_limit_violation_rate"] = float(v["any"].mean()) if len(idx) else 0.0
     return out
-
-
-def _grid_cfg(model: ManifoldModel):
-    from kinocatch.params import DatasetParams  # noqa: PLC0415
-
-    return DatasetParams(
-        n_throws=1,
-        seed=0,
-        horizon_pre=model.h_pre,
-        horizon_post=model.h_post,
-        post_window_s=model.post_window,
-        retime_tol_rad=1.0,
-    )

@@ -12,7 +12,7 @@ import torch
 
 from kinocatch import geometry
 from kinocatch.dataset import Dataset, time_grid
-from kinocatch.manifold import ManifoldModel, _grid_cfg
+from kinocatch.manifold import ManifoldModel
 
 
 def latent_space_figure(model: ManifoldModel, ds: Dataset, idx: np.ndarray):
@@ -48,7 +48,7 @@ def reconstruction_figure(model: ManifoldModel, ds: Dataset, idx: np.ndarray, jo
     q, qd = (a.numpy() for a in model.split(torch.as_tensor(xi)))
     qr, _ = (a.numpy() for a in model.split(torch.as_tensor(rec)))
     qg, _ = (a.numpy() for a in model.split(torch.as_tensor(gen)))
-    cfg = _grid_cfg(model)
+    cfg = model.grid
     fig, ax = plt.subplots(
         len(k), len(joints), figsize=(4 * len(joints), 2.6 * len(k)), squeeze=False
     )

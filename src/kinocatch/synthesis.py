@@ -18,7 +18,6 @@ import torch
 
 from kinocatch.dataset import N_JOINTS, time_grid
 from kinocatch.manifold import ManifoldModel
-from kinocatch.params import DatasetParams
 from kinocatch.throws import ballistic_state
 
 
@@ -98,30 +97,10 @@ class Synthesizer:
         cov = np.asarray(model.config["cond_cov"]) + 1e-9 * np.eye(6)
         self.cond_mean = np.asarray(model.config["cond_mean"])
         self.cond_prec = np.linalg.inv(cov)
+        self.grid_cfg = model.grid
         # time_grid(t_c) = t_c * scale + offset (pre part scales with t_c, post part shifts)
-        g0, g1 = (
-            time_grid(
-                t,
-                DatasetParams(
-                    n_throws=1,
-                    seed=0,
-                    horizon_pre=model.h_pre,
-                    horizon_post=model.h_post,
-                    post_window_s=model.post_window,
-                    retime_tol_rad=1.0,
-                ),
-            )
-            for t in (0.0, 1.0)
-        )
+        g0, g1 = (time_grid(t, self.grid_cfg) for t in (0.0, 1.0))
         self._grid_offset, self._grid_scale = g0, g1 - g0
-        self.grid_cfg = DatasetParams(
-            n_throws=1,
-            seed=0,
-            horizon_pre=model.h_pre,
-            horizon_post=model.h_post,
-            post_window_s=model.post_window,
-            retime_tol_rad=1.0,
-        )
 
     # ---------------------------------------------------------------------------------------
     def _check(self, x0) -> np.ndarray:
