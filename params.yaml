@@ -190,6 +190,8 @@ manifold:                    # fit_manifold stage (SPEC 6): conditional autoenco
   enc_hidden: [256, 256]
   dec_hidden: [256, 256, 256]
   map_hidden: [128, 128]
+  out_rank: 0                # >0: factor the decoder output layer through a linear rank-k bottleneck
+                             # (3x cheaper decoder; rank 64 measured rec 0.140 / gen 0.164 rad vs 0.070 / 0.139)
   epochs: 150
   batch_size: 256
   lr: 1.0e-3

@@ -10,8 +10,10 @@ from kinocatch.manifold import (
     ManifoldModel,
     channel_weights,
     fit,
+    limit_violations,
     loss_dyn,
     loss_tan,
+    project_limits,
     segment_length,
     split_indices,
     time_steps,
@@ -164,16 +166,33 @@ def test_save_load_round_trip_and_numpy_export(fitted, tmp_path):
     b = m2.generate(ds.cond[:5])
     np.testing.assert_array_equal(a[0], b[0])
     np.testing.assert_array_equal(a[1], b[1])
-    syn = Synthesizer(m2, ood_threshold=4.5)
-    ref = syn.synthesize(ds.cond[:5])
     H = H_PRE + H_POST
-    np.testing.assert_allclose(ref.q.reshape(5, -1), a[0][:, : H * 7], atol=1e-4)
-    np.testing.assert_allclose(ref.t_c, a[1], atol=1e-4)
-    syn64 = Synthesizer(m2, ood_threshold=4.5, dtype=np.float64)
-    np.testing.assert_allclose(
-        syn64.synthesize(ds.cond[:5]).qd.reshape(5, -1), a[0][:, H * 7 :], atol=1e-10
-    )
+    for dtype, tol in ((np.float32, 1e-4), (np.float64, 1e-10)):
+        syn = Synthesizer(m2, ood_threshold=4.5, dtype=dtype)
+        xi, tc, _ = syn.decode_raw(ds.cond[:5])  # the exported network, before projection
+        np.testing.assert_allclose(xi, a[0], atol=tol)
+        np.testing.assert_allclose(tc, a[1], atol=tol)
+    ref = syn.synthesize(ds.cond[:5])
     assert ref.times.shape == (5, H) and ref.q.shape == (5, H, 7)
+    assert not limit_violations(ref.q, ref.qd, ref.times, m2.lim)["any"].any()
+
+
+def test_project_limits_enforces_every_limit_and_keeps_feasible_trajectories():
+    rng = np.random.default_rng(0)
+    times = np.stack([time_grid(t, GRID) for t in (0.55, 0.7, 0.85)])
+    q = rng.uniform(-3, 3, (3, H_PRE + H_POST, 7))
+    qd = rng.normal(0, 3, (3, H_PRE + H_POST, 7))  # breaks velocity and acceleration limits
+    assert limit_violations(q, qd, times, LIM)["any"].all()
+    qp, qdp = project_limits(q.copy(), qd.copy(), times, LIM)
+    v = limit_violations(qp, qdp, times, LIM)
+    assert not any(a.any() for a in v.values())
+    # a feasible trajectory passes unchanged
+    tt = times[:1]
+    qd_ok = 0.5 * np.sin(2 * tt)[..., None] * np.ones(7)
+    q_ok = 0.25 * (1 - np.cos(2 * tt))[..., None] * np.ones(7)
+    q2, qd2 = project_limits(q_ok.copy(), qd_ok.copy(), tt, LIM)
+    np.testing.assert_allclose(qd2, qd_ok, atol=1e-12)
+    np.testing.assert_allclose(q2, q_ok, atol=1e-12)
 
 
 def test_load_errors(tmp_path, fitted):

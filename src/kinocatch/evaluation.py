@@ -57,7 +57,10 @@ def run_episodes(
     and ``variants`` (n names), when given, override the throw and variant of each episode (the
     randomization draws still come from the seed).  ``method`` implements ``make_env(params,
     randomize)``, ``reset(env, obs, info)`` and ``step(env, obs) -> gymnasium step tuple``
-    (see :class:`ScriptedMethod`, :class:`kinocatch.training.PolicyMethod`).  With ``record``
+    (see :class:`ScriptedMethod`, :class:`kinocatch.training.PolicyMethod`).  Planning latency
+    per episode: a method that keeps a ``plan_ms`` list reports its own planning query there
+    (NaN for an episode that added none, e.g. the policy); otherwise ``reset`` is timed.
+    With ``record``
     the arm's measured ``q``/``qdot`` per control step are returned too, as a list of dicts.
     """
     seeds = np.asarray(seeds, dtype=np.int64).reshape(-1)
@@ -80,6 +83,8 @@ def run_episodes(
         if x0s is not None:
             options["x0"] = x0s[k]
         obs, info0 = env.reset(seed=int(seeds[k]), options=options)
+        plans = getattr(method, "plan_ms", None)
+        n_plans = len(plans) if plans is not None else 0
         t0 = time.perf_counter()
         method.reset(env, obs, info0)
         plan_ms = (time.perf_counter() - t0) * 1e3
@@ -97,6 +102,8 @@ def run_episodes(
                 ts.append(base.data.time)
                 qs.append(base.data.qpos[ix.arm_qpos].copy())
                 qds.append(base.data.qvel[ix.arm_dof].copy())
+        if plans is not None:  # the method timed its own planning query (if any this episode)
+            plan_ms = plans[-1] if len(plans) > n_plans else float("nan")
         row = dict(info["metrics"])
         row["success"] = bool(info["is_success"])
         row.update(

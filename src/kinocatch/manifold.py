@@ -107,23 +107,41 @@ def time_steps(t_c: torch.Tensor, h_pre: int, h_post: int, post_window: float) -
 # --------------------------------------------------------------------------------------------
 # networks
 # --------------------------------------------------------------------------------------------
-def mlp(sizes: list[int]) -> nn.Sequential:
+def mlp(sizes: list[int], linear_tail: int = 1) -> nn.Sequential:
+    """Linear layers through ``sizes`` with SiLU after each but the last ``linear_tail``."""
     layers: list[nn.Module] = []
-    for i in range(len(sizes) - 1):
+    n = len(sizes) - 1
+    for i in range(n):
         layers.append(nn.Linear(sizes[i], sizes[i + 1]))
-        if i < len(sizes) - 2:
+        if i < n - linear_tail:
             layers.append(nn.SiLU())
     return nn.Sequential(*layers)
 
 
 class CondAutoencoder(nn.Module):
-    """E(xi, c), G(z, c) (xi and t_c, normalized), M(c)."""
+    """E(xi, c), G(z, c) (xi and t_c, normalized), M(c).
 
-    def __init__(self, dim: int, latent: int, enc: list[int], dec: list[int], cmap: list[int]):
+    ``out_rank`` > 0 factors the decoder's output layer through a linear rank-``out_rank``
+    bottleneck (hidden -> out_rank -> dim + 1, no activation in between): smooth joint
+    trajectories are low-rank, and it cuts the decoder's cost about threefold (synthesis latency).
+    """
+
+    def __init__(
+        self,
+        dim: int,
+        latent: int,
+        enc: list[int],
+        dec: list[int],
+        cmap: list[int],
+        out_rank: int = 0,
+    ):
         super().__init__()
         self.dim, self.latent = dim, latent
         self.enc = mlp([dim + 6, *enc, latent])
-        self.dec = mlp([latent + 6, *dec, dim + 1])
+        if out_rank > 0:
+            self.dec = mlp([latent + 6, *dec, out_rank, dim + 1], linear_tail=2)
+        else:
+            self.dec = mlp([latent + 6, *dec, dim + 1])
         self.cmap = mlp([6, *cmap, latent])
         self.double()
 
@@ -314,6 +332,7 @@ class ManifoldModel:
                 cfg["enc_hidden"],
                 cfg["dec_hidden"],
                 cfg["map_hidden"],
+                cfg.get("out_rank", 0),
             )
             net.load_state_dict(torch.load(path / WEIGHTS_FILE, weights_only=True))
         except Exception as err:
@@ -372,6 +391,7 @@ def fit(
         "enc_hidden": list(cfg.enc_hidden),
         "dec_hidden": list(cfg.dec_hidden),
         "map_hidden": list(cfg.map_hidden),
+        "out_rank": cfg.out_rank,
         "horizon_pre": ds.horizon_pre,
         "horizon_post": ds.horizon_post,
         "post_window_s": ds.post_window_s,
@@ -391,6 +411,7 @@ def fit(
         list(cfg.enc_hidden),
         list(cfg.dec_hidden),
         list(cfg.map_hidden),
+        cfg.out_rank,
     )
     model = ManifoldModel(net, norm, lim, config)
     w = channel_weights(ds.horizon, cfg.w_q, cfg.w_qd)
@@ -488,6 +509,35 @@ def fit(
 # --------------------------------------------------------------------------------------------
 # held-out evaluation
 # --------------------------------------------------------------------------------------------
+def project_limits(
+    q: np.ndarray, qd: np.ndarray, times: np.ndarray, lim: Limits
+) -> tuple[np.ndarray, np.ndarray]:
+    """Project decoded trajectories onto the limits, in place; returns ``(q, qd)``.
+
+    Positions are clipped into the joint range; velocity increments between samples are clipped
+    to ``qdd_max * dt`` and re-accumulated from the first sample, then velocities clipped to
+    ``+-qd_max`` (clipping is 1-Lipschitz, so the acceleration bound survives it).  ``q``, ``qd``
+    (B, H, 7), ``times`` (B, H).  Vectorized: a few passes over the arrays, no loop over time.
+    """
+    np.minimum(q, lim.q_hi, out=q)
+    np.maximum(q, lim.q_lo, out=q)
+    qd_t = qd.transpose(1, 0, 2)  # time-major view: one (B, 7) slab per sample
+    dv = np.subtract(qd_t[1:], qd_t[:-1])  # (H-1, B, 7), C-contiguous
+    amax = (lim.qdd_max * np.diff(times, axis=1)).T[..., None].astype(qd.dtype)
+    np.minimum(dv, amax, out=dv)
+    np.negative(amax, out=amax)
+    np.maximum(dv, amax, out=dv)
+    if qd.shape[0] >= 16:  # slab-wise running sum: SIMD over the batch (np.cumsum is scalar)
+        for k in range(1, dv.shape[0]):
+            dv[k] += dv[k - 1]
+    else:
+        np.cumsum(dv, axis=0, out=dv)
+    np.add(dv, qd_t[:1], out=qd_t[1:])
+    np.minimum(qd, lim.qd_max, out=qd)
+    np.maximum(qd, -lim.qd_max, out=qd)
+    return q, qd
+
+
 def limit_violations(
     q: np.ndarray, qd: np.ndarray, times: np.ndarray, lim: Limits, tol: float = 1e-3
 ) -> dict[str, np.ndarray]:
@@ -528,11 +578,9 @@ def heldout_metrics(model: ManifoldModel, ds: Dataset, idx: np.ndarray) -> dict:
         out[f"{name}_raw_violations_by_kind"] = {
             k: float(a.mean()) for k, a in v.items() if len(idx)
         }
-        # what the synthesis API returns: velocities and positions projected onto the limits
-        lim = model.lim
-        vp = limit_violations(
-            np.clip(qh, lim.q_lo, lim.q_hi), np.clip(qdh, -lim.qd_max, lim.qd_max), times, lim
-        )
+        # what the synthesis API returns: projected onto the position/velocity/acceleration limits
+        qp, qdp = project_limits(qh.copy(), qdh.copy(), times, model.lim)
+        vp = limit_violations(qp, qdp, times, model.lim)
         out[f"{name}_limit_violation_rate"] = float(vp["any"].mean()) if len(idx) else 0.0
         out[f"{name}_violations_by_kind"] = {k: float(a.mean()) for k, a in vp.items() if len(idx)}
     times = np.stack([time_grid(t, grid_cfg) for t in ds.t_c[idx]])

@@ -328,6 +328,7 @@ class ManifoldParams(_Strict):
     enc_hidden: list[PosInt]
     dec_hidden: list[PosInt]
     map_hidden: list[PosInt]
+    out_rank: NonNegInt = 0
     epochs: PosInt
     batch_size: PosInt
     lr: PosFloat

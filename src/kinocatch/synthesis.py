@@ -17,7 +17,7 @@ import numpy as np
 import torch
 
 from kinocatch.dataset import N_JOINTS, time_grid
-from kinocatch.manifold import ManifoldModel
+from kinocatch.manifold import ManifoldModel, project_limits
 from kinocatch.throws import ballistic_state
 
 
@@ -43,29 +43,40 @@ class Reference:
         )
 
 
-def _silu(x: np.ndarray) -> np.ndarray:
-    return x / (1.0 + np.exp(-x))
+def _silu_(x: np.ndarray) -> np.ndarray:
+    """SiLU in place (x / (1 + exp(-x))) with one temporary: the cheapest form in numpy."""
+    t = np.negative(x)
+    np.exp(t, out=t)
+    t += 1.0
+    return np.divide(x, t, out=x)
 
 
-def _layers(seq: torch.nn.Sequential, dtype) -> list[tuple[np.ndarray, np.ndarray]]:
+def _export(seq: torch.nn.Sequential, dtype) -> list[list]:
+    """``[W (in, out), b (out,), activation]`` per linear layer of a Linear/SiLU stack."""
+    mods = list(seq)
     out = []
-    for m in seq:
+    for i, m in enumerate(mods):
         if isinstance(m, torch.nn.Linear):
+            act = i + 1 < len(mods) and not isinstance(mods[i + 1], torch.nn.Linear)
+            if act and not isinstance(mods[i + 1], torch.nn.SiLU):
+                raise TypeError(f"only SiLU activations can be exported, got {mods[i + 1]}")
             out.append(
-                (
-                    m.weight.detach().numpy().T.astype(dtype).copy(),
-                    m.bias.detach().numpy().astype(dtype).copy(),
-                )
+                [
+                    m.weight.detach().numpy().T.astype(np.float64).copy(),
+                    m.bias.detach().numpy().astype(np.float64).copy(),
+                    act,
+                ]
             )
     return out
 
 
-def _forward(layers, x: np.ndarray) -> np.ndarray:
-    for k, (W, b) in enumerate(layers):
-        x = x @ W + b
-        if k < len(layers) - 1:
-            x = _silu(x)
-    return x
+def _forward(layers, h: np.ndarray) -> np.ndarray:
+    for W, b, act in layers:
+        h = h @ W
+        h += b
+        if act:
+            _silu_(h)
+    return h
 
 
 def velocity_frame(v: np.ndarray) -> np.ndarray:
@@ -78,20 +89,39 @@ def velocity_frame(v: np.ndarray) -> np.ndarray:
 
 
 class Synthesizer:
-    """Numpy forward pass of ``xi = G(M(c), c)`` with validation and an OOD flag."""
+    """Numpy forward pass of ``xi = G(M(c), c)`` with validation, limits and an OOD flag.
+
+    At export the normalizations are folded into the weights: the condition's mean/std into the
+    first layers of M and of the decoder (whose first layer is split into its latent and
+    condition parts, so no concatenation at query time), the output's scale/mean into the last
+    decoder layer.  The forward pass then is matmuls, bias adds and in-place SiLUs in ``dtype``.
+    """
 
     def __init__(self, model: ManifoldModel, ood_threshold: float, dtype=np.float32):
         self.model = model
         self.dtype = dtype
         self.threshold = float(ood_threshold)
         n = model.norm
-        self.c_mean = n.c_mean.astype(dtype)
-        self.c_inv_std = (1.0 / n.c_std).astype(dtype)
+        mu, inv = np.asarray(n.c_mean, float), 1.0 / np.asarray(n.c_std, float)
         self.xi_mean = n.xi_mean.astype(dtype)
         self.xi_scale = n.xi_scale.astype(dtype)
-        self.tc_mean, self.tc_std = n.tc_mean, n.tc_std
-        self.map_layers = _layers(model.net.cmap, dtype)
-        self.dec_layers = _layers(model.net.dec, dtype)
+        d = model.config["latent_dim"]
+
+        def fold_in(W, b):  # layer on normalized c -> layer on raw c
+            return inv[:, None] * W, b - (mu * inv) @ W
+
+        cmap = _export(model.net.cmap, np.float64)
+        cmap[0][0], cmap[0][1] = fold_in(cmap[0][0], cmap[0][1])
+        dec = _export(model.net.dec, np.float64)
+        W0, b0, act0 = dec[0]
+        Wc, bc = fold_in(W0[d:], b0)
+        sc = np.concatenate([n.xi_scale, [n.tc_std]])
+        dec[-1][0] = dec[-1][0] * sc[None, :]
+        dec[-1][1] = dec[-1][1] * sc + np.concatenate([n.xi_mean, [n.tc_mean]])
+        cast = [[W.astype(dtype), b.astype(dtype), a] for W, b, a in cmap]
+        self.map_layers = cast
+        self.dec_in = (W0[:d].astype(dtype), Wc.astype(dtype), bc.astype(dtype), act0)
+        self.dec_layers = [[W.astype(dtype), b.astype(dtype), a] for W, b, a in dec[1:]]
         self.D = model.config["dim"]
         self.H = model.horizon
         cov = np.asarray(model.config["cond_cov"]) + 1e-9 * np.eye(6)
@@ -111,7 +141,7 @@ class Synthesizer:
             raise ValueError(
                 f"initial object state must have shape (6,) or (B, 6), got {np.shape(x0)}"
             )
-        if not np.all(np.isfinite(x)):
+        if not np.isfinite(x).all():
             raise ValueError("initial object state contains NaN or inf")
         return x
 
@@ -121,35 +151,41 @@ class Synthesizer:
 
     def decode_raw(self, x: np.ndarray, z: np.ndarray | None = None) -> tuple[np.ndarray, ...]:
         """Flat xi (B, D) and t_c (B,) for validated states ``x`` (latent from M unless ``z``)."""
-        cn = (x.astype(self.dtype) - self.c_mean) * self.c_inv_std
+        xf = x.astype(self.dtype)
         if z is None:
-            z = _forward(self.map_layers, cn)
-        out = _forward(self.dec_layers, np.concatenate([z.astype(self.dtype), cn], axis=1))
-        xi = out[:, : self.D] * self.xi_scale + self.xi_mean
-        tc = out[:, self.D] * self.tc_std + self.tc_mean
-        return xi, tc, z
+            z = _forward(self.map_layers, xf)
+        Wz, Wc, bc, act = self.dec_in
+        h = z.astype(self.dtype) @ Wz
+        h += xf @ Wc
+        h += bc
+        if act:
+            _silu_(h)
+        out = _forward(self.dec_layers, h)
+        return out[:, : self.D], out[:, self.D], z
 
     def fast_xi(self, x0: np.ndarray) -> np.ndarray:
-        """The bare hot path for one validated state (6,): flat xi, no checks (benchmarks)."""
-        cn = (x0.astype(self.dtype) - self.c_mean) * self.c_inv_std
-        z = _forward(self.map_layers, cn[None])
-        return _forward(self.dec_layers, np.concatenate([z, cn[None]], axis=1))
+        """The bare network for one validated state (6,): flat xi and t_c, no checks."""
+        return self.decode_raw(x0[None])[0]
 
     def _reference(self, x: np.ndarray, xi: np.ndarray, tc: np.ndarray) -> Reference:
         B = x.shape[0]
         d = self.H * N_JOINTS
-        q = xi[:, :d].reshape(B, self.H, N_JOINTS).astype(float)
-        # project onto the joint limits: velocities to +-qd_max, positions into the range
-        lim = self.model.lim
-        qd = np.clip(xi[:, d:].reshape(B, self.H, N_JOINTS).astype(float), -lim.qd_max, lim.qd_max)
-        q = np.clip(q, lim.q_lo, lim.q_hi)
+        # contiguous copies: the projection's passes run ~3x faster than on strided views
+        q = np.ascontiguousarray(xi[:, :d]).reshape(B, self.H, N_JOINTS)
+        qd = np.ascontiguousarray(xi[:, d:]).reshape(B, self.H, N_JOINTS)
         tc = np.maximum(tc.astype(float), 0.05)
         times = tc[:, None] * self._grid_scale + self._grid_offset  # == time_grid, vectorized
-        m = self.mahalanobis(x)
+        project_limits(q, qd, times, self.model.lim)
+        dx = x - self.cond_mean
+        m = np.sqrt(np.sum((dx @ self.cond_prec) * dx, axis=1))
         return Reference(q, qd, tc, times, m, m > self.threshold)
 
     def synthesize(self, x0) -> Reference:
-        """Reference trajectory (or a batch) for initial object state(s) ``x0`` (6,) / (B, 6)."""
+        """Reference trajectory (or a batch) for initial object state(s) ``x0`` (6,) / (B, 6).
+
+        ``q``, ``qd`` come back in ``dtype`` (float32 by default), projected onto the joint
+        position, velocity and acceleration limits (:func:`kinocatch.manifold.project_limits`).
+        """
         x = self._check(x0)
         xi, tc, _ = self.decode_raw(x)
         return self._reference(x, xi, tc)

@@ -373,6 +373,7 @@ class PolicyMethod:
 
     def __init__(self, model: PPO, vecnorm: VecNormalize, params: Params):
         self.model, self.vecnorm, self.params = model, vecnorm, params
+        self.plan_ms: list[float] = []  # the policy plans nothing (latency reported as NaN)
 
     @classmethod
     def load(cls, policy_dir: str | Path, params: Params) -> PolicyMethod:
