@@ -382,6 +382,7 @@ stages:
       - metrics/manifold.json
       - metrics/eval.json
       - metrics/sensitivity.json
+      - benchmarks/results/synthesis.json  # read for the latency claim (written by make bench)
       - tables/table1.md
       - notebooks/executed/00_env_check.ipynb
       - notebooks/executed/01_train_rl.ipynb

@@ -93,6 +93,13 @@ def test_every_method_runs_one_episode_with_valid_metrics(artifacts):
         assert isinstance(bool(r["success"]), bool)
         assert r["peak_contact_force_n"] >= 0 and r["duration_s"] > 0
         assert not r["unstable"]
+        # latency = the method's own planning query; the policy plans nothing
+        if name == "baseline":
+            assert np.isnan(r["plan_latency_ms"])
+        else:
+            assert np.isfinite(r["plan_latency_ms"]) and r["plan_latency_ms"] > 0
+        if name == "ours":
+            assert r["plan_latency_ms"] == meth.plan_ms[-1]
         rows.append(df)
     assert len(methods["online_opt"].planner.solve_times_ms) == 1
     assert len(methods["ours"].plan_ms) == 1 and len(methods["ours_replan"].replan_ms) > 0
