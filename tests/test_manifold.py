@@ -1,9 +1,10 @@
 import numpy as np
 import pytest
 import torch
+from conftest import analytic_dataset
 
 from kinocatch import geometry
-from kinocatch.dataset import Dataset, pack, time_grid
+from kinocatch.dataset import Dataset, time_grid
 from kinocatch.manifold import (
     CondAutoencoder,
     Limits,
@@ -38,28 +39,13 @@ def synthetic_dataset(n=120, seed=0) -> Dataset:
     """Trajectories that depend smoothly on a 6-D condition (analytic q and qdot)."""
     rng = np.random.default_rng(seed)
     cond = rng.normal(size=(n, 6)) * 0.3 + np.array([2.5, 0, 1.1, -4, 0, 1.5])
-    xi, tc = [], []
-    for c in cond:
-        t_c = 0.7 + 0.05 * (c[0] - 2.5)
-        t = time_grid(t_c, GRID)
+    w = np.linspace(1.0, 2.0, 7)
+
+    def trajectory(c, t):
         amp = 0.3 + 0.1 * np.tanh(c[:6].sum() - 1.1)
-        w = np.linspace(1.0, 2.0, 7)
-        q = amp * np.sin(w * t[:, None] + c[1])
-        qd = amp * w * np.cos(w * t[:, None] + c[1])
-        xi.append(pack(q, qd))
-        tc.append(t_c)
-    return Dataset(
-        xi=np.asarray(xi, np.float32),
-        cond=cond,
-        t_c=np.asarray(tc),
-        variant_id=np.zeros(n, np.int64),
-        mass_kg=np.full(n, 0.05),
-        seed=np.arange(n),
-        variants=["sphere_larger"],
-        horizon_pre=H_PRE,
-        horizon_post=H_POST,
-        post_window_s=0.3,
-    )
+        return amp * np.sin(w * t[:, None] + c[1]), amp * w * np.cos(w * t[:, None] + c[1])
+
+    return analytic_dataset(cond, GRID, lambda c: 0.7 + 0.05 * (c[0] - 2.5), trajectory)
 
 
 @pytest.fixture(scope="module")
@@ -179,13 +165,14 @@ def test_save_load_round_trip_and_numpy_export(fitted, tmp_path):
 
 def test_project_limits_enforces_every_limit_and_keeps_feasible_trajectories():
     rng = np.random.default_rng(0)
-    times = np.stack([time_grid(t, GRID) for t in (0.55, 0.7, 0.85)])
-    q = rng.uniform(-3, 3, (3, H_PRE + H_POST, 7))
-    qd = rng.normal(0, 3, (3, H_PRE + H_POST, 7))  # breaks velocity and acceleration limits
-    assert limit_violations(q, qd, times, LIM)["any"].all()
-    qp, qdp = project_limits(q.copy(), qd.copy(), times, LIM)
-    v = limit_violations(qp, qdp, times, LIM)
-    assert not any(a.any() for a in v.values())
+    for B in (3, 32):  # both code paths: np.cumsum (small batches) and the slab-wise sum
+        times = np.stack([time_grid(t, GRID) for t in rng.uniform(0.55, 0.85, B)])
+        q = rng.uniform(-3, 3, (B, H_PRE + H_POST, 7))
+        qd = rng.normal(0, 3, (B, H_PRE + H_POST, 7))  # breaks velocity and acceleration limits
+        assert limit_violations(q, qd, times, LIM)["any"].all()
+        qp, qdp = project_limits(q.copy(), qd.copy(), times, LIM)
+        v = limit_violations(qp, qdp, times, LIM)
+        assert not any(a.any() for a in v.values())
     # a feasible trajectory passes unchanged
     tt = times[:1]
     qd_ok = 0.5 * np.sin(2 * tt)[..., None] * np.ones(7)

@@ -5,8 +5,8 @@ import json
 import numpy as np
 import pandas as pd
 import pytest
+from conftest import analytic_dataset
 
-from kinocatch import dataset as kd
 from kinocatch import training
 from kinocatch.evaluation import episode_seeds, run_episodes
 from kinocatch.manifold import Limits, fit, split_indices
@@ -42,27 +42,13 @@ def _dataset(params, n=60, seed=0):
             rng.uniform(1, 3, n),
         ]
     )
-    xi, tc = [], []
-    for c in cond:
-        t_c = 0.6 + 0.05 * (c[0] - 2.5)
-        t = kd.time_grid(t_c, D)
+
+    def trajectory(c, t):
         a = 0.2 * (c[1] + 1)
-        q = home + a * np.sin(2 * t)[:, None] * np.ones(7)
-        qd = a * 2 * np.cos(2 * t)[:, None] * np.ones(7)
-        xi.append(kd.pack(q, qd))
-        tc.append(t_c)
-    return kd.Dataset(
-        xi=np.asarray(xi, np.float32),
-        cond=cond,
-        t_c=np.asarray(tc),
-        variant_id=np.zeros(n, np.int64),
-        mass_kg=np.full(n, 0.05),
-        seed=np.arange(n),
-        variants=["sphere_larger"],
-        horizon_pre=D.horizon_pre,
-        horizon_post=D.horizon_post,
-        post_window_s=D.post_window_s,
-    )
+        ones = np.ones(7)
+        return home + a * np.sin(2 * t)[:, None] * ones, a * 2 * np.cos(2 * t)[:, None] * ones
+
+    return analytic_dataset(cond, D, lambda c: 0.6 + 0.05 * (c[0] - 2.5), trajectory)
 
 
 @pytest.fixture(scope="module")
