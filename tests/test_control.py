@@ -75,3 +75,44 @@ def test_stiffness_drops_in_soft_zone_and_on_contact(env, params):
     np.testing.assert_allclose(env.model.actuator_biasprm[ix.kp_act, 1], -k0 * c.soft_scale)
     env.reset(seed=0, options={"throw": FAR, "validate_throw": False})
     np.testing.assert_allclose(env.model.actuator_gainprm[ix.kp_act, 0], k0)  # restored at reset
+
+
+def _feasible_reference(params):
+    home = np.asarray(params.env.arm.home_q)
+    t = np.linspace(0, 1.0, 51)  # control grid (dt = 0.02 s)
+    amp, w = 0.25, 2 * np.pi * 0.8
+    q = home + amp * (1 - np.cos(w * t))[:, None] * np.ones(7) * 0.5
+    qd = amp * w * np.sin(w * t)[:, None] * np.ones(7) * 0.5
+    return t, q, qd
+
+
+def test_joint_target_follows_a_feasible_reference_exactly(env, params):
+    """On the control clock the commanded joint target is the reference itself."""
+    t, q, qd = _feasible_reference(params)
+    ctrl = CompliantController(params.control, stiff=True)
+    env.reset(seed=0, options={"throw": FAR, "validate_throw": False})
+    ctrl.reset(env, t, q, qd, t_c=10.0)
+    far_obj = np.array([5.0, 5.0, 5.0, 0, 0, 0])
+    errs = []
+    for _ in range(40):
+        ctrl.step(env, far_obj)
+        q_ref, _ = ctrl.reference_at(env.command_time)
+        errs.append(np.abs(q_ref - env.q_target).max())
+    assert max(errs) < 1e-9
+
+
+def test_joint_target_starting_late_catches_up(env, params):
+    """Planning after a few steps: the target starts behind the reference and catches up."""
+    t, q, qd = _feasible_reference(params)
+    ctrl = CompliantController(params.control, stiff=True)
+    env.reset(seed=0, options={"throw": FAR, "validate_throw": False})
+    far_obj = np.array([5.0, 5.0, 5.0, 0, 0, 0])
+    for _ in range(8):  # hold the start pose while the reference moves on
+        env.step_command(env.q_target, 0.0)
+    ctrl.reset(env, t, q, qd, t_c=10.0)
+    errs = []
+    for _ in range(35):
+        ctrl.step(env, far_obj)
+        q_ref, _ = ctrl.reference_at(env.command_time)
+        errs.append(np.abs(q_ref - env.q_target).max())
+    assert errs[0] > 0.02 and max(errs[-5:]) < 2e-3, np.round(errs, 4)

@@ -134,3 +134,15 @@ def test_linear_resampling_keeps_velocity_and_acceleration_bounds():
     assert np.abs(np.diff(qd_h, axis=0) / np.diff(g)[:, None]).max() <= 20.0 + 1e-6
     q_back, _ = kd.retime(q_h, qd_h, 0.66, cfg, t[t <= 0.96])
     assert np.abs(q_back - q[t <= 0.96]).max() < cfg.retime_tol_rad
+
+
+def test_contact_time_is_mapped_onto_the_control_clock():
+    """With physics step times recorded, t_c is converted to the control clock of ``t``."""
+    df, trajs = _episodes()
+    shifted = []
+    for tr in trajs:
+        tr = dict(tr)
+        tr["t_phys"] = np.asarray(tr["t"]) * 1.05  # physics ran 5 % slower than the clock
+        shifted.append(tr)
+    ds = kd.build(df, shifted, CFG, ["sphere_larger", "box_smaller"])
+    np.testing.assert_allclose(ds.t_c, df.loc[df["success"], "first_contact_time_s"] / 1.05)

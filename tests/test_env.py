@@ -112,3 +112,23 @@ def test_no_instability_over_random_episodes(params):
             _, _, te, tr, info = e.step(rng.uniform(-1, 1, ACT_DIM))
             done = te or tr
         assert not info["metrics"]["unstable"]
+
+
+def test_estimate_bias_shifts_every_object_estimate(params):
+    e = CatchEnv(params, variants=["sphere_larger"], randomize=False)
+    obs0, info = e.reset(seed=3)
+    delta = np.array([0.03, -0.02, 0.01, 0.2, -0.1, 0.05])
+    e.set_estimate_bias(delta)
+    obs1, _ = e.reset(seed=3)
+    np.testing.assert_allclose(obs1[:6] - obs0[:6], delta, atol=1e-6)  # t = 0
+    a = np.zeros(ACT_DIM)
+    o_a = e.step(a)[0]
+    e.set_estimate_bias(np.zeros(6))
+    e.reset(seed=3)
+    o_b = e.step(a)[0]
+    t = e.data.time
+    shift = np.r_[delta[:3] + delta[3:] * t, delta[3:]]
+    np.testing.assert_allclose(o_a[:6] - o_b[:6], shift, atol=1e-5)
+    with pytest.raises(ValueError, match="estimate bias"):
+        e.set_estimate_bias([np.nan] * 6)
+    e.close()

@@ -109,6 +109,21 @@ def test_run_episodes_given_states_and_variants(params):
         run_episodes(params, ScriptedMethod(params), seeds, x0s=x0s[:1], progress=False)
 
 
+def test_run_episodes_calls_on_step_after_reset_and_every_step(params):
+    calls = []
+    df, trajs = run_episodes(
+        params,
+        ScriptedMethod(params),
+        episode_seeds(2, 8),
+        record=True,
+        progress=False,
+        on_step=lambda k, env: calls.append((k, env.unwrapped.steps)),
+    )
+    for k in range(2):
+        steps = [s for kk, s in calls if kk == k]
+        assert steps == list(range(len(steps))) and len(steps) == len(trajs[k]["t"])
+
+
 def test_action_modes_step(params):
     from kinocatch.actions import wrap_action_mode
     from kinocatch.env import CatchEnv

@@ -40,6 +40,11 @@ def write_video(path, frames: list[np.ndarray], fps: int = 25) -> Path:
     return path
 
 
+def _plain(v):
+    v = v.item() if isinstance(v, np.generic) else v
+    return None if isinstance(v, float) and not np.isfinite(v) else v
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="kinocatch", description=__doc__.split("\n")[0])
     ap.add_argument("--method", default="ours", help="ours, baseline, ours_replan, ... (SPEC 8)")
@@ -60,6 +65,7 @@ def main(argv: list[str] | None = None) -> int:
     os.environ.setdefault("MUJOCO_GL", "egl")
 
     from kinocatch import dataset as kd
+    from kinocatch.evaluation import run_episodes
     from kinocatch.methods import build_methods
     from kinocatch.params import REPO_ROOT, load_params
 
@@ -69,25 +75,21 @@ def main(argv: list[str] | None = None) -> int:
     env = method.make_env(
         params, randomize=not args.no_randomization, render_mode="rgb_array" if args.video else None
     )
-    options = {}
-    if args.variant:
-        options["variant"] = args.variant
-    if args.x0 is not None:
-        options["x0"] = np.asarray(args.x0)
-    obs, info0 = env.reset(seed=args.seed, options=options)
-    method.reset(env, obs, info0)
-    frames, done, info = [], False, {}
-    while not done:
-        obs, _, term, trunc, info = method.step(env, obs)
-        done = term or trunc
-        if args.video:
-            frames.append(env.render())
-    metrics = dict(info["metrics"])
-    metrics["success"] = bool(info["is_success"])
-    metrics["method"] = args.method
-    metrics["x0"] = [float(v) for v in info0["x0"]]
-    plan = getattr(method, "plan_ms", None)
-    metrics["plan_latency_ms"] = plan[-1] if plan else None
+    frames: list[np.ndarray] = []
+    df = run_episodes(
+        params,
+        method,
+        [args.seed],
+        x0s=None if args.x0 is None else np.asarray([args.x0]),
+        variants=None if args.variant is None else [args.variant],
+        env=env,
+        progress=False,
+        on_step=(lambda _k, e: frames.append(e.render())) if args.video else None,
+    )
+    row = df.iloc[0].to_dict()
+    x0 = [float(row.pop(f"x0_{i}")) for i in range(6)]
+    metrics = {k: _plain(v) for k, v in row.items()}  # NaN (e.g. nothing planned) -> null
+    metrics["x0"] = x0
     print(json.dumps(metrics, indent=2, default=float))
     if args.video:
         step = max(1, round(1.0 / (env.unwrapped.dt * args.fps)))

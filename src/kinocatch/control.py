@@ -3,8 +3,16 @@
 The arm's joint servos are MuJoCo position + velocity actuators with gravity compensation
 (``actuatorgravcomp``), torque-limited by ``actfrcrange``; MuJoCo evaluates
 ``tau = K (q_ref - q) + D (qdot_ref - qdot) + g(q)`` at every physics substep.  This controller
-feeds them the reference at the control rate (through the env's velocity/acceleration-limited
-command path) and schedules K and D by the perceived object-palm distance and by contact:
+feeds them the reference at the control rate and schedules K and D by the perceived object-palm
+distance and by contact.
+
+Tracking: the reference is a function of the env's control clock (seconds since launch, one
+control period per step; :attr:`kinocatch.env.CatchEnv.command_time`).  Each step commands the
+reference's motion over the next period as feed-forward plus a correction of the current
+joint-target error, both through the env's velocity/acceleration limiter
+(:meth:`kinocatch.env.CatchEnv.step_command`): on a feasible reference the joint target follows
+it exactly, and a target that starts behind (planning after a few observations) catches up as
+fast as the limits allow.  The stiffness schedule:
 
 * stiff (K = nominal) while the object is far;
 * from ``soft_outer_m`` to ``soft_inner_m`` the stiffness ramps down to ``soft_scale`` x nominal,
@@ -92,6 +100,7 @@ class CompliantController:
         m.actuator_biasprm[ix.kv_act, 2] = self._kv_bias * d
 
     def synergy(self, env, dist: float, t: float, t_contact: float | None) -> float:
+        """Finger synergy target; ``t`` on the reference's (control) clock."""
         c, h = self.cfg, env.params.env.hand
         close = t_contact is not None or dist < c.close_distance_m or t >= self.t_c - c.close_lead_s
         return h.closed_synergy if close else c.preshape_synergy
@@ -99,11 +108,14 @@ class CompliantController:
     def step(self, env, obj_est: np.ndarray):
         """One control step; ``obj_est`` is the perceived object state (obs[:6])."""
         t = env.data.time
+        tc = env.command_time
         palm, _ = env.palm_pose()
         dist = float(np.linalg.norm(np.asarray(obj_est[:3], dtype=float) - palm))
         t_contact = env.rec.first_contact_t
         s = self.stiffness_scale(dist, t, t_contact)
         self._apply_gains(env, s)
         self.scale_log.append(s)
-        q, qd = self.reference_at(t + env.dt)
-        return env.step_command(q, self.synergy(env, dist, t, t_contact), qd)
+        q_now, _ = self.reference_at(tc)
+        q_next, _ = self.reference_at(tc + env.dt)
+        syn = self.synergy(env, dist, tc, t_contact)
+        return env.step_command(q_now, syn, (q_next - q_now) / env.dt)

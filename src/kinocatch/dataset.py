@@ -10,6 +10,11 @@ grid (:func:`retime`); the round trip is tested.
 
 A sample is ``xi = [q_1..q_H, qdot_1..qdot_H]`` (``D = 14 H``, each ``q_h`` a 7-vector), the
 condition ``x_o0`` (6), ``t_c``, variant id, mass and the episode seed.
+
+Times are on the env's control clock (:attr:`kinocatch.env.CatchEnv.command_time`: one control
+period per step), the clock on which the joint-target limiter, and so the recorded reference,
+advances; the physics time of a step varies with the timing jitter.  ``t_c`` (first contact, a
+physics time) is mapped onto the control clock by interpolating the step times.
 """
 
 from __future__ import annotations
@@ -27,7 +32,7 @@ from scipy.interpolate import CubicHermiteSpline
 from kinocatch.params import DatasetParams
 
 N_JOINTS = 7
-DATASET_VERSION = 1
+DATASET_VERSION = 2  # 2: times on the control clock (1: physics time)
 
 
 def grid_params(horizon_pre: int, horizon_post: int, post_window_s: float) -> DatasetParams:
@@ -158,6 +163,8 @@ def build(
         if not bool(row["success"]):
             continue
         t_c = float(row["first_contact_time_s"])
+        if "t_phys" in tr:  # physics time of first contact -> the control clock of tr["t"]
+            t_c = float(np.interp(t_c, tr["t_phys"], tr["t"]))
         q_h, qd_h = resample(tr["t"], tr["q"], tr["qd"], t_c, cfg)
         xi.append(pack(q_h, qd_h))
         cond.append([row[f"x0_{i}"] for i in range(6)])
@@ -309,7 +316,8 @@ class CommandRecorder:
     ``qd_ref`` the env's limiter produced (velocity <= the joint velocity limit, acceleration <=
     the acceleration limit by construction): the reference a controller tracks to reproduce the
     catch, not the measured joint motion, which overshoots the velocity limit by 5-10 % under
-    the servos and is jolted at impact.  ``trajs[k]`` holds ``t``, ``q``, ``qd`` of episode k.
+    the servos and is jolted at impact.  ``trajs[k]`` holds ``t`` (control clock), ``t_phys``
+    (physics time), ``q``, ``qd`` of episode k.
     """
 
     def __init__(self, method):
@@ -322,13 +330,14 @@ class CommandRecorder:
 
     def _add(self, base) -> None:
         tr = self.trajs[-1]
-        tr["t"].append(base.data.time)
+        tr["t"].append(base.command_time)
+        tr["t_phys"].append(base.data.time)
         tr["q"].append(base.q_target.copy())
         tr["qd"].append(base.qd_ref.copy())
 
     def reset(self, env, obs, info) -> None:
         self.method.reset(env, obs, info)
-        self.trajs.append({"t": [], "q": [], "qd": []})
+        self.trajs.append({"t": [], "t_phys": [], "q": [], "qd": []})
         self._add(env.unwrapped)
 
     def step(self, env, obs):

@@ -111,10 +111,33 @@ class CatchEnv(gym.Env):
         self.observation_space = spaces.Box(-np.inf, np.inf, shape=(OBS_DIM,), dtype=np.float32)
         self.scene = self.scenes[names[0]]
         self._res6 = np.zeros(6)
+        # launch-state error of the perception (zero: none); see set_estimate_bias
+        self.estimate_bias = np.zeros(6)
 
     # ------------------------------------------------------------------------------------
     # accessors
     # ------------------------------------------------------------------------------------
+    @property
+    def command_time(self) -> float:
+        """Seconds since launch on the control clock (control steps x control period).
+
+        The joint-target limiter advances by one control period per step, while the physics
+        time of a step varies with the timing jitter; timed references are indexed by this clock.
+        """
+        return self.steps * self.dt
+
+    def set_estimate_bias(self, delta) -> None:
+        """Bias every object estimate as if the object had been launched from ``x_o0 + delta``.
+
+        The perceived state is shifted by the ballistic propagation of ``delta`` (position
+        ``delta_p + delta_v t``, velocity ``delta_v``); used by the sensitivity analysis (SPEC 9).
+        Persists across resets; zeros remove it.
+        """
+        d = np.asarray(delta, dtype=float).reshape(-1)
+        if d.shape != (6,) or not np.all(np.isfinite(d)):
+            raise ValueError(f"estimate bias must be 6 finite numbers, got {delta!r}")
+        self.estimate_bias = d
+
     @property
     def model(self) -> mujoco.MjModel:
         return self.scene.model
@@ -236,7 +259,7 @@ class CatchEnv(gym.Env):
         self._last_contact = (False, False, False)
         self._near = False
         self.unstable = False
-        obs = self._observe(*self.obs_rand.observe(self._proprio(), self.object_state()))
+        obs = self._perceive(self.object_state())
         return obs, {"variant": name, "x0": throw.x0, "mass": mass}
 
     def _write_ctrl(self, cmd: np.ndarray) -> None:
@@ -382,7 +405,7 @@ class CatchEnv(gym.Env):
             self.reward_sums[k] = self.reward_sums.get(k, 0.0) + v
         self._last_contact = (hand, arm, floor)
 
-        obs = self._observe(*self.obs_rand.observe(self._proprio(), obj))
+        obs = self._perceive(obj)
         info: dict[str, Any] = {"stage": stage, "peak_force_n": peak}
         if metrics is not None:
             metrics["max_joint_torque_nm"] = self.rec.max_torque_nm
@@ -396,6 +419,15 @@ class CatchEnv(gym.Env):
     # ------------------------------------------------------------------------------------
     # observation
     # ------------------------------------------------------------------------------------
+    def _perceive(self, obj: np.ndarray) -> np.ndarray:
+        """The observation after one more control step: noisy/delayed perception, then features."""
+        proprio, est = self.obs_rand.observe(self._proprio(), obj)
+        d = self.estimate_bias
+        if d.any():
+            t = self.data.time
+            est = est + np.concatenate([d[:3] + d[3:] * t, d[3:]])
+        return self._observe(proprio, est)
+
     def _observe(self, proprio: np.ndarray, obj_est: np.ndarray) -> np.ndarray:
         palm, normal = self.palm_pose()
         palm_vel = self.palm_velocity()

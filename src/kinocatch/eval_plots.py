@@ -9,22 +9,26 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
+from kinocatch.evaluation import run_episodes
+
 METHOD_COLORS = {"baseline": "tab:red", "ours": "tab:blue"}
 
 
 def record_episode(method, env, seed: int, render: bool = False, n_frames: int = 0):
-    """Run one episode; return (info, substep record arrays, frames at evenly spaced times)."""
-    obs, info0 = env.reset(seed=int(seed))
-    method.reset(env, obs, info0)
+    """Run one episode through ``run_episodes``.
+
+    Returns (its metrics row, the substep record arrays, frames at evenly spaced times).
+    """
     base = env.unwrapped
     frames, times = [], []
-    done, info = False, {}
-    while not done:
-        obs, _, term, trunc, info = method.step(env, obs)
-        done = term or trunc
-        if render:
-            frames.append(env.render())
-            times.append(base.data.time)
+
+    def grab(_k, e) -> None:
+        frames.append(e.render())
+        times.append(base.data.time)
+
+    df = run_episodes(
+        base.params, method, [seed], env=env, progress=False, on_step=grab if render else None
+    )
     rec = base.rec.arrays()
     rec["first_contact_t"] = base.rec.first_contact_t
     if render and n_frames:
@@ -32,7 +36,7 @@ def record_episode(method, env, seed: int, render: bool = False, n_frames: int =
         want = np.linspace(t_c - 0.25, t_c + 0.45, n_frames)
         pick = [int(np.argmin(np.abs(np.asarray(times) - w))) for w in want]
         frames = [(frames[k], times[k]) for k in pick]
-    return info, rec, frames
+    return df.iloc[0].to_dict(), rec, frames
 
 
 def _aligned(records: list[dict], key: str, anchor: str, window: tuple[float, float], n=200):

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 
 import mujoco
 import numpy as np
@@ -50,6 +51,7 @@ def run_episodes(
     progress: bool = True,
     env=None,
     desc: str | None = None,
+    on_step: Callable[[int, object], None] | None = None,
 ):
     """Run ``method`` on seeded episodes; one row of SPEC 3.7 metrics per episode.
 
@@ -60,8 +62,10 @@ def run_episodes(
     (see :class:`ScriptedMethod`, :class:`kinocatch.training.PolicyMethod`).  Planning latency
     per episode: a method that keeps a ``plan_ms`` list reports its own planning query there
     (NaN for an episode that added none, e.g. the policy); otherwise ``reset`` is timed.
-    With ``record``
-    the arm's measured ``q``/``qdot`` per control step are returned too, as a list of dicts.
+    With ``record`` the arm's measured ``q``/``qdot`` per control step are returned too, as a
+    list of dicts.  ``on_step(k, env)``, when given, is called after episode k's reset and after
+    each of its steps (rendering frames, logging); an env passed as ``env`` is left open, so
+    ``env.unwrapped.rec`` still holds the last episode's substep record afterwards.
     """
     seeds = np.asarray(seeds, dtype=np.int64).reshape(-1)
     n = seeds.size
@@ -89,19 +93,19 @@ def run_episodes(
         method.reset(env, obs, info0)
         plan_ms = (time.perf_counter() - t0) * 1e3
         ix = base.scene.ix
-        ts, qs, qds = (
-            [base.data.time],
-            [base.data.qpos[ix.arm_qpos].copy()],
-            [base.data.qvel[ix.arm_dof].copy()],
-        )
+        ts, qs, qds = [], [], []
         done, info = False, {}
-        while not done:
-            obs, _, term, trunc, info = method.step(env, obs)
-            done = term or trunc
+        while True:  # observe the state after the reset and after every step
             if record:
                 ts.append(base.data.time)
                 qs.append(base.data.qpos[ix.arm_qpos].copy())
                 qds.append(base.data.qvel[ix.arm_dof].copy())
+            if on_step is not None:
+                on_step(k, env)
+            if done:
+                break
+            obs, _, term, trunc, info = method.step(env, obs)
+            done = term or trunc
         if plans is not None:  # the method timed its own planning query (if any this episode)
             plan_ms = plans[-1] if len(plans) > n_plans else float("nan")
         row = dict(info["metrics"])

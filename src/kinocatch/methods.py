@@ -133,7 +133,7 @@ class OnlineOptMethod(ReferenceMethod):
 
     def _plan(self, base, x0: np.ndarray):
         q0 = base.data.qpos[base.scene.ix.arm_qpos].copy()
-        ref, _ = self.planner.plan(x0, q0, base.scene.variant.bounding_radius, base.data.time)
+        ref, _ = self.planner.plan(x0, q0, base.scene.variant.bounding_radius, base.command_time)
         return ref
 
 

@@ -21,27 +21,22 @@ from kinocatch.params import Params
 
 
 class PerturbedPerception(gym.Wrapper):
-    """Shifts the perceived object state by a per-episode launch-state error (see module)."""
+    """Draws a per-episode launch-state error and hands it to the env's perception (see module).
+
+    The error goes through :meth:`kinocatch.env.CatchEnv.set_estimate_bias`, so every object
+    estimate of the episode (the first observation included) carries it.
+    """
 
     def __init__(self, env: gym.Env, level: float, pos_max_m: float, vel_max_m_s: float, salt: int):
         super().__init__(env)
         self.level, self.pos_max, self.vel_max, self.salt = level, pos_max_m, vel_max_m_s, salt
         self.delta = np.zeros(6)
-        base = env.unwrapped
-        orig = base.obs_rand.observe
-
-        def observe(proprio, obj):
-            p, est = orig(proprio, obj)
-            t = base.data.time
-            shift = np.concatenate([self.delta[:3] + self.delta[3:] * t, self.delta[3:]])
-            return p, est + shift
-
-        base.obs_rand.observe = observe
 
     def reset(self, *, seed=None, options=None):
         rng = np.random.default_rng([int(seed or 0), self.salt])
         u = rng.uniform(-1.0, 1.0, 6)
         self.delta = self.level * u * np.r_[[self.pos_max] * 3, [self.vel_max] * 3]
+        self.env.unwrapped.set_estimate_bias(self.delta)
         return self.env.reset(seed=seed, options=options)
 
 

@@ -145,9 +145,13 @@ class Synthesizer:
             raise ValueError("initial object state contains NaN or inf")
         return x
 
-    def mahalanobis(self, x0) -> np.ndarray:
-        d = self._check(x0) - self.cond_mean
+    def _mahalanobis(self, x: np.ndarray) -> np.ndarray:
+        d = x - self.cond_mean
         return np.sqrt(np.sum((d @ self.cond_prec) * d, axis=1))
+
+    def mahalanobis(self, x0) -> np.ndarray:
+        """Mahalanobis distance (B,) of initial state(s) from the training conditions."""
+        return self._mahalanobis(self._check(x0))
 
     def decode_raw(self, x: np.ndarray, z: np.ndarray | None = None) -> tuple[np.ndarray, ...]:
         """Flat xi (B, D) and t_c (B,) for validated states ``x`` (latent from M unless ``z``)."""
@@ -164,7 +168,7 @@ class Synthesizer:
         return out[:, : self.D], out[:, self.D], z
 
     def fast_xi(self, x0: np.ndarray) -> np.ndarray:
-        """The bare network for one validated state (6,): flat xi and t_c, no checks."""
+        """The bare network for one validated state (6,): the flat xi (1, D) only, no checks."""
         return self.decode_raw(x0[None])[0]
 
     def _reference(self, x: np.ndarray, xi: np.ndarray, tc: np.ndarray) -> Reference:
@@ -176,8 +180,7 @@ class Synthesizer:
         tc = np.maximum(tc.astype(float), 0.05)
         times = tc[:, None] * self._grid_scale + self._grid_offset  # == time_grid, vectorized
         project_limits(q, qd, times, self.model.lim)
-        dx = x - self.cond_mean
-        m = np.sqrt(np.sum((dx @ self.cond_prec) * dx, axis=1))
+        m = self._mahalanobis(x)
         return Reference(q, qd, tc, times, m, m > self.threshold)
 
     def synthesize(self, x0) -> Reference:
