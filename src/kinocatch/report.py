@@ -245,10 +245,33 @@ def build_report(root: Path = REPO_ROOT) -> str:
     return "\n".join(lines) + "\n"
 
 
+TABLE1_START = "<!-- table1:start (tables/table1.md; python -m kinocatch.report --sync-readme) -->"
+TABLE1_END = "<!-- table1:end -->"
+
+
+def sync_readme_table(readme: str, table: str) -> str:
+    """``readme`` with the text between the Table I markers replaced by ``table``."""
+    if readme.count(TABLE1_START) != 1 or readme.count(TABLE1_END) != 1:
+        raise ValueError("README must hold exactly one pair of Table I markers")
+    head, rest = readme.split(TABLE1_START)
+    _, tail = rest.split(TABLE1_END)
+    return f"{head}{TABLE1_START}\n{table.strip()}\n{TABLE1_END}{tail}"
+
+
 def main(argv: list[str] | None = None) -> int:
-    root = Path(argv[0]) if argv else REPO_ROOT
+    """``python -m kinocatch.report [ROOT]`` writes REPORT.md (the report stage);
+    ``--sync-readme`` also copies tables/table1.md into the README's Table I block."""
+    args = list(argv or [])
+    sync = "--sync-readme" in args
+    args = [a for a in args if a != "--sync-readme"]
+    root = Path(args[0]) if args else REPO_ROOT
     write_text(root / "REPORT.md", build_report(root))
     print(f"wrote {root / 'REPORT.md'}")
+    if sync:
+        readme = root / "README.md"
+        table = (root / "tables" / "table1.md").read_text()
+        write_text(readme, sync_readme_table(readme.read_text(), table))
+        print(f"updated Table I in {readme}")
     return 0
 
 

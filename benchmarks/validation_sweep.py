@@ -1,0 +1,49 @@
+"""Choose ``evaluate.estimate_steps`` on validation throws (never the test throws).
+
+The manifold methods plan from a least-squares fit of the first ``estimate_steps`` + 1 object
+observations: more observations give a better launch-state estimate but a later start, which
+the controller then has to make up.  This sweeps the setting for ``ours`` and ``ours_replan`` on
+validation throws with their own seed.  Usage: ``python benchmarks/validation_sweep.py
+[n_throws]``; writes ``benchmarks/results/validation_sweep.json``.  Uses the committed
+paper-profile artifacts.
+"""
+
+from __future__ import annotations
+
+import sys
+
+import torch
+
+from kinocatch import dataset as kd
+from kinocatch.evaluation import episode_seeds, run_episodes
+from kinocatch.io import write_json
+from kinocatch.methods import build_methods
+from kinocatch.params import REPO_ROOT, load_params
+
+SEED = 4242  # validation throws (the test throws use evaluate.test_seed)
+STEPS = [0, 3, 5, 8, 12]
+METHODS = ["ours", "ours_replan"]
+
+
+def main(n: int = 100) -> dict:
+    torch.set_num_threads(1)
+    p = load_params(profile="paper")
+    ds = kd.load(REPO_ROOT / "data" / "dataset.npz")
+    seeds = episode_seeds(n, SEED)
+    out = {"n_throws": n, "seed": SEED, "estimate_steps": STEPS, "success_rate": {}}
+    for name in METHODS:
+        out["success_rate"][name] = []
+        for k in STEPS:
+            meth = build_methods(p, REPO_ROOT, ds, [name])[name]
+            meth.estimate_steps = k
+            df = run_episodes(p, meth, seeds, desc=f"{name} estimate_steps={k}")
+            out["success_rate"][name].append(float(df["success"].mean()))
+    print(f"estimate_steps: {STEPS} ({n} validation throws)")
+    for name, r in out["success_rate"].items():
+        print(f"{name:<12}", " ".join(f"{100 * v:5.1f}" for v in r))
+    write_json(REPO_ROOT / "benchmarks" / "results" / "validation_sweep.json", out)
+    return out
+
+
+if __name__ == "__main__":
+    main(int(sys.argv[1]) if len(sys.argv) > 1 else 100)

@@ -1,0 +1,21 @@
+import pytest
+
+from kinocatch.params import REPO_ROOT
+from kinocatch.report import TABLE1_END, TABLE1_START, sync_readme_table
+
+
+def test_sync_readme_table_replaces_only_the_marked_block():
+    doc = f"intro\n{TABLE1_START}\nold\n{TABLE1_END}\noutro\n"
+    out = sync_readme_table(doc, "| a |\n|---|\n| 1 |\n")
+    assert out == f"intro\n{TABLE1_START}\n| a |\n|---|\n| 1 |\n{TABLE1_END}\noutro\n"
+    with pytest.raises(ValueError, match="markers"):
+        sync_readme_table("no markers", "x")
+
+
+def test_readme_table1_is_the_committed_table():
+    """The README's copy of Table I is the pipeline's tables/table1.md, not a stale paste."""
+    readme = (REPO_ROOT / "README.md").read_text()
+    table = (REPO_ROOT / "tables" / "table1.md").read_text()
+    assert sync_readme_table(readme, table) == readme, (
+        "README Table I differs from tables/table1.md; run python -m kinocatch.report --sync-readme"
+    )
