@@ -249,7 +249,8 @@ online_opt:                  # the CasADi + IPOPT direct-transcription baseline 
   tol: 1.0e-4
 
 evaluate:                    # evaluate stage (SPEC 8): Table I on the test throws
-  estimate_steps: 5          # launch-state estimate: LS fit of the first 5+1 observations (0.1 s)
+  estimate_steps: 3          # launch-state estimate: LS fit of the first 3+1 observations (0.06 s);
+                             # chosen on validation throws (benchmarks/validation_sweep.py)
   methods: [baseline, ours, ours_refined, ours_stiff, ours_no_geo, ours_replan, nearest, promp, online_opt]
   n_test_throws: 300         # the same seeded test throws as train.test_seed (never trained on)
   test_seed: 2024
