@@ -353,6 +353,7 @@ stages:
       - manifold
       - control
       - evaluate.estimate_steps
+      - evaluate.estimate_steps_per_method
       - evaluate.promp_basis
       - evaluate.promp_ridge
       - online_opt

@@ -1,11 +1,12 @@
-"""Choose ``evaluate.estimate_steps`` on validation throws (never the test throws).
+"""Choose each planning method's launch-state estimate window on validation throws.
 
-The manifold methods plan from a least-squares fit of the first ``estimate_steps`` + 1 object
+The planning methods plan from a least-squares fit of the first ``estimate_steps`` + 1 object
 observations: more observations give a better launch-state estimate but a later start, which
-the controller then has to make up.  This sweeps the setting for ``ours`` and ``ours_replan`` on
-validation throws with their own seed.  Usage: ``python benchmarks/validation_sweep.py
-[n_throws]``; writes ``benchmarks/results/validation_sweep.json``.  Uses the committed
-paper-profile artifacts.
+the controller then has to make up.  This sweeps the window for every planning method on
+validation throws with their own seed (never the test throws); ``evaluate.estimate_steps`` and
+``evaluate.estimate_steps_per_method`` hold the chosen values (the best window per method,
+the earliest on ties).  Usage: ``python benchmarks/validation_sweep.py [n_throws]``; writes
+``benchmarks/results/validation_sweep.json``.  Uses the committed paper-profile artifacts.
 """
 
 from __future__ import annotations
@@ -22,7 +23,16 @@ from kinocatch.params import REPO_ROOT, load_params
 
 SEED = 4242  # validation throws (the test throws use evaluate.test_seed)
 STEPS = [0, 3, 5, 8, 12]
-METHODS = ["ours", "ours_replan"]
+METHODS = ["ours", "ours_replan", "nearest", "promp", "online_opt"]
+
+
+def best_windows(out: dict) -> dict[str, int]:
+    """Per method, the window with the highest validation success (the earliest on ties)."""
+    steps = out["estimate_steps"]
+    return {
+        m: steps[max(range(len(r)), key=lambda i: (r[i], -i))]
+        for m, r in out["success_rate"].items()
+    }
 
 
 def main(n: int = 100) -> dict:
@@ -38,9 +48,11 @@ def main(n: int = 100) -> dict:
             meth.estimate_steps = k
             df = run_episodes(p, meth, seeds, desc=f"{name} estimate_steps={k}")
             out["success_rate"][name].append(float(df["success"].mean()))
+    out["best_estimate_steps"] = best_windows(out)
     print(f"estimate_steps: {STEPS} ({n} validation throws)")
     for name, r in out["success_rate"].items():
         print(f"{name:<12}", " ".join(f"{100 * v:5.1f}" for v in r))
+    print("best window per method:", out["best_estimate_steps"])
     write_json(REPO_ROOT / "benchmarks" / "results" / "validation_sweep.json", out)
     return out
 

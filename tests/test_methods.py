@@ -10,7 +10,7 @@ from conftest import analytic_dataset
 from kinocatch import training
 from kinocatch.evaluation import episode_seeds, run_episodes
 from kinocatch.manifold import Limits, fit, split_indices
-from kinocatch.methods import build_methods
+from kinocatch.methods import ReferenceMethod, build_methods
 from kinocatch.params import load_params
 from kinocatch.reporting import bootstrap_ci, method_summary, table1, to_latex, to_markdown
 from kinocatch.sensitivity import PerturbedPerception
@@ -149,3 +149,16 @@ def test_tables_from_episode_frame():
     assert to_markdown(t).startswith("| method")
     assert "\\begin{tabular}" in to_latex(t, "x")
     json.dumps(s)
+
+
+def test_estimate_window_per_method():
+    p = load_params(
+        profile="ci",
+        overrides={
+            "evaluate.estimate_steps": 3,
+            "evaluate.estimate_steps_per_method": {"promp": 8},
+        },
+    )
+    assert ReferenceMethod("promp", p, planner=None).estimate_steps == 8
+    assert ReferenceMethod("ours", p, planner=None).estimate_steps == 3
+    assert ReferenceMethod("ours", p, planner=None, estimate_steps=0).estimate_steps == 0

@@ -25,6 +25,8 @@ def test_env_variable_selects_profile(monkeypatch):
         ("randomization.observation.vision_dropout_prob", [0.02, 0.01], "vision_dropout_prob"),
         ("objects.mass_range_kg", [0.06, 0.05], "mass_range_kg"),
         ("env.integrator", "leapfrog", "env.integrator"),
+        ("evaluate.estimate_steps_per_method", {"baseline": 3}, "not planning methods"),
+        ("evaluate.estimate_steps_per_method", {"ours": -1}, "estimate_steps_per_method"),
     ],
 )
 def test_bad_values_name_the_key(key, value, fragment):

@@ -36,10 +36,11 @@ class ReferenceMethod:
     """Plan a reference from the estimated launch state, track it compliantly.
 
     ``planner.synthesize(x0) -> Reference``.  The launch-state estimate is the least-squares
-    ballistic fit of the first ``estimate_steps`` + 1 observations (0: the first observation
-    alone, planned at launch); until then the arm holds its start pose.  With ``replan`` the fit
-    is redone from all observations so far and the planner re-queried at every control step
-    until first contact (same time base: seconds since launch).
+    ballistic fit of the first ``estimate_steps`` + 1 observations (default: the method's entry
+    in ``evaluate.estimate_steps_per_method``, else ``evaluate.estimate_steps``; 0: the first
+    observation alone, planned at launch); until then the arm holds its start pose.  With
+    ``replan`` the fit is redone from all observations so far and the planner re-queried at
+    every control step until first contact (same time base: seconds since launch).
     """
 
     def __init__(
@@ -54,9 +55,10 @@ class ReferenceMethod:
         self.name, self.params, self.planner = name, params, planner
         self.ctrl = CompliantController(params.control, stiff=stiff)
         self.replan = replan
-        self.estimate_steps = (
-            params.evaluate.estimate_steps if estimate_steps is None else estimate_steps
-        )
+        ev = params.evaluate
+        if estimate_steps is None:
+            estimate_steps = ev.estimate_steps_per_method.get(name, ev.estimate_steps)
+        self.estimate_steps = estimate_steps
         self.replan_ms: list[float] = []
         self.plan_ms: list[float] = []  # one per episode: the planning query
         self.ood_flags: list[bool] = []

@@ -386,6 +386,19 @@ class ControlParams(_Strict):
 # --------------------------------------------------------------------------------------------
 # evaluate stage (SPEC 8) and the online-optimization baseline
 # --------------------------------------------------------------------------------------------
+# the methods that plan from a launch-state estimate (kinocatch.methods.ReferenceMethod)
+PLANNING_METHODS = (
+    "ours",
+    "ours_refined",
+    "ours_stiff",
+    "ours_no_geo",
+    "ours_replan",
+    "nearest",
+    "promp",
+    "online_opt",
+)
+
+
 class OnlineOptParams(_Strict):
     n_nodes: Annotated[int, Field(ge=2)]
     n_post: PosInt
@@ -403,6 +416,7 @@ class OnlineOptParams(_Strict):
 class EvaluateParams(_Strict):
     methods: list[str]
     estimate_steps: NonNegInt
+    estimate_steps_per_method: dict[str, NonNegInt]
     n_test_throws: PosInt
     test_seed: NonNegInt
     n_bootstrap: PosInt
@@ -414,6 +428,16 @@ class EvaluateParams(_Strict):
     filmstrip_frames: PosInt
     render_width: PosInt
     render_height: PosInt
+
+    @model_validator(mode="after")
+    def _check(self):
+        unknown = sorted(set(self.estimate_steps_per_method) - set(PLANNING_METHODS))
+        if unknown:
+            raise ValueError(
+                f"evaluate.estimate_steps_per_method: {unknown} are not planning methods "
+                f"(known: {list(PLANNING_METHODS)})"
+            )
+        return self
 
 
 class SensitivityParams(_Strict):
