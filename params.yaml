@@ -16,7 +16,7 @@ env:
   drag_buffer_s: 0.15        # post-contact cushioning window
   far_terminate_m: 0.6       # object this far behind the base plane -> episode over
   arm:
-    home_q: [0.0, -0.247, 0.0, 0.909, 0.0, 1.156, 0.0]
+    home_q: [0.0, -0.247, 0.0, 0.909, 0.0, 1.156, -1.5]   # wrist roll pre-turned towards the catch poses (see README)
     kp: [400.0, 400.0, 300.0, 300.0, 150.0, 100.0, 60.0]       # N m / rad
     kv: [40.0, 40.0, 25.0, 25.0, 12.0, 8.0, 5.0]               # N m s / rad
     torque_limit_nm: [50.0, 50.0, 30.0, 30.0, 30.0, 20.0, 20.0]
