@@ -249,11 +249,11 @@ online_opt:                  # the CasADi + IPOPT direct-transcription baseline 
   tol: 1.0e-4
 
 evaluate:                    # evaluate stage (SPEC 8): Table I on the test throws
-  estimate_steps: 3          # launch-state estimate: LS fit of the first 3+1 observations (0.06 s);
+  estimate_steps: 8          # launch-state estimate: LS fit of the first 8+1 observations (0.16 s);
                              # chosen on validation throws (benchmarks/validation_sweep.py)
   estimate_steps_per_method:  # the best window per method in the same sweep; others: estimate_steps
     ours_replan: 0
-    nearest: 5
+    nearest: 12
     promp: 12
     online_opt: 8
   methods: [baseline, ours, ours_refined, ours_stiff, ours_no_geo, ours_replan, nearest, promp, online_opt]
