@@ -11,21 +11,11 @@ from kinocatch import training
 from kinocatch.evaluation import episode_seeds, run_episodes
 from kinocatch.manifold import Limits, fit, split_indices
 from kinocatch.methods import ReferenceMethod, build_methods
-from kinocatch.params import load_params
+from kinocatch.params import PLANNING_METHODS, load_params
 from kinocatch.reporting import bootstrap_ci, method_summary, table1, to_latex, to_markdown
 from kinocatch.sensitivity import PerturbedPerception
 
-ALL = [
-    "baseline",
-    "ours",
-    "ours_refined",
-    "ours_stiff",
-    "ours_no_geo",
-    "ours_replan",
-    "nearest",
-    "promp",
-    "online_opt",
-]
+ALL = ["baseline", *PLANNING_METHODS]
 
 
 def _dataset(params, n=60, seed=0):
