@@ -98,9 +98,7 @@ def main(n: int = 100) -> dict:
             refs["reconstruction"].append(refs["generated"][-1])
             continue
         refs["grid"].append((kd.time_grid(t_c, ds.grid), q_h, qd_h, t_c))
-        z = model.encode(kd.pack(q_h, qd_h)[None], x).astype(np.float32)
-        xi, tc, _ = synth.decode_raw(x, z)
-        r = synth._reference(x, xi, tc)  # the API's projection + timing, for a given latent
+        r = synth.synthesize(x, z=model.encode(kd.pack(q_h, qd_h)[None], x))
         refs["reconstruction"].append((r.times[0], r.q[0], r.qd[0], r.t_c[0]))
 
     out = {"n_throws": n, "seed": SEED, "success_rate": {"baseline": float(df["success"].mean())}}

@@ -214,3 +214,21 @@ def test_geodesic_no_longer_than_straight_line(fitted):
     G = geometry.pullback_metric(model, za[None], c[None])
     assert G.shape == (1, 3, 3)
     assert torch.all(torch.linalg.eigvalsh(G[0]) > -1e-10)  # positive semi-definite
+
+
+def test_synthesis_from_a_given_latent(fitted):
+    ds, model, _, _ = fitted
+    syn = Synthesizer(model, ood_threshold=4.5, dtype=np.float64)
+    c = ds.cond[:3]
+    zm = model.net.condition_map(model.norm_c(torch.as_tensor(c))).detach().numpy()
+    np.testing.assert_allclose(syn.synthesize(c, z=zm).q, syn.synthesize(c).q, atol=1e-10)
+    # an encoding of a stored trajectory decodes to the torch reconstruction (before projection)
+    z = model.encode(ds.xi[0], c[0])
+    rec, _ = model.reconstruct(ds.xi[0], c[0])
+    xi, _, _ = syn.decode_raw(c[:1], z)
+    np.testing.assert_allclose(xi, rec, atol=1e-8)
+    assert syn.synthesize(c[0], z=z[0]).q.shape == (1, H_PRE + H_POST, 7)
+    with pytest.raises(ValueError, match="latent must have shape"):
+        syn.synthesize(c, z=zm[:2])
+    with pytest.raises(ValueError, match="latent contains NaN"):
+        syn.synthesize(c[0], z=np.full(zm.shape[1], np.nan))

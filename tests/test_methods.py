@@ -152,3 +152,9 @@ def test_estimate_window_per_method():
     assert ReferenceMethod("promp", p, planner=None).estimate_steps == 8
     assert ReferenceMethod("ours", p, planner=None).estimate_steps == 3
     assert ReferenceMethod("ours", p, planner=None, estimate_steps=0).estimate_steps == 0
+
+
+def test_method_registry_matches_the_planning_method_names():
+    from kinocatch.methods import METHOD_BUILDERS
+
+    assert list(METHOD_BUILDERS) == ["baseline", *PLANNING_METHODS]

@@ -523,7 +523,9 @@ def project_limits(
     np.maximum(q, lim.q_lo, out=q)
     qd_t = qd.transpose(1, 0, 2)  # time-major view: one (B, 7) slab per sample
     dv = np.subtract(qd_t[1:], qd_t[:-1])  # (H-1, B, 7), C-contiguous
-    amax = (lim.qdd_max * np.diff(times, axis=1)).T[..., None].astype(qd.dtype)
+    amax = np.subtract(times[:, 1:], times[:, :-1]).T  # (H-1, B); cheaper than np.diff
+    amax *= lim.qdd_max
+    amax = amax[..., None].astype(qd.dtype, copy=False)
     np.minimum(dv, amax, out=dv)
     np.negative(amax, out=amax)
     np.maximum(dv, amax, out=dv)

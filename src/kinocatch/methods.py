@@ -4,7 +4,7 @@ A method implements ``make_env(params, randomize, render_mode)``, ``reset(env, o
 and ``step(env, obs) -> gymnasium step tuple``.  It sees only what a real system would see:
 the estimated initial object state is the first (noisy) observation ``obs[:6]``; the replanning
 method also sees the later observations.  To add a method, write such a class and put it in
-:func:`build_methods`.
+:data:`METHOD_BUILDERS`.
 
 * ``baseline``: the RL policy executed directly (:class:`kinocatch.training.PolicyMethod`);
 * ``ours``, ``ours_no_geo``, ``ours_stiff``, ``ours_refined``, ``ours_replan``, ``nearest``,
@@ -15,6 +15,8 @@ method also sees the later observations.  To add a method, write such a class an
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -152,61 +154,96 @@ def palm_object_offset(ds: Dataset, fk: ArmFK, g, idx: np.ndarray) -> np.ndarray
     return np.mean(offs, axis=0)
 
 
-def build_methods(params: Params, root: Path, ds: Dataset, names: list[str]) -> dict:
-    """Construct the named methods from the committed artifacts (policy, manifolds, dataset)."""
+@dataclass
+class _BuildContext:
+    """What the method builders share: params, artifacts, the torch FK and the training split."""
+
+    params: Params
+    root: Path
+    ds: Dataset
+    fk: ArmFK
+    arm_range: np.ndarray
+    train_idx: np.ndarray
+    synths: dict = field(default_factory=dict)
+
+    def synth(self, variant: str) -> Synthesizer:
+        """The (cached) synthesizer of models/manifold/<variant>."""
+        if variant not in self.synths:
+            model = ManifoldModel.load(self.root / "models" / "manifold" / variant)
+            self.synths[variant] = Synthesizer(model, self.params.manifold.ood_threshold)
+        return self.synths[variant]
+
+
+# name -> builder(ctx) of every method; add a method here (and, if it plans from a launch-state
+# estimate, to params.PLANNING_METHODS, which a test keeps equal to this minus "baseline")
+def _policy(ctx: _BuildContext):
     from kinocatch.training import PolicyMethod  # noqa: PLC0415
 
+    return PolicyMethod.load(ctx.root / "models" / "policy", ctx.params)
+
+
+def _online_opt(ctx: _BuildContext):
+    p, s = ctx.params, ctx.params.scripted
+    planner = OnlineOptPlanner(
+        p.online_opt,
+        ctx.fk,
+        ctx.arm_range,
+        p.env.arm.vel_limit_rad_s,
+        p.env.arm.acc_limit_rad_s2,
+        p.env.gravity,
+        s.nominal_catch_point,
+        s.min_catch_time_s,
+        p.env.max_episode_s - 0.4,
+    )
+    return OnlineOptMethod(p, planner)
+
+
+def _refined(ctx: _BuildContext):
+    p = ctx.params
+    off = palm_object_offset(ctx.ds, ctx.fk, np.asarray(p.env.gravity), ctx.train_idx)
+    return ReferenceMethod("ours_refined", p, RefinedPlanner(ctx.synth("ours"), p, ctx.fk, off))
+
+
+def _promp(ctx: _BuildContext):
+    ev = ctx.params.evaluate
+    promp = ConditionalProMP(ctx.ds, ev.promp_basis, ev.promp_ridge, ctx.train_idx)
+    return ReferenceMethod("promp", ctx.params, promp)
+
+
+METHOD_BUILDERS: dict[str, Callable[[_BuildContext], object]] = {
+    "baseline": _policy,
+    "ours": lambda ctx: ReferenceMethod("ours", ctx.params, ctx.synth("ours")),
+    "ours_refined": _refined,
+    "ours_stiff": lambda ctx: ReferenceMethod(
+        "ours_stiff", ctx.params, ctx.synth("ours"), stiff=True
+    ),
+    "ours_no_geo": lambda ctx: ReferenceMethod("ours_no_geo", ctx.params, ctx.synth("no_geo")),
+    "ours_replan": lambda ctx: ReferenceMethod(
+        "ours_replan", ctx.params, ctx.synth("ours"), replan=True
+    ),
+    "nearest": lambda ctx: ReferenceMethod(
+        "nearest", ctx.params, NearestTrajectory(ctx.ds, ctx.train_idx)
+    ),
+    "promp": _promp,
+    "online_opt": _online_opt,
+}
+
+
+def build_methods(params: Params, root: Path, ds: Dataset, names: list[str]) -> dict:
+    """Construct the named methods (:data:`METHOD_BUILDERS`) from the committed artifacts."""
+    unknown = [n for n in names if n not in METHOD_BUILDERS]
+    if unknown:
+        raise ValueError(f"unknown method(s) {unknown}; known: {list(METHOD_BUILDERS)}")
     m = params.manifold
     env = CatchEnv(params, variants=[next(iter(ds.variants))])
     ix = env.scene.ix
-    fk = ArmFK(env.model, ix.palm_site, ix.arm_qpos)
     train_idx, _, _ = split_indices(len(ds), m.val_fraction, m.test_fraction, m.split_seed)
+    ctx = _BuildContext(
+        params, Path(root), ds, ArmFK(env.model, ix.palm_site, ix.arm_qpos), ix.arm_range, train_idx
+    )
     out: dict = {}
-    synths: dict[str, Synthesizer] = {}
-
-    def synth(variant: str) -> Synthesizer:
-        if variant not in synths:
-            model = ManifoldModel.load(root / "models" / "manifold" / variant)
-            synths[variant] = Synthesizer(model, m.ood_threshold)
-        return synths[variant]
-
     for name in names:
-        if name == "baseline":
-            meth = PolicyMethod.load(root / "models" / "policy", params)
-        elif name == "ours":
-            meth = ReferenceMethod(name, params, synth("ours"))
-        elif name == "ours_no_geo":
-            meth = ReferenceMethod(name, params, synth("no_geo"))
-        elif name == "ours_stiff":
-            meth = ReferenceMethod(name, params, synth("ours"), stiff=True)
-        elif name == "ours_replan":
-            meth = ReferenceMethod(name, params, synth("ours"), replan=True)
-        elif name == "ours_refined":
-            off = palm_object_offset(ds, fk, np.asarray(params.env.gravity), train_idx)
-            meth = ReferenceMethod(name, params, RefinedPlanner(synth("ours"), params, fk, off))
-        elif name == "nearest":
-            meth = ReferenceMethod(name, params, NearestTrajectory(ds, train_idx))
-        elif name == "promp":
-            pm = params.evaluate
-            meth = ReferenceMethod(
-                name, params, ConditionalProMP(ds, pm.promp_basis, pm.promp_ridge, train_idx)
-            )
-        elif name == "online_opt":
-            s = params.scripted
-            planner = OnlineOptPlanner(
-                params.online_opt,
-                fk,
-                ix.arm_range,
-                params.env.arm.vel_limit_rad_s,
-                params.env.arm.acc_limit_rad_s2,
-                params.env.gravity,
-                s.nominal_catch_point,
-                s.min_catch_time_s,
-                params.env.max_episode_s - 0.4,
-            )
-            meth = OnlineOptMethod(params, planner)
-        else:
-            raise ValueError(f"unknown method '{name}'")
+        meth = METHOD_BUILDERS[name](ctx)
         meth.name = name
         out[name] = meth
     env.close()

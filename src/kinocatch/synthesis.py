@@ -183,14 +183,27 @@ class Synthesizer:
         m = self._mahalanobis(x)
         return Reference(q, qd, tc, times, m, m > self.threshold)
 
-    def synthesize(self, x0) -> Reference:
+    def synthesize(self, x0, z=None) -> Reference:
         """Reference trajectory (or a batch) for initial object state(s) ``x0`` (6,) / (B, 6).
 
-        ``q``, ``qd`` come back in ``dtype`` (float32 by default), projected onto the joint
-        position, velocity and acceleration limits (:func:`kinocatch.manifold.project_limits`).
+        The latent is ``M(c)`` unless ``z`` ((d,) or (B, d)) is given, e.g. an encoding
+        ``E(xi, c)`` of a stored trajectory (its reconstruction then gets the same projection and
+        timing as a synthesized one).  ``q``, ``qd`` come back in ``dtype`` (float32 by default),
+        projected onto the joint position, velocity and acceleration limits
+        (:func:`kinocatch.manifold.project_limits`).
         """
         x = self._check(x0)
-        xi, tc, _ = self.decode_raw(x)
+        if z is not None:
+            z = np.asarray(z, dtype=float)
+            z = z[None] if z.ndim == 1 else z
+            d = self.model.config["latent_dim"]
+            if z.shape != (x.shape[0], d):
+                raise ValueError(
+                    f"latent must have shape ({d},) or ({x.shape[0]}, {d}), got {z.shape}"
+                )
+            if not np.isfinite(z).all():
+                raise ValueError("latent contains NaN or inf")
+        xi, tc, _ = self.decode_raw(x, z)
         return self._reference(x, xi, tc)
 
     # ---------------------------------------------------------------------------------------
