@@ -107,6 +107,25 @@ def test_perturbed_perception_shifts_the_estimate(artifacts):
     np.testing.assert_allclose(obs2, obs0)
 
 
+def test_transient_perturbation_lasts_for_the_estimation_window(artifacts):
+    p, root, ds = artifacts
+    meth = build_methods(p, root, ds, ["ours"])["ours"]
+    env0 = meth.make_env(p)
+    env = PerturbedPerception(meth.make_env(p), 1.0, 0.05, 0.3, salt=1, bias_steps=2)
+    o0, _ = env0.reset(seed=5)
+    o1, _ = env.reset(seed=5)
+    gaps = [np.abs(o1[:6] - o0[:6]).max()]
+    env.on_step(0, env)
+    for _ in range(4):  # the same open-loop actions: only the perception differs
+        o0, *_ = env0.unwrapped.step(np.zeros(8))
+        o1, *_ = env.unwrapped.step(np.zeros(8))
+        env.on_step(0, env)
+        gaps.append(np.abs(o1[:6] - o0[:6]).max())
+    assert min(gaps[:3]) > 1e-3 and max(gaps[3:]) < 1e-6  # reset obs + 2 steps, then none
+    with pytest.raises(ValueError, match="bias_steps"):
+        PerturbedPerception(meth.make_env(p), 1.0, 0.05, 0.3, salt=1, bias_steps=-1)
+
+
 def test_bootstrap_interval_covers_the_true_mean_at_nominal_rate():
     rng = np.random.default_rng(0)
     hits = 0

@@ -199,6 +199,22 @@ def build_report(root: Path = REPO_ROOT) -> str:
         f"batch 1024 {syn.get('batch1024_ms', float('nan')):.2f} ms; kNN p50 "
         f"{syn.get('knn', {}).get('single_p50_ms', float('nan')):.4f} ms; ProMP p50 "
         f"{syn.get('promp', {}).get('single_p50_ms', float('nan')):.4f} ms.",
+    ]
+    tr = sens.get("transient")
+    if tr:
+
+        def at_max(summary: dict) -> str:
+            return ", ".join(
+                f"{n} {r['success_mean'][-1]:.1%}" for n, r in summary["methods"].items()
+            )
+
+        lines.append(
+            f"- A second sensitivity analysis: the same launch-state errors, but lasting only for "
+            f"the first {tr['bias_steps'] + 1} object estimates (the launch-estimation window). "
+            f"Success at the largest level: {at_max(tr)} (error for the whole episode: "
+            f"{at_max(sens)})."
+        )
+    lines += [
         "",
         "## Pipeline numbers",
         "",

@@ -8,6 +8,16 @@ object was launched from ``x_o0 + delta``.  One mechanism for every method: the 
 observation features, the launch-state fit of the planning methods and the re-planning fits all
 see the same biased estimate.  ``delta`` is drawn from the episode seed and the level, so every
 method gets the same perturbations.
+
+Two ways the error can last (both are run by the sensitivity stage):
+
+* ``persistent`` (the SPEC 9 analysis, ``bias_steps=None``): the estimator keeps the wrong launch
+  state for the whole episode, like a calibration error: no later observation corrects it;
+* ``transient`` (``bias_steps=k``): only the first ``k`` + 1 object estimates (the launch
+  observation and the next ``k`` control steps, i.e. the launch-estimation window of the
+  planning methods when ``k = evaluate.estimate_steps``) are wrong; later ones are the
+  ordinary noisy estimates.  A method that keeps observing can recover, one that plans once from
+  the window cannot.
 """
 
 from __future__ import annotations
@@ -24,13 +34,32 @@ class PerturbedPerception(gym.Wrapper):
     """Draws a per-episode launch-state error and hands it to the env's perception (see module).
 
     The error goes through :meth:`kinocatch.env.CatchEnv.set_estimate_bias`, so every object
-    estimate of the episode (the first observation included) carries it.
+    estimate of the episode (the first observation included) carries it; with ``bias_steps``
+    only the first ``bias_steps`` + 1 do (:meth:`on_step`, called by ``run_episodes`` after the
+    reset and after every step, removes it; the methods step the unwrapped env directly).
     """
 
-    def __init__(self, env: gym.Env, level: float, pos_max_m: float, vel_max_m_s: float, salt: int):
+    def __init__(
+        self,
+        env: gym.Env,
+        level: float,
+        pos_max_m: float,
+        vel_max_m_s: float,
+        salt: int,
+        bias_steps: int | None = None,
+    ):
         super().__init__(env)
         self.level, self.pos_max, self.vel_max, self.salt = level, pos_max_m, vel_max_m_s, salt
+        if bias_steps is not None and bias_steps < 0:
+            raise ValueError(f"bias_steps must be >= 0 or None, got {bias_steps}")
+        self.bias_steps = bias_steps
         self.delta = np.zeros(6)
+
+    def on_step(self, k: int, env) -> None:
+        """End a transient error once ``bias_steps`` control steps have passed."""
+        base = self.env.unwrapped
+        if self.bias_steps is not None and base.steps >= self.bias_steps:
+            base.set_estimate_bias(np.zeros(6))
 
     def reset(self, *, seed=None, options=None):
         rng = np.random.default_rng([int(seed or 0), self.salt])
@@ -40,14 +69,26 @@ class PerturbedPerception(gym.Wrapper):
         return self.env.reset(seed=seed, options=options)
 
 
-def run_sensitivity(params: Params, methods: dict, progress: bool = True) -> pd.DataFrame:
-    """Success rate per (method, level, evaluation seed); one row each."""
+def run_sensitivity(
+    params: Params, methods: dict, progress: bool = True, bias_steps: int | None = None
+) -> pd.DataFrame:
+    """Success rate per (method, level, evaluation seed); one row each.
+
+    ``bias_steps``: None for the persistent error, else the length of a transient one (module
+    docstring); the rows' ``mode`` column says which.
+    """
     c = params.sensitivity
     levels = np.linspace(0.0, 1.0, c.n_levels)
+    mode = "persistent" if bias_steps is None else "transient"
     rows = []
     for name, meth in methods.items():
         env = PerturbedPerception(
-            meth.make_env(params, randomize=True), 0.0, c.pos_max_m, c.vel_max_m_s, salt=0
+            meth.make_env(params, randomize=True),
+            0.0,
+            c.pos_max_m,
+            c.vel_max_m_s,
+            salt=0,
+            bias_steps=bias_steps,
         )
         for li, level in enumerate(levels):
             env.level, env.salt = float(level), 1000 + li
@@ -59,10 +100,12 @@ def run_sensitivity(params: Params, methods: dict, progress: bool = True) -> pd.
                     seeds,
                     env=env,
                     progress=progress,
-                    desc=f"{name} s={level:.2f} seed {k}",
+                    desc=f"{name} {mode} s={level:.2f} seed {k}",
+                    on_step=env.on_step,
                 )
                 rows.append(
                     {
+                        "mode": mode,
                         "method": name,
                         "level": float(level),
                         "eval_seed": k,
@@ -76,7 +119,9 @@ def run_sensitivity(params: Params, methods: dict, progress: bool = True) -> pd.
 
 
 def summarize(df: pd.DataFrame) -> dict:
-    """``levels`` and per method ``success_mean`` / ``success_std`` lists (SPEC 14)."""
+    """``levels`` and per method ``success_mean`` / ``success_std`` lists (SPEC 14), one mode."""
+    if "mode" in df and df["mode"].nunique() > 1:
+        raise ValueError(f"summarize one mode at a time, got {sorted(df['mode'].unique())}")
     levels = sorted(df["level"].unique().tolist())
     out = {"levels": levels, "methods": {}}
     for name, g in df.groupby("method", sort=False):
@@ -88,23 +133,26 @@ def summarize(df: pd.DataFrame) -> dict:
     return out
 
 
-def sensitivity_figure(summary: dict, pos_max: float, vel_max: float):
+def sensitivity_figure(summaries: dict, pos_max: float, vel_max: float):
+    """One panel per mode: ``summaries`` maps a title to a :func:`summarize` result."""
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(6.5, 4))
-    x = np.asarray(summary["levels"])
-    for name, r in summary["methods"].items():
-        mu, sd = np.asarray(r["success_mean"]), np.asarray(r["success_std"])
-        ax.plot(x, 100 * mu, "o-", label=name)
-        ax.fill_between(x, 100 * (mu - sd), 100 * (mu + sd), alpha=0.15)
-    ax.axhline(70, color="0.5", ls=":", lw=1, label="paper's claim: > 70 %")
-    ax.set(
-        xlabel=f"perturbation level s (position up to {pos_max} m, velocity up to {vel_max} m/s)",
-        ylabel="success (%)",
-        ylim=(0, 100),
-        title="sensitivity to the initial-state estimate",
-    )
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, ncol=2)
+    n = len(summaries)
+    fig, axes = plt.subplots(1, n, figsize=(6.5 * n, 4), squeeze=False)
+    for ax, (title, summary) in zip(axes[0], summaries.items(), strict=True):
+        x = np.asarray(summary["levels"])
+        for name, r in summary["methods"].items():
+            mu, sd = np.asarray(r["success_mean"]), np.asarray(r["success_std"])
+            ax.plot(x, 100 * mu, "o-", label=name)
+            ax.fill_between(x, 100 * (mu - sd), 100 * (mu + sd), alpha=0.15)
+        ax.axhline(70, color="0.5", ls=":", lw=1, label="paper's claim: > 70 %")
+        ax.set(
+            xlabel=f"level s (position error up to {pos_max} m, velocity up to {vel_max} m/s)",
+            ylabel="success (%)",
+            ylim=(0, 100),
+            title=title,
+        )
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, ncol=2)
     fig.tight_layout()
     return fig
