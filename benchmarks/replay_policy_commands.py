@@ -87,14 +87,15 @@ def main(n: int = 100) -> dict:
         gen = synth.synthesize(x)
         refs["generated"].append((gen.times[0], gen.q[0], gen.qd[0], gen.t_c[0]))
         t_phys = row["first_contact_time_s"]
-        # no contact: close the hand at the generated t_c; episodes too short for the grid
-        # (ended before t_c + post window) replay the generated reference in steps 2-3
+        # no contact: close the hand at the generated t_c; an episode too short for the grid
+        # (ended before t_c + post window) replays its recorded commands in step 2 (so that
+        # step changes only the grid) and the generated reference in step 3 (nothing to encode)
         t_c = gen.t_c[0] if np.isnan(t_phys) else float(np.interp(t_phys, tr["t_phys"], tr["t"]))
         refs["recorded"].append((tr["t"], tr["q"], tr["qd"], t_c))
         try:
             q_h, qd_h = kd.resample(tr["t"], tr["q"], tr["qd"], t_c, ds.grid)
         except ValueError:
-            refs["grid"].append(refs["generated"][-1])
+            refs["grid"].append(refs["recorded"][-1])
             refs["reconstruction"].append(refs["generated"][-1])
             continue
         refs["grid"].append((kd.time_grid(t_c, ds.grid), q_h, qd_h, t_c))

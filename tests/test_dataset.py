@@ -146,3 +146,15 @@ def test_contact_time_is_mapped_onto_the_control_clock():
         shifted.append(tr)
     ds = kd.build(df, shifted, CFG, ["sphere_larger", "box_smaller"])
     np.testing.assert_allclose(ds.t_c, df.loc[df["success"], "first_contact_time_s"] / 1.05)
+
+
+def test_dataset_grid_keeps_the_interpolation_it_was_built_with():
+    df, trajs = _episodes()
+    for method in ("linear", "hermite"):
+        cfg = CFG.model_copy(update={"interpolation": method})
+        ds = kd.build(df, trajs, cfg, ["sphere_larger", "box_smaller"])
+        assert ds.grid.interpolation == method
+        # resampling a record with ds.grid gives what the build stored
+        k = int(np.flatnonzero(df["success"])[0])
+        q_h, qd_h = kd.resample(trajs[k]["t"], trajs[k]["q"], trajs[k]["qd"], ds.t_c[0], ds.grid)
+        np.testing.assert_allclose(kd.pack(q_h, qd_h), ds.xi[0], atol=1e-6)

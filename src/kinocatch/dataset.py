@@ -35,8 +35,11 @@ N_JOINTS = 7
 DATASET_VERSION = 2  # 2: times on the control clock (1: physics time)
 
 
-def grid_params(horizon_pre: int, horizon_post: int, post_window_s: float) -> DatasetParams:
-    """The part of DatasetParams that :func:`time_grid` uses, for code holding only a horizon."""
+def grid_params(
+    horizon_pre: int, horizon_post: int, post_window_s: float, interpolation: str = "hermite"
+) -> DatasetParams:
+    """The part of DatasetParams that :func:`time_grid`, :func:`resample` and :func:`retime`
+    use, for code holding only a horizon (and, for the last two, an interpolation)."""
     return DatasetParams(
         n_throws=1,
         seed=0,
@@ -44,6 +47,7 @@ def grid_params(horizon_pre: int, horizon_post: int, post_window_s: float) -> Da
         horizon_post=horizon_post,
         post_window_s=post_window_s,
         retime_tol_rad=1.0,
+        interpolation=interpolation,
     )
 
 
@@ -136,8 +140,11 @@ class Dataset:
 
     @property
     def grid(self) -> DatasetParams:
-        """Time-grid parameters of the stored trajectories (for :func:`time_grid`)."""
-        return grid_params(self.horizon_pre, self.horizon_post, self.post_window_s)
+        """Grid and interpolation of the stored trajectories (for :func:`time_grid`,
+        :func:`resample` and :func:`retime`)."""
+        return grid_params(
+            self.horizon_pre, self.horizon_post, self.post_window_s, self.interpolation
+        )
 
     def q_qd(self) -> tuple[np.ndarray, np.ndarray]:
         return unpack(self.xi, self.horizon)
