@@ -110,9 +110,13 @@ def test_dvc_repro_ci_profile(tmp_path):
         for k in EVAL_KEYS:
             assert k in r and f"{k}_ci95" in r, f"eval.json {name}: missing {k}"
     sens = json.loads((work / "metrics/sensitivity.json").read_text())
-    for r in sens["methods"].values():
-        assert len(r["success_mean"]) == len(r["success_std"]) == len(sens["levels"])
-    assert "## The paper's claims" in (work / "REPORT.md").read_text()
+    for summary in (sens, sens["transient"]):  # the persistent and the transient analysis
+        assert summary["levels"] == sens["levels"]
+        assert set(summary["methods"]) == set(sens["methods"])
+        for r in summary["methods"].values():
+            assert len(r["success_mean"]) == len(r["success_std"]) == len(sens["levels"])
+    report = (work / "REPORT.md").read_text()
+    assert "## The paper's claims" in report and "second sensitivity analysis" in report
     # the command-line entry point on the ci artifacts, with a video
     cli = _run(
         [
