@@ -12,6 +12,7 @@ from __future__ import annotations
 import sys
 
 import torch
+from validation import VALIDATION_SEED
 
 from kinocatch import dataset as kd
 from kinocatch.evaluation import episode_seeds, run_episodes
@@ -19,7 +20,7 @@ from kinocatch.io import write_json
 from kinocatch.methods import build_methods
 from kinocatch.params import REPO_ROOT, load_params
 
-SEED = 4242  # validation throws (the test throws use evaluate.test_seed)
+SEED = VALIDATION_SEED
 METHODS = ["ours", "ours_replan"]
 VARIATIONS = [
     {},

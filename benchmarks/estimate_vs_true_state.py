@@ -14,6 +14,7 @@ import sys
 
 import numpy as np
 import torch
+from validation import VALIDATION_SEED
 
 from kinocatch import dataset as kd
 from kinocatch.evaluation import episode_seeds, run_episodes
@@ -21,7 +22,7 @@ from kinocatch.io import write_json
 from kinocatch.methods import ReferenceMethod, build_methods
 from kinocatch.params import REPO_ROOT, load_params
 
-SEED = 4242  # validation throws for this diagnostic (the test throws use evaluate.test_seed)
+SEED = VALIDATION_SEED
 
 
 class TrueStatePlanning:

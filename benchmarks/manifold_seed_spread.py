@@ -17,16 +17,16 @@ import tempfile
 from pathlib import Path
 
 import torch
+from validation import VALIDATION_SEED
 
 from kinocatch import dataset as kd
-from kinocatch.env import CatchEnv
 from kinocatch.evaluation import episode_seeds, run_episodes
 from kinocatch.io import write_json
-from kinocatch.manifold import Limits, fit, heldout_metrics, split_indices
+from kinocatch.manifold import ManifoldModel, fit, heldout_metrics, split_indices
 from kinocatch.methods import build_methods
 from kinocatch.params import REPO_ROOT, load_params
 
-SEED = 4242  # validation throws (the test throws use evaluate.test_seed)
+SEED = VALIDATION_SEED
 METHODS = ["ours", "ours_replan"]
 
 
@@ -42,13 +42,8 @@ def main(n_seeds: int = 3, n: int = 100) -> dict:
     M = p.manifold
     torch.set_num_threads(M.torch_threads)
     ds = kd.load(REPO_ROOT / "data" / "dataset.npz")
-    ix = CatchEnv(p, variants=None).scene.ix
-    lim = Limits(
-        ix.arm_range[:, 0].copy(),
-        ix.arm_range[:, 1].copy(),
-        p.env.arm.vel_limit_rad_s,
-        M.acc_limit_rad_s2,
-    )
+    # the limits the committed fit used (stored with its weights)
+    lim = ManifoldModel.load(REPO_ROOT / "models" / "manifold" / "ours").lim
     tr, va, te = split_indices(len(ds), M.val_fraction, M.test_fraction, M.split_seed)
     seeds = episode_seeds(n, SEED)
     rows = [{"fit_seed": f"{p.seed} (committed)", **evaluate(p, REPO_ROOT, ds, seeds)}]

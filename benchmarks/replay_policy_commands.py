@@ -28,6 +28,7 @@ import sys
 
 import numpy as np
 import torch
+from validation import VALIDATION_SEED
 
 from kinocatch import dataset as kd
 from kinocatch.control import CompliantController
@@ -38,7 +39,7 @@ from kinocatch.methods import build_methods
 from kinocatch.params import REPO_ROOT, load_params
 from kinocatch.synthesis import Synthesizer
 
-SEED = 4242  # validation throws (the test throws use evaluate.test_seed)
+SEED = VALIDATION_SEED
 
 
 class ReplayMethod:
@@ -80,8 +81,8 @@ def main(n: int = 100) -> dict:
     model = ManifoldModel.load(REPO_ROOT / "models" / "manifold" / "ours")
     synth = Synthesizer(model, p.manifold.ood_threshold)
 
-    refs: dict[str, list[tuple]] = {"recorded": [], "grid": [], "reconstruction": []}
-    refs["generated"] = []
+    steps = ("recorded", "grid", "reconstruction", "generated")
+    refs: dict[str, list[tuple]] = {k: [] for k in steps}
     for (_, row), tr in zip(df.iterrows(), rec.arrays(), strict=True):
         x = np.array([[row[f"x0_{i}"] for i in range(6)]])
         gen = synth.synthesize(x)

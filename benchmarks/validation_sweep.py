@@ -14,6 +14,7 @@ from __future__ import annotations
 import sys
 
 import torch
+from validation import VALIDATION_SEED
 
 from kinocatch import dataset as kd
 from kinocatch.evaluation import episode_seeds, run_episodes
@@ -21,7 +22,7 @@ from kinocatch.io import write_json
 from kinocatch.methods import build_methods
 from kinocatch.params import REPO_ROOT, load_params
 
-SEED = 4242  # validation throws (the test throws use evaluate.test_seed)
+SEED = VALIDATION_SEED
 STEPS = [0, 3, 5, 8, 12]
 METHODS = ["ours", "ours_replan", "nearest", "promp", "online_opt"]
 
