@@ -6,6 +6,7 @@ from gymnasium.utils.env_checker import check_env as gym_check_env
 import kinocatch
 from kinocatch.env import ACT_DIM, OBS_DIM, CatchEnv
 from kinocatch.scripted import run_scripted_episode
+from kinocatch.throws import ClosestApproach, closest_approach
 
 
 @pytest.fixture(scope="module")
@@ -131,4 +132,33 @@ def test_estimate_bias_shifts_every_object_estimate(params):
     np.testing.assert_allclose(o_a[:6] - o_b[:6], shift, atol=1e-5)
     with pytest.raises(ValueError, match="estimate bias"):
         e.set_estimate_bias([np.nan] * 6)
+    with pytest.raises(ValueError, match="estimate bias steps"):
+        e.set_estimate_bias(delta, steps=-1)
     e.close()
+
+
+def test_transient_estimate_bias_covers_the_first_estimates_of_each_episode(params):
+    e0 = CatchEnv(params, variants=["sphere_larger"], randomize=False)
+    e = CatchEnv(params, variants=["sphere_larger"], randomize=False)
+    delta = np.array([0.03, -0.02, 0.01, 0.2, -0.1, 0.05])
+    e.set_estimate_bias(delta, steps=1)
+    for _ in range(2):  # the bias comes back with every reset
+        gaps = [np.abs(e.reset(seed=3)[0][:6] - e0.reset(seed=3)[0][:6]).max()]
+        for _ in range(3):
+            gaps.append(
+                np.abs(e.step(np.zeros(ACT_DIM))[0][:6] - e0.step(np.zeros(ACT_DIM))[0][:6]).max()
+            )
+        assert min(gaps[:2]) > 1e-3 and max(gaps[2:]) < 1e-6  # reset + 1 step, then none
+    e.close()
+    e0.close()
+
+
+def test_fast_closest_approach_matches_the_function():
+    rng = np.random.default_rng(0)
+    g = np.array([0.0, 0.0, -9.81])
+    ca = ClosestApproach(g)
+    for _ in range(500):
+        x, point = rng.normal(size=6) * [1, 1, 1, 3, 3, 3], rng.normal(size=3)
+        p_ref, t_ref = closest_approach(x, point, g)
+        p, t = ca(x, point)
+        assert np.array_equal(p, p_ref) and t == t_ref

@@ -115,13 +115,13 @@ def test_transient_perturbation_lasts_for_the_estimation_window(artifacts):
     o0, _ = env0.reset(seed=5)
     o1, _ = env.reset(seed=5)
     gaps = [np.abs(o1[:6] - o0[:6]).max()]
-    env.on_step(0, env)
-    for _ in range(4):  # the same open-loop actions: only the perception differs
+    for _ in range(4):  # the same open-loop actions on the unwrapped envs, as methods step them
         o0, *_ = env0.unwrapped.step(np.zeros(8))
         o1, *_ = env.unwrapped.step(np.zeros(8))
-        env.on_step(0, env)
         gaps.append(np.abs(o1[:6] - o0[:6]).max())
     assert min(gaps[:3]) > 1e-3 and max(gaps[3:]) < 1e-6  # reset obs + 2 steps, then none
+    o1, _ = env.reset(seed=5)  # the next episode is biased again
+    assert np.abs(o1[:6] - env0.reset(seed=5)[0][:6]).max() > 1e-3
     with pytest.raises(ValueError, match="bias_steps"):
         PerturbedPerception(meth.make_env(p), 1.0, 0.05, 0.3, salt=1, bias_steps=-1)
 

@@ -35,10 +35,23 @@ from kinocatch.objects import get_variant, make_variants, sample_mass
 from kinocatch.params import Params, load_params
 from kinocatch.randomization import ControlRandomizer, DynamicsRandomizer, ObservationRandomizer
 from kinocatch.reward import RewardInput, compute_reward
-from kinocatch.throws import Throw, closest_approach, sample_throw, validate_throw
+from kinocatch.throws import ClosestApproach, Throw, sample_throw, validate_throw
 
 OBS_DIM = 50
 ACT_DIM = 8
+
+
+def _span(idx: np.ndarray) -> slice | np.ndarray:
+    """A slice for consecutive indices (a view instead of a fancy-index copy), else ``idx``."""
+    idx = np.asarray(idx)
+    if idx.size and np.array_equal(idx, np.arange(idx[0], idx[0] + idx.size)):
+        return slice(int(idx[0]), int(idx[0]) + idx.size)
+    return idx
+
+
+def _norm(v: np.ndarray) -> float:
+    """Euclidean norm of a vector: exactly ``np.linalg.norm(v)`` (sqrt of the dot), cheaper."""
+    return math.sqrt(v.dot(v))
 
 
 def _random_quat(rng: np.random.Generator) -> np.ndarray:
@@ -60,6 +73,12 @@ class _Scene:
         self.dyn = DynamicsRandomizer(m, params.randomization.dynamics, robot_bodies, robot_dofs)
         self.monitor = ContactMonitor(m, ix.geom_class, ix.object_geom)
         self.nominal_obj_inertia = m.body_inertia[ix.object_body].copy()
+        # the per-step reads and writes as slices where the addresses are consecutive
+        self.arm_q, self.arm_v = _span(ix.arm_qpos), _span(ix.arm_dof)
+        self.ten, self.tips = _span(ix.tendons), _span(ix.tip_sites)
+        self.ctrl = _span(np.concatenate([ix.kp_act, ix.kv_act, ix.hand_act]))
+        self.q_lo = np.ascontiguousarray(ix.arm_range[:, 0])
+        self.q_hi = np.ascontiguousarray(ix.arm_range[:, 1])
 
 
 class CatchEnv(gym.Env):
@@ -111,8 +130,11 @@ class CatchEnv(gym.Env):
         self.observation_space = spaces.Box(-np.inf, np.inf, shape=(OBS_DIM,), dtype=np.float32)
         self.scene = self.scenes[names[0]]
         self._res6 = np.zeros(6)
+        self._approach = ClosestApproach(self.g)
         # launch-state error of the perception (zero: none); see set_estimate_bias
         self.estimate_bias = np.zeros(6)
+        self.estimate_bias_steps: int | None = None
+        self._bias_on = False
 
     # ------------------------------------------------------------------------------------
     # accessors
@@ -126,17 +148,23 @@ class CatchEnv(gym.Env):
         """
         return self.steps * self.dt
 
-    def set_estimate_bias(self, delta) -> None:
-        """Bias every object estimate as if the object had been launched from ``x_o0 + delta``.
+    def set_estimate_bias(self, delta, steps: int | None = None) -> None:
+        """Bias object estimates as if the object had been launched from ``x_o0 + delta``.
 
         The perceived state is shifted by the ballistic propagation of ``delta`` (position
         ``delta_p + delta_v t``, velocity ``delta_v``); used by the sensitivity analysis (SPEC 9).
-        Persists across resets; zeros remove it.
+        ``steps=None``: every estimate of every episode carries it (until zeros remove it);
+        ``steps=k``: in each episode only the first ``k`` + 1 estimates do (the one returned by
+        ``reset`` and those of the first ``k`` steps).  Persists across resets.
         """
         d = np.asarray(delta, dtype=float).reshape(-1)
         if d.shape != (6,) or not np.all(np.isfinite(d)):
             raise ValueError(f"estimate bias must be 6 finite numbers, got {delta!r}")
+        if steps is not None and (int(steps) != steps or steps < 0):
+            raise ValueError(f"estimate bias steps must be an integer >= 0 or None, got {steps!r}")
         self.estimate_bias = d
+        self.estimate_bias_steps = None if steps is None else int(steps)
+        self._bias_on = bool(d.any())
 
     @property
     def model(self) -> mujoco.MjModel:
@@ -152,6 +180,7 @@ class CatchEnv(gym.Env):
         return d.site_xpos[s].copy(), d.site_xmat[s].reshape(3, 3)[:, 2].copy()
 
     def palm_velocity(self) -> np.ndarray:
+        """Palm site linear velocity, world frame."""
         mujoco.mj_objectVelocity(
             self.model, self.data, mujoco.mjtObj.mjOBJ_SITE, self.scene.ix.palm_site, self._res6, 0
         )
@@ -169,9 +198,10 @@ class CatchEnv(gym.Env):
         return d.ten_length[t].copy(), d.ten_velocity[t].copy()
 
     def _proprio(self) -> np.ndarray:
-        ix, d = self.scene.ix, self.data
-        syn, synd = self.synergy()
-        return np.concatenate([d.qpos[ix.arm_qpos], d.qvel[ix.arm_dof], syn, synd])
+        sc, d = self.scene, self.data
+        return np.concatenate(
+            [d.qpos[sc.arm_q], d.qvel[sc.arm_v], d.ten_length[sc.ten], d.ten_velocity[sc.ten]]
+        )
 
     # ------------------------------------------------------------------------------------
     # reset
@@ -253,7 +283,7 @@ class CatchEnv(gym.Env):
         self.incoming_vel = throw.v0.copy()
         self.prev_force = 0.0
         palm, _ = self.palm_pose()
-        self.intercept, _ = closest_approach(self.object_state(), palm, self.g)
+        self.intercept, _ = self._approach(self.object_state(), palm)
         self.prev_intercept_dist = float(np.linalg.norm(self.intercept - palm))
         self.reward_sums: dict[str, float] = {}
         self._last_contact = (False, False, False)
@@ -263,10 +293,8 @@ class CatchEnv(gym.Env):
         return obs, {"variant": name, "x0": throw.x0, "mass": mass}
 
     def _write_ctrl(self, cmd: np.ndarray) -> None:
-        ix, d = self.scene.ix, self.data
-        d.ctrl[ix.kp_act] = cmd[:7]
-        d.ctrl[ix.kv_act] = cmd[7:14]
-        d.ctrl[ix.hand_act] = cmd[14:19]
+        """Joint targets, target velocities and finger synergies (19) into the actuators."""
+        self.data.ctrl[self.scene.ctrl] = cmd
 
     # ------------------------------------------------------------------------------------
     # step
@@ -275,14 +303,13 @@ class CatchEnv(gym.Env):
         a = np.asarray(action, dtype=float).reshape(-1)
         if a.shape != (ACT_DIM,):
             raise ValueError(f"action must have shape ({ACT_DIM},), got {a.shape}")
-        if not np.all(np.isfinite(a)):
+        if not np.isfinite(a).all():
             raise ValueError(f"action contains NaN/inf: {a}")
-        a = np.clip(a, -1.0, 1.0)
+        a = np.minimum(np.maximum(a, -1.0), 1.0)  # == np.clip, without its Python wrapper
         h = self.params.env.hand
         syn = h.open_synergy + 0.5 * (a[7] + 1.0) * (h.closed_synergy - h.open_synergy)
-        qd = np.clip(
-            a[:7] * self.dq_max / self.dt, self.qd_ref - self.dqd_max, self.qd_ref + self.dqd_max
-        )
+        qd = a[:7] * self.dq_max / self.dt
+        qd = np.minimum(np.maximum(qd, self.qd_ref - self.dqd_max), self.qd_ref + self.dqd_max)
         return self._advance(qd, syn)
 
     def step_command(self, q_target: np.ndarray, synergy: float | np.ndarray, qd_ref=None):
@@ -307,15 +334,16 @@ class CatchEnv(gym.Env):
 
     def _advance(self, qd_new: np.ndarray, synergy):
         """Move the joint target with velocity ``qd_new`` for one control period and simulate."""
-        ix, m, d = self.scene.ix, self.model, self.data
-        rng_q = ix.arm_range
-        self.q_target = np.clip(self.q_target + qd_new * self.dt, rng_q[:, 0], rng_q[:, 1])
+        sc, m, d = self.scene, self.model, self.data
+        ix = sc.ix
+        syn = np.asarray(synergy, dtype=float)
+        if syn.shape not in ((), (5,)):
+            raise ValueError(f"synergy must be a number or 5 numbers, got shape {syn.shape}")
+        self.q_target = np.minimum(np.maximum(self.q_target + qd_new * self.dt, sc.q_lo), sc.q_hi)
         self.qd_ref = qd_new
-        syn = np.broadcast_to(np.asarray(synergy, dtype=float), (5,))
-        cmd = self.ctrl_rand.command(
-            np.concatenate([self.q_target, self.qd_ref, syn]), n_backlash=7
-        )
-        self._write_ctrl(cmd)
+        cmd = np.empty(19)
+        cmd[:7], cmd[7:14], cmd[14:] = self.q_target, qd_new, syn
+        self._write_ctrl(self.ctrl_rand.command(cmd, n_backlash=7))
 
         peak = 0.0
         hand = arm = floor = False
@@ -341,13 +369,11 @@ class CatchEnv(gym.Env):
             arm |= s.arm
             floor |= s.floor
         self.rec.max_torque_nm = max(
-            self.rec.max_torque_nm, float(np.abs(d.qfrc_actuator[ix.arm_dof]).max())
+            self.rec.max_torque_nm, float(np.abs(d.qfrc_actuator[sc.arm_v]).max())
         )
         self.steps += 1
-        if (
-            not (np.all(np.isfinite(d.qpos)) and np.all(np.isfinite(d.qvel)))
-            or d.warning.number.sum() > 0
-        ):
+        # a NaN/inf anywhere makes the sum non-finite (MuJoCo resets states beyond 1e10 itself)
+        if not math.isfinite(d.qpos.sum() + d.qvel.sum()) or d.warning.number.any():
             self.unstable = True
 
         # ---- reward -----------------------------------------------------------------------
@@ -357,21 +383,20 @@ class CatchEnv(gym.Env):
         t_contact = self.rec.first_contact_t
         if t_contact is None:
             self.incoming_vel = obj[3:].copy()
-            self.intercept, _ = closest_approach(obj, palm, self.g)
-        dist = float(np.linalg.norm(obj[:3] - palm))
+            self.intercept, _ = self._approach(obj, palm)
+        dist = _norm(obj[:3] - palm)
+        rel_speed = _norm(obj[3:] - palm_vel)
         self._near = dist < self.params.env.soft_zone_m
         if not self.rec.t or self.rec.t[-1] < d.time:  # keep one sample per control step
-            self.rec.add(
-                d.time, NO_CONTACT, float(obj[5]), float(np.linalg.norm(obj[3:] - palm_vel)), dist
-            )
-        intercept_dist = float(np.linalg.norm(self.intercept - palm))
+            self.rec.add(d.time, NO_CONTACT, float(obj[5]), rel_speed, dist)
+        intercept_dist = _norm(self.intercept - palm)
         in_buffer = t_contact is not None and d.time - t_contact <= self.params.env.drag_buffer_s
         if t_contact is None:
             stage = 1 if dist > self.params.env.soft_zone_m else 2
         else:
             stage = 2 if in_buffer else 3
-        tips = d.site_xpos[ix.tip_sites]
-        q = d.qpos[ix.arm_qpos]
+        tips = d.site_xpos[sc.tips]
+        q = d.qpos[sc.arm_q]
         terminated = bool(floor or self.unstable or obj[0] < -self.params.env.far_terminate_m)
         truncated = bool(self.steps >= self.max_steps and not terminated)
         metrics = None
@@ -390,12 +415,12 @@ class CatchEnv(gym.Env):
             peak_force_n=peak,
             force_change_n=peak - self.prev_force,
             tip_dists_m=np.linalg.norm(tips - obj[:3], axis=1),
-            rel_speed_m_s=float(np.linalg.norm(obj[3:] - palm_vel)),
+            rel_speed_m_s=rel_speed,
             arm_contact=arm,
             floor_contact=floor,
             q=q,
-            q_lo=ix.arm_range[:, 0],
-            q_hi=ix.arm_range[:, 1],
+            q_lo=sc.q_lo,
+            q_hi=sc.q_hi,
             success=success,
         )
         reward, terms = compute_reward(rin, self.params.reward)
@@ -405,7 +430,7 @@ class CatchEnv(gym.Env):
             self.reward_sums[k] = self.reward_sums.get(k, 0.0) + v
         self._last_contact = (hand, arm, floor)
 
-        obs = self._perceive(obj)
+        obs = self._perceive(obj, palm, normal, palm_vel)
         info: dict[str, Any] = {"stage": stage, "peak_force_n": peak}
         if metrics is not None:
             metrics["max_joint_torque_nm"] = self.rec.max_torque_nm
@@ -419,25 +444,30 @@ class CatchEnv(gym.Env):
     # ------------------------------------------------------------------------------------
     # observation
     # ------------------------------------------------------------------------------------
-    def _perceive(self, obj: np.ndarray) -> np.ndarray:
-        """The observation after one more control step: noisy/delayed perception, then features."""
-        proprio, est = self.obs_rand.observe(self._proprio(), obj)
-        d = self.estimate_bias
-        if d.any():
-            t = self.data.time
-            est = est + np.concatenate([d[:3] + d[3:] * t, d[3:]])
-        return self._observe(proprio, est)
+    def _perceive(self, obj: np.ndarray, palm=None, normal=None, palm_vel=None) -> np.ndarray:
+        """The observation after one more control step: noisy/delayed perception, then features.
 
-    def _observe(self, proprio: np.ndarray, obj_est: np.ndarray) -> np.ndarray:
-        palm, normal = self.palm_pose()
-        palm_vel = self.palm_velocity()
+        ``palm``, ``normal``, ``palm_vel``: the palm's state now, if the caller has read it.
+        """
+        proprio, est = self.obs_rand.observe(self._proprio(), obj)
+        if self._bias_on and (
+            self.estimate_bias_steps is None or self.steps <= self.estimate_bias_steps
+        ):
+            d, t = self.estimate_bias, self.data.time
+            est = est + np.concatenate([d[:3] + d[3:] * t, d[3:]])
+        if palm is None:
+            palm, normal = self.palm_pose()
+            palm_vel = self.palm_velocity()
+        return self._observe(proprio, est, palm, normal, palm_vel)
+
+    def _observe(self, proprio, obj_est, palm, normal, palm_vel) -> np.ndarray:
         rel_p = obj_est[:3] - palm
         rel_v = obj_est[3:] - palm_vel
         v = obj_est[3:]
-        align = float(np.dot(normal, -v) / (np.linalg.norm(v) + 1e-9))
-        pred, ttg = closest_approach(obj_est, palm, self.g)
+        align = float(np.dot(normal, -v) / (_norm(v) + 1e-9))
+        pred, ttg = self._approach(obj_est, palm)
         touching = 1.0 if (self._last_contact[0] or self._last_contact[1]) else 0.0
-        q_err = self.q_target - self.data.qpos[self.scene.ix.arm_qpos]
+        q_err = self.q_target - self.data.qpos[self.scene.arm_q]
         obs = np.concatenate(
             [
                 obj_est,

@@ -158,14 +158,26 @@ def throw_statistics(params: Params, n: int, seed: int) -> pd.DataFrame:
 
 
 def measure_env_throughput(params: Params, n_steps: int, seed: int = 0) -> dict[str, float]:
-    """Env steps/s (random actions) vs raw ``mj_step`` rate / frame skip on the same model.
+    """Env steps/s (random actions) vs raw ``mj_step`` rate / frame skip on the same physics.
 
-    Both are measured in this process, one after the other, on the same compiled model; the
-    raw loop replays the same kind of motion (arm moving, object flying, contacts) by stepping
-    the env's data with the controls it last used.
+    The env loop runs ``n_steps`` control steps with random actions, resetting on episode end,
+    and records the controls it wrote and the substeps it took in every step.  The raw loop then
+    replays exactly that physics: each episode is reset again with its seed (same model draw and
+    initial state, not timed) and only the ``mj_step`` calls with the recorded controls are
+    timed.  So both loops simulate the same motions and contacts, and the ratio measures what
+    the env adds on top of the physics (control, randomization, metrics, reward, observation).
     """
     env = CatchEnv(params, randomize=True)
     rng = np.random.default_rng(seed)
+    episodes: list[tuple[int, list]] = [(seed, [])]
+    draw_substeps = env.ctrl_rand.n_substeps
+
+    def recorded_substeps() -> int:  # called once per control step, after the controls are set
+        k = draw_substeps()
+        episodes[-1][1].append((env.data.ctrl.copy(), k))
+        return k
+
+    env.ctrl_rand.n_substeps = recorded_substeps
     env.reset(seed=seed)
     steps = 0
     t0 = time.perf_counter()
@@ -173,23 +185,23 @@ def measure_env_throughput(params: Params, n_steps: int, seed: int = 0) -> dict[
         _, _, term, trunc, _ = env.step(rng.uniform(-1, 1, 8))
         steps += 1
         if term or trunc:
-            env.reset(seed=int(rng.integers(1 << 30)))
+            s = int(rng.integers(1 << 30))
+            episodes.append((s, []))
+            env.reset(seed=s)
     env_wall = time.perf_counter() - t0
+    env.ctrl_rand.n_substeps = draw_substeps
 
-    m = env.model
-    d = mujoco.MjData(m)
-    env.reset(seed=seed)
-    d.qpos[:] = env.data.qpos
-    d.qvel[:] = env.data.qvel
-    d.ctrl[:] = env.data.ctrl
-    n_raw = n_steps * params.env.frame_skip
-    t0 = time.perf_counter()
-    for k in range(n_raw):
-        mujoco.mj_step(m, d)
-        if (k + 1) % (params.env.frame_skip * env.max_steps) == 0:
-            d.qpos[:] = env.data.qpos
-            d.qvel[:] = env.data.qvel
-    raw_wall = time.perf_counter() - t0
+    raw_wall, n_raw = 0.0, 0
+    for s, controls in episodes:
+        env.reset(seed=s)
+        m, d = env.model, env.data
+        t0 = time.perf_counter()
+        for ctrl, k in controls:
+            d.ctrl[:] = ctrl
+            for _ in range(k):
+                mujoco.mj_step(m, d)
+        raw_wall += time.perf_counter() - t0
+        n_raw += sum(k for _, k in controls)
     env.close()
     env_rate = n_steps / env_wall
     raw_rate = n_raw / raw_wall / params.env.frame_skip
@@ -198,6 +210,7 @@ def measure_env_throughput(params: Params, n_steps: int, seed: int = 0) -> dict[
         "raw_physics_steps_per_s_over_frame_skip": raw_rate,
         "env_vs_raw_throughput_ratio": env_rate / raw_rate,
         "n_steps": n_steps,
+        "n_substeps": n_raw,
     }
 
 

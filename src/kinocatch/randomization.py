@@ -110,6 +110,7 @@ class ObservationRandomizer:
     def __init__(self, cfg: ObservationRandomization, gravity, dt_control: float):
         self.cfg = cfg
         self.g = np.asarray(gravity, dtype=float)
+        self._half_g = 0.5 * self.g
         self.dt = dt_control
 
     def reset(
@@ -169,20 +170,23 @@ class ObservationRandomizer:
         self.obj_buf.append(obj.copy())
         p = self.proprio_buf[0]
         if self.cfg.enabled:
-            p = p + self.rng.normal(0.0, 1.0, p.size) * self.proprio_sigma
+            noise = self.rng.normal(0.0, 1.0, p.size)
+            noise *= self.proprio_sigma
+            p = p + noise
         self.estimate_age += self.dt
         if self.step_count % self.draw.vision_period == 0 and not (
             self.draw.dropout_prob > 0 and self.rng.random() < self.draw.dropout_prob
         ):
             self.estimate = self._noisy_obj(self.obj_buf[0])
             self.estimate_age = self.draw.vision_delay * self.dt
-        a = self.estimate_age
-        est = np.concatenate(
-            [
-                self.estimate[:3] + self.estimate[3:] * a + 0.5 * self.g * a * a,
-                self.estimate[3:] + self.g * a,
-            ]
-        )
+        # ballistic propagation by the estimate's age: p + v a + (g / 2) a^2, v + g a
+        a, e = self.estimate_age, self.estimate
+        est = np.empty(6)
+        np.multiply(e[3:], a, out=est[:3])
+        est[:3] += e[:3]
+        est[:3] += self._half_g * a * a
+        np.multiply(self.g, a, out=est[3:])
+        est[3:] += e[3:]
         return p, est
 
 
@@ -248,14 +252,13 @@ class ControlRandomizer:
         out = out.copy()
         b = self.draw.backlash / 2
         if b > 0:
-            s = self.backlash_state
+            # dead band: the state follows x only when x leaves [s - b, s + b]
+            s = self.backlash_state[:n_backlash]
             x = out[:n_backlash]
-            s[:n_backlash] = np.where(
-                x - s[:n_backlash] > b,
-                x - b,
-                np.where(s[:n_backlash] - x > b, x + b, s[:n_backlash]),
-            )
-            out[:n_backlash] = s[:n_backlash]
+            gap = x - s  # s - x > b  <=>  x - s < -b (negation is exact)
+            np.copyto(s, x - b, where=gap > b)
+            np.copyto(s, x + b, where=gap < -b)
+            x[:] = s
         self.applied = out
         return out
 

@@ -35,8 +35,8 @@ class PerturbedPerception(gym.Wrapper):
 
     The error goes through :meth:`kinocatch.env.CatchEnv.set_estimate_bias`, so every object
     estimate of the episode (the first observation included) carries it; with ``bias_steps``
-    only the first ``bias_steps`` + 1 do (:meth:`on_step`, called by ``run_episodes`` after the
-    reset and after every step, removes it; the methods step the unwrapped env directly).
+    only the first ``bias_steps`` + 1 do (the env counts them, so it does not matter that the
+    methods step the unwrapped env directly).
     """
 
     def __init__(
@@ -55,17 +55,11 @@ class PerturbedPerception(gym.Wrapper):
         self.bias_steps = bias_steps
         self.delta = np.zeros(6)
 
-    def on_step(self, k: int, env) -> None:
-        """End a transient error once ``bias_steps`` control steps have passed."""
-        base = self.env.unwrapped
-        if self.bias_steps is not None and base.steps >= self.bias_steps:
-            base.set_estimate_bias(np.zeros(6))
-
     def reset(self, *, seed=None, options=None):
         rng = np.random.default_rng([int(seed or 0), self.salt])
         u = rng.uniform(-1.0, 1.0, 6)
         self.delta = self.level * u * np.r_[[self.pos_max] * 3, [self.vel_max] * 3]
-        self.env.unwrapped.set_estimate_bias(self.delta)
+        self.env.unwrapped.set_estimate_bias(self.delta, steps=self.bias_steps)
         return self.env.reset(seed=seed, options=options)
 
 
@@ -101,7 +95,6 @@ def run_sensitivity(
                     env=env,
                     progress=progress,
                     desc=f"{name} {mode} s={level:.2f} seed {k}",
-                    on_step=env.on_step,
                 )
                 rows.append(
                     {

@@ -121,6 +121,30 @@ def closest_approach(
     return p[k], float(t[k, 0])
 
 
+class ClosestApproach:
+    """:func:`closest_approach` for a fixed gravity and grid, with the grid terms precomputed.
+
+    Gives exactly the same numbers as the function (same operations, in the same order); the env
+    calls it twice per control step, where the function's temporaries were a visible cost.
+    """
+
+    def __init__(self, g, horizon: float = 1.2, n: int = 61):
+        t, half_t2 = _grid(horizon, n)
+        self._t, self._tt = t, t[:, 0]
+        self._g_term = np.asarray(g, dtype=float) * half_t2
+        self._p = np.empty((n, 3))
+        self._d = np.empty((n, 3))
+
+    def __call__(self, x: np.ndarray, point: np.ndarray) -> tuple[np.ndarray, float]:
+        p = np.multiply(x[3:], self._t, out=self._p)
+        p += x[:3]
+        p += self._g_term
+        d = np.subtract(p, point, out=self._d)
+        d *= d
+        k = int(d.sum(axis=1).argmin())
+        return p[k].copy(), float(self._tt[k])
+
+
 @lru_cache(maxsize=8)
 def _grid(horizon: float, n: int) -> tuple[np.ndarray, np.ndarray]:
     t = np.linspace(0.0, horizon, n)[:, None]
