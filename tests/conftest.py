@@ -71,4 +71,5 @@ def analytic_dataset(cond, grid, t_c_of, trajectory) -> Dataset:
         horizon_pre=grid.horizon_pre,
         horizon_post=grid.horizon_post,
         post_window_s=grid.post_window_s,
+        interpolation=grid.interpolation,
     )

@@ -152,6 +152,9 @@ def test_save_load_round_trip_and_numpy_export(fitted, tmp_path):
     b = m2.generate(ds.cond[:5])
     np.testing.assert_array_equal(a[0], b[0])
     np.testing.assert_array_equal(a[1], b[1])
+    assert m2.grid == model.grid and m2.grid.interpolation == ds.interpolation
+    linear = ManifoldModel(m2.net, m2.norm, m2.lim, {**m2.config, "interpolation": "linear"})
+    assert linear.grid.interpolation == "linear"  # the grid follows the training data's
     H = H_PRE + H_POST
     for dtype, tol in ((np.float32, 1e-4), (np.float64, 1e-10)):
         syn = Synthesizer(m2, ood_threshold=4.5, dtype=dtype)

@@ -249,7 +249,10 @@ class ManifoldModel:
         self.h_pre, self.h_post = config["horizon_pre"], config["horizon_post"]
         self.horizon = self.h_pre + self.h_post
         self.post_window = config["post_window_s"]
-        self.grid = grid_params(self.h_pre, self.h_post, self.post_window)
+        # the training data's grid and interpolation (models saved before it was stored: hermite)
+        self.grid = grid_params(
+            self.h_pre, self.h_post, self.post_window, config.get("interpolation", "hermite")
+        )
         self._t = {
             k: torch.as_tensor(np.asarray(v), dtype=torch.float64) for k, v in norm.__dict__.items()
         }
@@ -395,6 +398,7 @@ def fit(
         "horizon_pre": ds.horizon_pre,
         "horizon_post": ds.horizon_post,
         "post_window_s": ds.post_window_s,
+        "interpolation": ds.interpolation,  # how the trajectories were resampled (ds.grid)
         "use_geo": use_geo,
         "variants": ds.variants,
         "w_q": cfg.w_q,

@@ -194,17 +194,20 @@ class Synthesizer:
         """
         x = self._check(x0)
         if z is not None:
-            z = np.asarray(z, dtype=float)
-            z = z[None] if z.ndim == 1 else z
-            d = self.model.config["latent_dim"]
-            if z.shape != (x.shape[0], d):
-                raise ValueError(
-                    f"latent must have shape ({d},) or ({x.shape[0]}, {d}), got {z.shape}"
-                )
-            if not np.isfinite(z).all():
-                raise ValueError("latent contains NaN or inf")
+            z = self._check_latent(z, x.shape[0])
         xi, tc, _ = self.decode_raw(x, z)
         return self._reference(x, xi, tc)
+
+    def _check_latent(self, z, batch: int) -> np.ndarray:
+        """A latent (d,) or (batch, d) as a finite (batch, d) array, else ``ValueError``."""
+        z = np.asarray(z, dtype=float)
+        z = z[None] if z.ndim == 1 else z
+        d = self.model.config["latent_dim"]
+        if z.shape != (batch, d):
+            raise ValueError(f"latent must have shape ({d},) or ({batch}, {d}), got {z.shape}")
+        if not np.isfinite(z).all():
+            raise ValueError("latent contains NaN or inf")
+        return z
 
     # ---------------------------------------------------------------------------------------
     def refine(
