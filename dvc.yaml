@@ -38,6 +38,7 @@ stages:
       - src/kinocatch/kinematics.py
       - src/kinocatch/scripted.py
       - src/kinocatch/evaluation.py
+      - src/kinocatch/throughput.py
       - src/kinocatch/io.py
       - src/kinocatch/notebook.py
       - src/kinocatch/plotting.py

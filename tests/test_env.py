@@ -162,3 +162,15 @@ def test_fast_closest_approach_matches_the_function():
         p_ref, t_ref = closest_approach(x, point, g)
         p, t = ca(x, point)
         assert np.array_equal(p, p_ref) and t == t_ref
+
+
+def test_throughput_measurement_replays_the_env_physics(params):
+    from kinocatch.throughput import measure_env_throughput
+
+    r = measure_env_throughput(params, 120, seed=3)
+    fs, j = params.env.frame_skip, params.randomization.control.timing_jitter_substeps
+    assert 120 * (fs - j) <= r["n_substeps"] <= 120 * (fs + j)  # every substep replayed once
+    assert r["env_steps_per_s"] > 0 and r["raw_physics_steps_per_s_over_frame_skip"] > 0
+    assert r["env_vs_raw_throughput_ratio"] == pytest.approx(
+        r["env_steps_per_s"] / r["raw_physics_steps_per_s_over_frame_skip"]
+    )

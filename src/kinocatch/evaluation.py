@@ -1,11 +1,10 @@
-"""Running methods on seeded throws and measuring the simulator (shared by the stages)."""
+"""Running methods on seeded throws, and their statistics (shared by the stages)."""
 
 from __future__ import annotations
 
 import time
 from collections.abc import Callable
 
-import mujoco
 import numpy as np
 import pandas as pd
 from tqdm.auto import tqdm
@@ -155,63 +154,6 @@ def throw_statistics(params: Params, n: int, seed: int) -> pd.DataFrame:
             **{f"v0_{a}": [t.v0[i] for t in throws] for i, a in enumerate("xyz")},
         }
     )
-
-
-def measure_env_throughput(params: Params, n_steps: int, seed: int = 0) -> dict[str, float]:
-    """Env steps/s (random actions) vs raw ``mj_step`` rate / frame skip on the same physics.
-
-    The env loop runs ``n_steps`` control steps with random actions, resetting on episode end,
-    and records the controls it wrote and the substeps it took in every step.  The raw loop then
-    replays exactly that physics: each episode is reset again with its seed (same model draw and
-    initial state, not timed) and only the ``mj_step`` calls with the recorded controls are
-    timed.  So both loops simulate the same motions and contacts, and the ratio measures what
-    the env adds on top of the physics (control, randomization, metrics, reward, observation).
-    """
-    env = CatchEnv(params, randomize=True)
-    rng = np.random.default_rng(seed)
-    episodes: list[tuple[int, list]] = [(seed, [])]
-    draw_substeps = env.ctrl_rand.n_substeps
-
-    def recorded_substeps() -> int:  # called once per control step, after the controls are set
-        k = draw_substeps()
-        episodes[-1][1].append((env.data.ctrl.copy(), k))
-        return k
-
-    env.ctrl_rand.n_substeps = recorded_substeps
-    env.reset(seed=seed)
-    steps = 0
-    t0 = time.perf_counter()
-    while steps < n_steps:
-        _, _, term, trunc, _ = env.step(rng.uniform(-1, 1, 8))
-        steps += 1
-        if term or trunc:
-            s = int(rng.integers(1 << 30))
-            episodes.append((s, []))
-            env.reset(seed=s)
-    env_wall = time.perf_counter() - t0
-    env.ctrl_rand.n_substeps = draw_substeps
-
-    raw_wall, n_raw = 0.0, 0
-    for s, controls in episodes:
-        env.reset(seed=s)
-        m, d = env.model, env.data
-        t0 = time.perf_counter()
-        for ctrl, k in controls:
-            d.ctrl[:] = ctrl
-            for _ in range(k):
-                mujoco.mj_step(m, d)
-        raw_wall += time.perf_counter() - t0
-        n_raw += sum(k for _, k in controls)
-    env.close()
-    env_rate = n_steps / env_wall
-    raw_rate = n_raw / raw_wall / params.env.frame_skip
-    return {
-        "env_steps_per_s": env_rate,
-        "raw_physics_steps_per_s_over_frame_skip": raw_rate,
-        "env_vs_raw_throughput_ratio": env_rate / raw_rate,
-        "n_steps": n_steps,
-        "n_substeps": n_raw,
-    }
 
 
 def per_variant_table(df: pd.DataFrame) -> pd.DataFrame:
