@@ -37,6 +37,7 @@ bench: setup
 	$(RUN) $(PY) benchmarks/env_throughput.py
 	$(RUN) $(PY) benchmarks/stability.py
 	$(RUN) $(PY) benchmarks/synthesis.py
+	$(RUN) $(PY) benchmarks/ppo_throughput.py
 
 clean-venv:
 	rm -rf $(VENV)

@@ -1,0 +1,142 @@
+"""Benchmark: PPO training throughput (SPEC 11 goal: >= 1500 env steps/s on 2 cores).
+
+    python benchmarks/ppo_throughput.py [--steps N] [--profile paper]
+
+Runs ``model.learn`` for ``--steps`` env steps with the training stage's settings (same vec env,
+VecNormalize, PPO hyper-parameters, action mode) from a fresh model, and splits one control step
+of the training env into its parts, each timed alone in this process:
+
+* the bare env step (random actions),
+* the action interface on top of it (``train.action_mode``; for ``residual`` the scripted base
+  with its launch-state fits and IK re-plans),
+* the policy's forward pass per env step (batch = ``n_envs``), and
+* the PPO update, as the remainder of ``learn``'s wall time.
+
+Prints a table and writes benchmarks/results/ppo_throughput.json.
+"""
+
+from __future__ import annotations
+
+import argparse
+import cProfile
+import platform
+import pstats
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+from stable_baselines3.common.vec_env import VecNormalize
+
+from kinocatch.io import write_json
+from kinocatch.params import REPO_ROOT, load_params
+from kinocatch.training import build_model, make_env, make_vec_env
+
+
+def _time_env(env, n_steps: int, action_fn) -> float:
+    """Seconds per control step over ``n_steps`` (resets included)."""
+    env.reset(seed=0)
+    k = 0
+    t0 = time.perf_counter()
+    for _ in range(n_steps):
+        _, _, term, trunc, _ = env.step(action_fn())
+        if term or trunc:
+            k += 1
+            env.reset(seed=k)
+    return (time.perf_counter() - t0) / n_steps
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--steps", type=int, default=16384)
+    ap.add_argument("--env-steps", type=int, default=3000)
+    ap.add_argument("--profile", default=None)
+    ap.add_argument("--top", type=int, default=10)
+    args = ap.parse_args()
+    params = load_params(profile=args.profile)
+    cfg = params.train
+    torch.set_num_threads(1)
+    rng = np.random.default_rng(0)
+
+    bare = make_env(
+        params.model_copy(update={"train": cfg.model_copy(update={"action_mode": "joint"})})
+    )
+    t_bare = _time_env(bare, args.env_steps, lambda: rng.uniform(-1, 1, 8))
+    wrapped = make_env(params)
+    t_wrapped = _time_env(wrapped, args.env_steps, lambda: np.zeros(8, dtype=np.float32))
+
+    # where the action interface spends its time (profiled separately: cProfile inflates)
+    prof = cProfile.Profile()
+    prof.enable()
+    _time_env(wrapped, min(args.env_steps, 1500), lambda: np.zeros(8, dtype=np.float32))
+    prof.disable()
+    stats = pstats.Stats(prof)
+    rows = sorted(
+        (
+            (ct, nc, f"{Path(f).name}:{line}({fn})")
+            for (f, line, fn), (_, nc, _, ct, _) in stats.stats.items()
+        ),
+        reverse=True,
+    )
+
+    venv = VecNormalize(  # as in training.train (validation and checkpoints are not timed)
+        make_vec_env(params, seed=params.seed),
+        norm_obs=True,
+        norm_reward=cfg.norm_reward,
+        clip_obs=cfg.clip_obs,
+        gamma=cfg.gamma,
+    )
+    model = build_model(params, venv, params.seed)
+    obs = venv.reset()
+    t0 = time.perf_counter()
+    for _ in range(200):
+        model.predict(obs, deterministic=False)
+    t_policy = (time.perf_counter() - t0) / 200 / cfg.n_envs
+
+    t0 = time.perf_counter()
+    model.learn(total_timesteps=args.steps, progress_bar=False)
+    learn_wall = time.perf_counter() - t0
+    n = model.num_timesteps
+    venv.close()
+    per_step = learn_wall / n
+    t_update = max(per_step - t_wrapped - t_policy, 0.0)
+
+    out = {
+        "machine": {
+            "cpus": 2,
+            "platform": platform.platform(),
+            "python": platform.python_version(),
+        },
+        "action_mode": cfg.action_mode,
+        "n_envs": cfg.n_envs,
+        "vec_env": cfg.vec_env,
+        "learn_steps": n,
+        "learn_env_steps_per_s": n / learn_wall,
+        "goal_env_steps_per_s": 1500,
+        "ms_per_env_step": {
+            "learn_total": 1e3 * per_step,
+            "bare_env_step": 1e3 * t_bare,
+            "action_interface": 1e3 * (t_wrapped - t_bare),
+            "policy_forward": 1e3 * t_policy,
+            "ppo_update_and_rest": 1e3 * t_update,
+        },
+        "action_interface_top_cumulative_ms_per_step": [
+            {
+                "function": name,
+                "ms": 1e3 * ct / min(args.env_steps, 1500),
+                "calls_per_step": nc / min(args.env_steps, 1500),
+            }
+            for ct, nc, name in rows[: args.top]
+        ],
+    }
+    print(f"PPO learn: {out['learn_env_steps_per_s']:.0f} env steps/s (goal >= 1500), {n} steps")
+    for k, v in out["ms_per_env_step"].items():
+        print(f"  {k:22s} {v:7.3f} ms / env step")
+    print("profiled training env step (cumulative, inflated):")
+    for r in out["action_interface_top_cumulative_ms_per_step"]:
+        print(f"  {r['ms']:7.3f} ms  {r['calls_per_step']:6.2f} calls  {r['function']}")
+    write_json(REPO_ROOT / "benchmarks" / "results" / "ppo_throughput.json", out)
+
+
+if __name__ == "__main__":
+    main()
