@@ -2,7 +2,7 @@ import mujoco
 import numpy as np
 
 from kinocatch.assets import SceneIndex, build_model
-from kinocatch.kinematics import dh_fk
+from kinocatch.kinematics import _orientation_error, dh_fk
 
 
 def test_mjcf_matches_dh_forward_kinematics(params):
@@ -34,3 +34,14 @@ def test_home_pose_and_reach(params):
     assert 0.3 < T[0, 3] < 0.5 and abs(T[1, 3]) < 1e-9 and 0.4 < T[2, 3] < 0.6
     reach = 0.293 + np.hypot(0.0775, 0.3425) + np.hypot(0.076, 0.097)
     assert 0.65 < reach < 0.8
+
+
+def test_orientation_error_is_the_sum_of_column_cross_products_bit_for_bit():
+    rng = np.random.default_rng(0)
+    for k in range(500):
+        R, T = rng.normal(size=(3, 3)), rng.normal(size=(3, 3))
+        if k % 5 == 0:  # signed zeros too
+            R[k % 3] = 0.0
+            T[:, k % 3] = -0.0
+        ref = 0.5 * sum(np.cross(R[:, i], T[:, i]) for i in range(3))
+        assert _orientation_error(R, T).tobytes() == ref.tobytes()

@@ -6,6 +6,8 @@ simulation itself uses MuJoCo's kinematics.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 #: standard DH rows (d, alpha, a) in metres / radians
@@ -75,6 +77,29 @@ def site_rotation_target(
     return np.stack([x, y, z], axis=1)
 
 
+def _orientation_error(R: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """``0.5 * sum_i R[:, i] x target[:, i]``, the three cross products in one pass.
+
+    The same arithmetic as ``sum(np.cross(...))`` (each component a difference of two rounded
+    products, the columns added left to right from 0), so the same bits, without ``np.cross``'s
+    per-call overhead, which was most of the IK's time.
+    """
+    a0, a1, a2 = R
+    b0, b1, b2 = target
+    c = np.empty((3, 3))  # c[:, i] = R[:, i] x target[:, i]
+    np.subtract(a1 * b2, a2 * b1, out=c[0])
+    np.subtract(a2 * b0, a0 * b2, out=c[1])
+    np.subtract(a0 * b1, a1 * b0, out=c[2])
+    return 0.5 * (((0 + c[:, 0]) + c[:, 1]) + c[:, 2])
+
+
+def _span(idx) -> slice | np.ndarray:
+    idx = np.asarray(idx)
+    if idx.size and np.array_equal(idx, np.arange(idx[0], idx[0] + idx.size)):
+        return slice(int(idx[0]), int(idx[0]) + idx.size)
+    return idx
+
+
 def solve_ik(
     model,
     data,
@@ -105,6 +130,13 @@ def solve_ik(
     jacp = np.zeros((3, model.nv))
     jacr = np.zeros((3, model.nv))
     q_rest = q if q_rest is None else np.asarray(q_rest, dtype=float)
+    qpos_adr = _span(qpos_adr)  # (dof_adr stays an index array: J's memory layout, and so
+    # the BLAS path of J @ J.T and its last bits, depend on it)
+    q_lo, q_hi = q_range[:, 0], q_range[:, 1]
+    if target_rot is not None:
+        target_rot = np.asarray(target_rot, dtype=float)
+    ridge = damping**2 * np.eye(3 if target_rot is None else 6)
+    eye_q = np.eye(len(q))
     pos_err = rot_err = np.inf
     for _ in range(iters):
         data.qpos[qpos_adr] = q
@@ -112,12 +144,12 @@ def solve_ik(
         mujoco.mj_comPos(model, data)
         p = data.site_xpos[site_id]
         e_p = target_pos - p
-        pos_err = float(np.linalg.norm(e_p))
+        pos_err = math.sqrt(e_p.dot(e_p))  # == np.linalg.norm
         if target_rot is not None:
             R = data.site_xmat[site_id].reshape(3, 3)
             # axis-angle error (small-angle form): 0.5 * sum_i r_i x r*_i
-            e_r = 0.5 * sum(np.cross(R[:, i], target_rot[:, i]) for i in range(3))
-            rot_err = float(np.arcsin(min(1.0, np.linalg.norm(e_r))))
+            e_r = _orientation_error(R, target_rot)
+            rot_err = float(np.arcsin(min(1.0, math.sqrt(e_r.dot(e_r)))))
         mujoco.mj_jacSite(model, data, jacp, jacr, site_id)
         Jp = jacp[:, dof_adr]
         if target_rot is not None:
@@ -127,13 +159,13 @@ def solve_ik(
             J, e = Jp, e_p
         if pos_err < pos_tol and (target_rot is None or rot_err < rot_tol):
             break
-        JJt = J @ J.T + damping**2 * np.eye(J.shape[0])
+        JJt = J @ J.T + ridge
         dq = J.T @ np.linalg.solve(JJt, e)
         # secondary task: stay near the rest posture (null-space projection)
-        N = np.eye(len(q)) - J.T @ np.linalg.solve(JJt, J)
+        N = eye_q - J.T @ np.linalg.solve(JJt, J)
         dq += N @ (rest_weight * (q_rest - q))
-        n = np.linalg.norm(dq)
+        n = math.sqrt(dq.dot(dq))
         if n > 0.3:
             dq *= 0.3 / n
-        q = np.clip(q + dq, q_range[:, 0], q_range[:, 1])
+        q = np.minimum(np.maximum(q + dq, q_lo), q_hi)  # == np.clip
     return q, pos_err, rot_err
