@@ -6,9 +6,9 @@ Runs ``model.learn`` for ``--steps`` env steps with the training stage's setting
 VecNormalize, PPO hyper-parameters, action mode) from a fresh model, and splits one control step
 of the training env into its parts, each timed alone in this process:
 
-* the bare env step (random actions),
-* the action interface on top of it (``train.action_mode``; for ``residual`` the scripted base
-  with its launch-state fits and IK re-plans),
+* the training env's control step (``train.action_mode`` wrapper, zero actions), split into the
+  base env's step (timed inside the wrapper) and the action interface's own work (for
+  ``residual`` the scripted base with its launch-state fits and IK re-plans),
 * the policy's forward pass per env step (batch = ``n_envs``), and
 * the PPO update, as the remainder of ``learn``'s wall time.
 
@@ -56,14 +56,25 @@ def main() -> None:
     params = load_params(profile=args.profile)
     cfg = params.train
     torch.set_num_threads(1)
-    rng = np.random.default_rng(0)
 
-    bare = make_env(
-        params.model_copy(update={"train": cfg.model_copy(update={"action_mode": "joint"})})
-    )
-    t_bare = _time_env(bare, args.env_steps, lambda: rng.uniform(-1, 1, 8))
     wrapped = make_env(params)
+    base = wrapped.unwrapped
+    inner = {"s": 0.0}
+    step, step_command = base.step, base.step_command
+
+    def timed(fn):
+        def call(*a, **k):
+            t0 = time.perf_counter()
+            out = fn(*a, **k)
+            inner["s"] += time.perf_counter() - t0
+            return out
+
+        return call
+
+    base.step, base.step_command = timed(step), timed(step_command)
     t_wrapped = _time_env(wrapped, args.env_steps, lambda: np.zeros(8, dtype=np.float32))
+    t_base = inner["s"] / args.env_steps
+    base.step, base.step_command = step, step_command
 
     # where the action interface spends its time (profiled separately: cProfile inflates)
     prof = cProfile.Profile()
@@ -99,7 +110,7 @@ def main() -> None:
     n = model.num_timesteps
     venv.close()
     per_step = learn_wall / n
-    t_update = max(per_step - t_wrapped - t_policy, 0.0)
+    t_update = max(per_step - t_wrapped - t_policy, 0.0)  # rollout buffer, VecNormalize, update
 
     out = {
         "machine": {
@@ -115,8 +126,9 @@ def main() -> None:
         "goal_env_steps_per_s": 1500,
         "ms_per_env_step": {
             "learn_total": 1e3 * per_step,
-            "bare_env_step": 1e3 * t_bare,
-            "action_interface": 1e3 * (t_wrapped - t_bare),
+            "training_env_step": 1e3 * t_wrapped,
+            "of_which_base_env_step": 1e3 * t_base,
+            "of_which_action_interface": 1e3 * (t_wrapped - t_base),
             "policy_forward": 1e3 * t_policy,
             "ppo_update_and_rest": 1e3 * t_update,
         },
