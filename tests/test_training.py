@@ -60,6 +60,25 @@ def test_resume_after_interruption_continues_from_checkpoint(tiny, tmp_path, mon
     assert json.loads((out / training.CONFIG_FILE).read_text())["action_mode"] == "residual"
 
 
+def test_checkpoint_of_a_differently_behaving_env_is_not_resumed(tiny, tmp_path, monkeypatch):
+    ckpt, out = tmp_path / "ckpt", tmp_path / "policy"
+    training.train(tiny, ckpt, out, progress=False, verbose=0)
+    final = training.latest_checkpoint(ckpt, training.train_config_hash(tiny) + "-1024")
+    cfg = json.loads((final / training.CONFIG_FILE).read_text())
+    assert cfg["behaviour_fingerprint"] == training.behaviour_fingerprint(tiny)  # deterministic
+    loads = []
+    orig_load = training.PPO.load
+    monkeypatch.setattr(training.PPO, "load", lambda *a, **k: loads.append(1) or orig_load(*a, **k))
+    training.train(tiny, ckpt, out, progress=False, verbose=0)  # same behaviour: resumes
+    assert loads == [1]
+    # the env now behaves differently (another fingerprint): trained anew, not resumed
+    monkeypatch.setattr(training, "behaviour_fingerprint", lambda params: "changed")
+    _, summary = training.train(tiny, ckpt, out, progress=False, verbose=0)
+    assert loads == [1] and summary["total_timesteps"] == 1024
+    cfg = json.loads((final / training.CONFIG_FILE).read_text())
+    assert cfg["behaviour_fingerprint"] == "changed"
+
+
 def test_stale_checkpoint_of_other_config_is_not_resumed(tiny, tmp_path):
     ckpt = tmp_path / "ckpt"
     (ckpt / "step_000000512").mkdir(parents=True)

@@ -23,6 +23,7 @@ import os
 import pickle
 import shutil
 import time
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -57,6 +58,31 @@ def train_config_hash(params: Params) -> str:
     for mod in (actions, scripted):
         blob += hashlib.sha256(Path(mod.__file__).read_bytes()).hexdigest()
     return hashlib.sha256(blob.encode()).hexdigest()[:16]
+
+
+def behaviour_fingerprint(params: Params, n_episodes: int = 2) -> str:
+    """Hash of a short seeded rollout of the training env (random actions, randomization on).
+
+    The config hash covers the params and the action/scripted code; this covers what the env,
+    reward, randomization and kinematics code *do*.  A checkpoint is resumed only if the
+    fingerprint it was written with matches, so a change that alters the training env retrains,
+    while a refactor that keeps every number resumes.
+    """
+    env = make_env(params)
+    rng = np.random.default_rng(0)
+    h = hashlib.sha256()
+    for ep in range(n_episodes):
+        obs, _ = env.reset(seed=ep)
+        h.update(obs.tobytes())
+        done = False
+        while not done:
+            a = rng.uniform(-1.0, 1.0, env.action_space.shape).astype(np.float32)
+            obs, r, term, trunc, _ = env.step(a)
+            h.update(obs.tobytes())
+            h.update(np.float64(r).tobytes())
+            done = term or trunc
+    env.close()
+    return h.hexdigest()[:16]
 
 
 def make_env(params: Params, randomize: bool = True, render_mode: str | None = None):
@@ -138,8 +164,16 @@ def _episode_row(infos: list[dict]) -> dict | None:
 class TrainingCallback(BaseCallback):
     """Learning curves, periodic validation (best checkpoint), checkpoints, progress."""
 
-    def __init__(self, params: Params, ckpt_dir: Path, history: History, cfg_hash: str):
+    def __init__(
+        self,
+        params: Params,
+        ckpt_dir: Path,
+        history: History,
+        cfg_hash: str,
+        fingerprint: str | None = None,
+    ):
         super().__init__()
+        self.fingerprint = fingerprint
         self.params, self.ckpt_dir, self.history, self.cfg_hash = (
             params,
             ckpt_dir,
@@ -183,7 +217,9 @@ class TrainingCallback(BaseCallback):
             self._validate()
         if self.num_timesteps >= self._next_ckpt:
             self._next_ckpt += self.cfg.checkpoint_every
-            save_checkpoint(self.model, self.ckpt_dir, self.history, self.cfg_hash)
+            save_checkpoint(
+                self.model, self.ckpt_dir, self.history, self.cfg_hash, self.fingerprint
+            )
 
     def _validate(self) -> None:
         from kinocatch.evaluation import episode_seeds, run_episodes  # noqa: PLC0415
@@ -229,8 +265,13 @@ def save_policy(model: PPO, venv: VecNormalize, out_dir: Path, params: Params) -
     os.replace(tmp, out_dir)
 
 
-def save_checkpoint(model: PPO, ckpt_dir: Path, history: History, cfg_hash: str) -> Path:
-    """Checkpoint ``step_<n>`` (policy, optimizer, statistics, history); newest kept + best."""
+def save_checkpoint(
+    model: PPO, ckpt_dir: Path, history: History, cfg_hash: str, fingerprint: str | None = None
+) -> Path:
+    """Checkpoint ``step_<n>`` (policy, optimizer, statistics, history); newest kept + best.
+
+    ``fingerprint``: :func:`behaviour_fingerprint` of the code that trains on from it.
+    """
     ckpt_dir.mkdir(parents=True, exist_ok=True)
     name = f"step_{model.num_timesteps:09d}"
     tmp = ckpt_dir / (name + ".tmp")
@@ -239,7 +280,10 @@ def save_checkpoint(model: PPO, ckpt_dir: Path, history: History, cfg_hash: str)
     model.save(tmp / POLICY_FILE)
     model.get_env().save(str(tmp / VECNORM_FILE))
     write_json(tmp / "history.json", history.to_json())
-    write_json(tmp / CONFIG_FILE, {"config_hash": cfg_hash, "num_timesteps": model.num_timesteps})
+    cfg = {"config_hash": cfg_hash, "num_timesteps": model.num_timesteps}
+    if fingerprint is not None:
+        cfg["behaviour_fingerprint"] = fingerprint
+    write_json(tmp / CONFIG_FILE, cfg)
     if (ckpt_dir / name).exists():
         shutil.rmtree(ckpt_dir / name)
     os.replace(tmp, ckpt_dir / name)
@@ -305,6 +349,20 @@ def train(
     torch.manual_seed(params.seed)
     venv_raw = make_vec_env(params, seed=params.seed)
     ckpt = latest_checkpoint(ckpt_dir, cfg_hash) if resume else None
+    fingerprint = behaviour_fingerprint(params)
+    if ckpt is not None:
+        stored = json.loads((ckpt / CONFIG_FILE).read_text()).get("behaviour_fingerprint")
+        if stored is None:
+            warnings.warn(
+                f"checkpoint {ckpt} records no behaviour fingerprint (written before it was "
+                "kept): resuming without checking that the env code is unchanged; delete "
+                f"{ckpt_dir} to retrain",
+                stacklevel=2,
+            )
+        elif stored != fingerprint:
+            if verbose:
+                print(f"the training env behaves differently from {ckpt.name}'s: training anew")
+            ckpt = None
     if ckpt is None:
         if ckpt_dir.exists():  # stale checkpoints of another config
             shutil.rmtree(ckpt_dir)
@@ -324,7 +382,7 @@ def train(
         history = History.from_json(json.loads((ckpt / "history.json").read_text()))
         if verbose:
             print(f"resuming from {ckpt.name} ({model.num_timesteps} steps)")
-    cb = TrainingCallback(params, ckpt_dir, history, cfg_hash)
+    cb = TrainingCallback(params, ckpt_dir, history, cfg_hash, fingerprint)
     cb.verbose = verbose
     remaining = total - model.num_timesteps
     if remaining > 0:
@@ -336,7 +394,7 @@ def train(
         )
     if not history.val or history.val[-1]["step"] != model.num_timesteps:
         cb._validate()  # final policy is a candidate too
-    save_checkpoint(model, ckpt_dir, history, cfg_hash)
+    save_checkpoint(model, ckpt_dir, history, cfg_hash, fingerprint)
     venv.close()
     best = ckpt_dir / "best"
     if not best.exists():
