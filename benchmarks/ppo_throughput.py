@@ -76,7 +76,7 @@ def main() -> None:
     t_base = inner["s"] / args.env_steps
     base.step, base.step_command = step, step_command
 
-    # where the action interface spends its time (profiled separately: cProfile inflates)
+    # where the training env step spends its time (profiled separately: cProfile inflates)
     prof = cProfile.Profile()
     prof.enable()
     _time_env(wrapped, min(args.env_steps, 1500), lambda: np.zeros(8, dtype=np.float32))
@@ -132,7 +132,7 @@ def main() -> None:
             "policy_forward": 1e3 * t_policy,
             "ppo_update_and_rest": 1e3 * t_update,
         },
-        "action_interface_top_cumulative_ms_per_step": [
+        "training_env_step_top_cumulative_ms": [
             {
                 "function": name,
                 "ms": 1e3 * ct / min(args.env_steps, 1500),
@@ -145,7 +145,7 @@ def main() -> None:
     for k, v in out["ms_per_env_step"].items():
         print(f"  {k:22s} {v:7.3f} ms / env step")
     print("profiled training env step (cumulative, inflated):")
-    for r in out["action_interface_top_cumulative_ms_per_step"]:
+    for r in out["training_env_step_top_cumulative_ms"]:
         print(f"  {r['ms']:7.3f} ms  {r['calls_per_step']:6.2f} calls  {r['function']}")
     write_json(REPO_ROOT / "benchmarks" / "results" / "ppo_throughput.json", out)
 
