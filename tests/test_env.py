@@ -120,11 +120,16 @@ def test_estimate_bias_shifts_every_object_estimate(params):
     obs0, info = e.reset(seed=3)
     delta = np.array([0.03, -0.02, 0.01, 0.2, -0.1, 0.05])
     e.set_estimate_bias(delta)
+    delta_set = delta.copy()
+    delta[0] = 1.0  # the env keeps its own copy
+    np.testing.assert_array_equal(e.estimate_bias, delta_set)
+    delta = delta_set
     obs1, _ = e.reset(seed=3)
     np.testing.assert_allclose(obs1[:6] - obs0[:6], delta, atol=1e-6)  # t = 0
     a = np.zeros(ACT_DIM)
     o_a = e.step(a)[0]
     e.set_estimate_bias(np.zeros(6))
+    assert not e.estimate_bias.any()
     e.reset(seed=3)
     o_b = e.step(a)[0]
     t = e.data.time
@@ -153,15 +158,22 @@ def test_transient_estimate_bias_covers_the_first_estimates_of_each_episode(para
     e0.close()
 
 
-def test_fast_closest_approach_matches_the_function():
+def test_closest_approach_is_the_nearest_point_of_the_sampled_path():
     rng = np.random.default_rng(0)
     g = np.array([0.0, 0.0, -9.81])
     ca = ClosestApproach(g)
+    t = np.linspace(0.0, 1.2, 61)[:, None]
     for _ in range(500):
         x, point = rng.normal(size=6) * [1, 1, 1, 3, 3, 3], rng.normal(size=3)
-        p_ref, t_ref = closest_approach(x, point, g)
-        p, t = ca(x, point)
-        assert np.array_equal(p, p_ref) and t == t_ref
+        path = x[:3] + x[3:] * t + g * (0.5 * t**2)  # written out independently
+        k = int(np.argmin(np.sum((path - point) ** 2, axis=1)))
+        p, tk = ca(x, point)
+        np.testing.assert_allclose(p, path[k], atol=1e-12)
+        assert tk == t[k, 0]
+        p2, t2 = closest_approach(x, point, g)
+        assert np.array_equal(p2, p) and t2 == tk
+    with pytest.raises(ValueError, match="state"):
+        closest_approach(np.zeros(5), np.zeros(3), g)
 
 
 def test_throughput_measurement_replays_the_env_physics(params):

@@ -163,6 +163,17 @@ def build_model(params: Params, variant: ObjectVariant | None) -> mujoco.MjModel
     return model
 
 
+def as_slice(idx) -> slice | np.ndarray:
+    """A slice for consecutive indices (reads become views, not fancy-index copies), else ``idx``.
+
+    For the address arrays of :class:`SceneIndex`: ``qpos[as_slice(ix.arm_qpos)]``.
+    """
+    idx = np.asarray(idx)
+    if idx.size and np.array_equal(idx, np.arange(idx[0], idx[0] + idx.size)):
+        return slice(int(idx[0]), int(idx[0]) + idx.size)
+    return idx
+
+
 @dataclass(frozen=True)
 class SceneIndex:
     """Integer ids and address arrays into one compiled model, looked up once."""

@@ -29,29 +29,16 @@ import mujoco
 import numpy as np
 from gymnasium import spaces
 
-from kinocatch.assets import NOMINAL_OBJECT_MASS, SceneIndex, build_model
+from kinocatch.assets import NOMINAL_OBJECT_MASS, SceneIndex, as_slice, build_model
 from kinocatch.metrics import NO_CONTACT, ContactMonitor, EpisodeRecorder, episode_metrics
 from kinocatch.objects import get_variant, make_variants, sample_mass
 from kinocatch.params import Params, load_params
 from kinocatch.randomization import ControlRandomizer, DynamicsRandomizer, ObservationRandomizer
-from kinocatch.reward import RewardInput, compute_reward
+from kinocatch.reward import RewardInput, compute_reward, vector_norm
 from kinocatch.throws import ClosestApproach, Throw, sample_throw, validate_throw
 
 OBS_DIM = 50
 ACT_DIM = 8
-
-
-def _span(idx: np.ndarray) -> slice | np.ndarray:
-    """A slice for consecutive indices (a view instead of a fancy-index copy), else ``idx``."""
-    idx = np.asarray(idx)
-    if idx.size and np.array_equal(idx, np.arange(idx[0], idx[0] + idx.size)):
-        return slice(int(idx[0]), int(idx[0]) + idx.size)
-    return idx
-
-
-def _norm(v: np.ndarray) -> float:
-    """Euclidean norm of a vector: exactly ``np.linalg.norm(v)`` (sqrt of the dot), cheaper."""
-    return math.sqrt(v.dot(v))
 
 
 def _random_quat(rng: np.random.Generator) -> np.ndarray:
@@ -74,9 +61,9 @@ class _Scene:
         self.monitor = ContactMonitor(m, ix.geom_class, ix.object_geom)
         self.nominal_obj_inertia = m.body_inertia[ix.object_body].copy()
         # the per-step reads and writes as slices where the addresses are consecutive
-        self.arm_q, self.arm_v = _span(ix.arm_qpos), _span(ix.arm_dof)
-        self.ten, self.tips = _span(ix.tendons), _span(ix.tip_sites)
-        self.ctrl = _span(np.concatenate([ix.kp_act, ix.kv_act, ix.hand_act]))
+        self.arm_q, self.arm_v = as_slice(ix.arm_qpos), as_slice(ix.arm_dof)
+        self.ten, self.tips = as_slice(ix.tendons), as_slice(ix.tip_sites)
+        self.ctrl = as_slice(np.concatenate([ix.kp_act, ix.kv_act, ix.hand_act]))
         self.q_lo = np.ascontiguousarray(ix.arm_range[:, 0])
         self.q_hi = np.ascontiguousarray(ix.arm_range[:, 1])
 
@@ -132,9 +119,8 @@ class CatchEnv(gym.Env):
         self._res6 = np.zeros(6)
         self._approach = ClosestApproach(self.g)
         # launch-state error of the perception (zero: none); see set_estimate_bias
-        self.estimate_bias = np.zeros(6)
+        self._bias: np.ndarray | None = None  # None: no bias (all zeros)
         self.estimate_bias_steps: int | None = None
-        self._bias_on = False
 
     # ------------------------------------------------------------------------------------
     # accessors
@@ -157,14 +143,18 @@ class CatchEnv(gym.Env):
         ``steps=k``: in each episode only the first ``k`` + 1 estimates do (the one returned by
         ``reset`` and those of the first ``k`` steps).  Persists across resets.
         """
-        d = np.asarray(delta, dtype=float).reshape(-1)
+        d = np.array(delta, dtype=float).reshape(-1)  # a copy: the caller's array may change
         if d.shape != (6,) or not np.all(np.isfinite(d)):
             raise ValueError(f"estimate bias must be 6 finite numbers, got {delta!r}")
         if steps is not None and (int(steps) != steps or steps < 0):
             raise ValueError(f"estimate bias steps must be an integer >= 0 or None, got {steps!r}")
-        self.estimate_bias = d
+        self._bias = d if d.any() else None
         self.estimate_bias_steps = None if steps is None else int(steps)
-        self._bias_on = bool(d.any())
+
+    @property
+    def estimate_bias(self) -> np.ndarray:
+        """The launch-state error of the perception set by :meth:`set_estimate_bias` (6,)."""
+        return np.zeros(6) if self._bias is None else self._bias.copy()
 
     @property
     def model(self) -> mujoco.MjModel:
@@ -384,12 +374,12 @@ class CatchEnv(gym.Env):
         if t_contact is None:
             self.incoming_vel = obj[3:].copy()
             self.intercept, _ = self._approach(obj, palm)
-        dist = _norm(obj[:3] - palm)
-        rel_speed = _norm(obj[3:] - palm_vel)
+        dist = vector_norm(obj[:3] - palm)
+        rel_speed = vector_norm(obj[3:] - palm_vel)
         self._near = dist < self.params.env.soft_zone_m
         if not self.rec.t or self.rec.t[-1] < d.time:  # keep one sample per control step
             self.rec.add(d.time, NO_CONTACT, float(obj[5]), rel_speed, dist)
-        intercept_dist = _norm(self.intercept - palm)
+        intercept_dist = vector_norm(self.intercept - palm)
         in_buffer = t_contact is not None and d.time - t_contact <= self.params.env.drag_buffer_s
         if t_contact is None:
             stage = 1 if dist > self.params.env.soft_zone_m else 2
@@ -450,10 +440,10 @@ class CatchEnv(gym.Env):
         ``palm``, ``normal``, ``palm_vel``: the palm's state now, if the caller has read it.
         """
         proprio, est = self.obs_rand.observe(self._proprio(), obj)
-        if self._bias_on and (
+        if self._bias is not None and (
             self.estimate_bias_steps is None or self.steps <= self.estimate_bias_steps
         ):
-            d, t = self.estimate_bias, self.data.time
+            d, t = self._bias, self.data.time
             est = est + np.concatenate([d[:3] + d[3:] * t, d[3:]])
         if palm is None:
             palm, normal = self.palm_pose()
@@ -464,7 +454,7 @@ class CatchEnv(gym.Env):
         rel_p = obj_est[:3] - palm
         rel_v = obj_est[3:] - palm_vel
         v = obj_est[3:]
-        align = float(np.dot(normal, -v) / (_norm(v) + 1e-9))
+        align = float(np.dot(normal, -v) / (vector_norm(v) + 1e-9))
         pred, ttg = self._approach(obj_est, palm)
         touching = 1.0 if (self._last_contact[0] or self._last_contact[1]) else 0.0
         q_err = self.q_target - self.data.qpos[self.scene.arm_q]

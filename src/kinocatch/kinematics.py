@@ -10,6 +10,8 @@ import math
 
 import numpy as np
 
+from kinocatch.assets import as_slice
+
 #: standard DH rows (d, alpha, a) in metres / radians
 XARM7_DH = (
     (0.267, -np.pi / 2, 0.0),
@@ -93,13 +95,6 @@ def _orientation_error(R: np.ndarray, target: np.ndarray) -> np.ndarray:
     return 0.5 * (((0 + c[:, 0]) + c[:, 1]) + c[:, 2])
 
 
-def _span(idx) -> slice | np.ndarray:
-    idx = np.asarray(idx)
-    if idx.size and np.array_equal(idx, np.arange(idx[0], idx[0] + idx.size)):
-        return slice(int(idx[0]), int(idx[0]) + idx.size)
-    return idx
-
-
 def solve_ik(
     model,
     data,
@@ -130,7 +125,7 @@ def solve_ik(
     jacp = np.zeros((3, model.nv))
     jacr = np.zeros((3, model.nv))
     q_rest = q if q_rest is None else np.asarray(q_rest, dtype=float)
-    qpos_adr = _span(qpos_adr)  # (dof_adr stays an index array: J's memory layout, and so
+    qpos_adr = as_slice(qpos_adr)  # (dof_adr stays an index array: J's memory layout, and so
     # the BLAS path of J @ J.T and its last bits, depend on it)
     q_lo, q_hi = q_range[:, 0], q_range[:, 1]
     if target_rot is not None:

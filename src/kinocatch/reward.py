@@ -18,13 +18,13 @@ import numpy as np
 from kinocatch.params import RewardParams
 
 
-def _norm(v: np.ndarray) -> float:
-    """Euclidean norm of a vector: exactly ``np.linalg.norm(v)`` (sqrt of the dot), cheaper."""
+def vector_norm(v: np.ndarray) -> float:
+    """Euclidean norm of a 1-D vector: exactly ``np.linalg.norm(v)`` (sqrt of the dot), cheaper."""
     return math.sqrt(v.dot(v))
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
-    n = _norm(v)
+    n = vector_norm(v)
     return v / n if n > 1e-9 else np.zeros_like(v)
 
 
@@ -47,7 +47,7 @@ def r_progress(prev_dist_m: float, dist_m: float) -> float:
 # ---- stage 2: soft contact and cushioning ---------------------------------------------------
 def r_vel(palm_vel: np.ndarray, obj_vel: np.ndarray, scale_m_s: float) -> float:
     """Velocity matching between palm and object, in (0, 1]."""
-    return float(np.exp(-_norm(obj_vel - palm_vel) / scale_m_s))
+    return float(np.exp(-vector_norm(obj_vel - palm_vel) / scale_m_s))
 
 
 def r_drag(palm_vel: np.ndarray, incoming_dir: np.ndarray, incoming_speed: float) -> float:
@@ -134,7 +134,7 @@ def compute_reward(x: RewardInput, cfg: RewardParams) -> tuple[float, dict[str, 
     elif x.stage == 2:
         terms["s2_vel"] = w.vel * r_vel(x.palm_vel, x.obj_vel, cfg.vel_scale_m_s)
         if x.in_contact_buffer:
-            speed = _norm(x.incoming_vel)
+            speed = vector_norm(x.incoming_vel)
             terms["s2_drag"] = w.drag * r_drag(x.palm_vel, x.incoming_vel, speed)
     else:
         terms["s3_grasp"] = w.grasp * r_grasp(x.tip_dists_m, cfg.enclosure_radius_m)

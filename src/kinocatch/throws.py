@@ -113,19 +113,19 @@ def closest_approach(
     """Predicted object position closest to ``point`` and the time to go until then.
 
     Uses the ballistic prediction from the current state ``x`` on a grid over ``[0, horizon]``.
+    One-off calls; a caller that asks every step keeps a :class:`ClosestApproach`.
     """
-    t, half_t2 = _grid(horizon, n)
-    x = np.asarray(x, dtype=float)
-    p = x[:3] + x[3:] * t + np.asarray(g) * half_t2
-    k = int(np.argmin(np.sum((p - point) ** 2, axis=1)))
-    return p[k], float(t[k, 0])
+    x, point = np.asarray(x, dtype=float), np.asarray(point, dtype=float)
+    if x.shape != (6,) or point.shape != (3,):
+        raise ValueError(f"need a state (6,) and a point (3,), got {x.shape} and {point.shape}")
+    return ClosestApproach(g, horizon, n)(x, point)
 
 
 class ClosestApproach:
-    """:func:`closest_approach` for a fixed gravity and grid, with the grid terms precomputed.
+    """Closest approach of the ballistic path to a point, for a fixed gravity and time grid.
 
-    Gives exactly the same numbers as the function (same operations, in the same order); the env
-    calls it twice per control step, where the function's temporaries were a visible cost.
+    The grid terms are precomputed and the work arrays reused: the env asks twice per control
+    step, where a function's temporaries were a visible cost.
     """
 
     def __init__(self, g, horizon: float = 1.2, n: int = 61):
