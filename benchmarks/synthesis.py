@@ -3,7 +3,10 @@
     python benchmarks/synthesis.py [--n 20000]
 
 Uses the committed artifacts (models/manifold/ours, data/dataset.npz).  Single queries are timed
-one call at a time over held-out conditions (p50 / p99), the batch as one call over 1024 states.
+one call at a time over held-out conditions (p50 / p99), the batch as one call over 1024 states:
+the API's torch batch path in float32 (the default) and in bfloat16, and the numpy path that
+single queries take.  The bfloat16 path's distance from float32 is measured on the held-out
+conditions.
 Prints a table and writes benchmarks/results/synthesis.json.
 """
 
@@ -56,6 +59,24 @@ def _time_batch(fn, batch: np.ndarray, reps: int = 30) -> float:
     return float(np.median(ts) * 1e3)
 
 
+def _precision_gap(exact: Synthesizer, low: Synthesizer, cond: np.ndarray, xi) -> dict:
+    """How far the bfloat16 batch path is from float32, and what it does to generation RMSE."""
+    a, b = exact.synthesize(cond), low.synthesize(cond)
+    out = {
+        "max_abs_q_rad": float(np.abs(b.q - a.q).max()),
+        "rms_q_rad": float(np.sqrt(np.mean((b.q - a.q) ** 2))),
+        "max_abs_qd_rad_s": float(np.abs(b.qd - a.qd).max()),
+        "rms_qd_rad_s": float(np.sqrt(np.mean((b.qd - a.qd) ** 2))),
+        "max_abs_t_c_s": float(np.abs(b.t_c - a.t_c).max()),
+        "n": int(len(cond)),
+    }
+    if xi is not None:  # against the held-out data, after projection
+        q_data = xi[:, : a.q[0].size].reshape(a.q.shape)
+        for name, r in (("float32", a), ("bf16", b)):
+            out[f"gen_rmse_q_rad_{name}"] = float(np.sqrt(np.mean((r.q - q_data) ** 2)))
+    return out
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--n", type=int, default=20000)
@@ -88,7 +109,13 @@ def main() -> None:
         "dim": model.config["dim"],
     }
     out.update(_time_single(syn.synthesize, queries, args.n))
-    out["batch1024_ms"] = _time_batch(syn.synthesize, batch)
+    out["batch1024_ms"] = _time_batch(syn.synthesize, batch)  # torch batch path, float32
+    numpy_path = Synthesizer(model, p.manifold.ood_threshold, batch_min=10**9)
+    out["batch1024_numpy_ms"] = _time_batch(numpy_path.synthesize, batch)
+    bf16 = Synthesizer(model, p.manifold.ood_threshold, batch_precision="bfloat16")
+    out["batch1024_bf16_ms"] = _time_batch(bf16.synthesize, batch)
+    xi_te = ds.xi[te] if len(te) else None
+    out["bf16_vs_float32"] = _precision_gap(numpy_path, bf16, queries, xi_te)
     out["core"] = _time_single(syn.fast_xi, queries, args.n)
     out["torch_eager"] = _time_single(torch_eager, queries, min(args.n, 5000))
     out["knn"] = _time_single(knn.synthesize, queries, args.n)
@@ -102,6 +129,8 @@ def main() -> None:
         f"{'manifold (API)':<22} {out['single_p50_ms']:9.4f} {out['single_p99_ms']:9.4f} "
         f"{out['batch1024_ms']:13.2f}"
     )
+    print(f"{'  batch, numpy path':<22} {'':>9} {'':>9} {out['batch1024_numpy_ms']:13.2f}")
+    print(f"{'  batch, bfloat16':<22} {'':>9} {'':>9} {out['batch1024_bf16_ms']:13.2f}")
     print(
         f"{'manifold (core xi)':<22} {out['core']['single_p50_ms']:9.4f} "
         f"{out['core']['single_p99_ms']:9.4f}"
@@ -115,6 +144,12 @@ def main() -> None:
             f"{k:<22} {out[k]['single_p50_ms']:9.4f} {out[k]['single_p99_ms']:9.4f} "
             f"{out[k]['batch1024_ms']:13.2f}"
         )
+    gap = out["bf16_vs_float32"]
+    print(
+        f"bfloat16 vs float32: q max {gap['max_abs_q_rad']:.4f} rad, rms {gap['rms_q_rad']:.5f}"
+        f" rad; generation RMSE {gap.get('gen_rmse_q_rad_bf16', float('nan')):.4f} rad"
+        f" (float32 {gap.get('gen_rmse_q_rad_float32', float('nan')):.4f})"
+    )
     write_json(REPO_ROOT / "benchmarks" / "results" / "synthesis.json", out)
 
 

@@ -15,6 +15,7 @@ from kinocatch.manifold import (
     loss_dyn,
     loss_tan,
     project_limits,
+    project_limits_time_major,
     segment_length,
     split_indices,
     time_steps,
@@ -183,6 +184,69 @@ def test_project_limits_enforces_every_limit_and_keeps_feasible_trajectories():
     q2, qd2 = project_limits(q_ok.copy(), qd_ok.copy(), tt, LIM)
     np.testing.assert_allclose(qd2, qd_ok, atol=1e-12)
     np.testing.assert_allclose(q2, q_ok, atol=1e-12)
+
+
+def _project_reference(q, qd, times, lim):
+    """The projection written out sample by sample, float64 bounds (what the fast paths match)."""
+    q = np.minimum(np.maximum(q, lim.q_lo), lim.q_hi).astype(q.dtype)
+    out = qd.copy()
+    for b in range(qd.shape[0]):
+        acc = np.zeros(7, qd.dtype)
+        for k in range(1, qd.shape[1]):
+            amax = qd.dtype.type((times[b, k] - times[b, k - 1]) * lim.qdd_max)
+            acc = acc + np.minimum(np.maximum(qd[b, k] - qd[b, k - 1], -amax), amax)
+            out[b, k] = qd[b, 0] + acc
+    return q, np.minimum(np.maximum(out, -lim.qd_max), lim.qd_max)
+
+
+def test_project_limits_paths_are_bit_identical():
+    """Small batches, large batches and the time-major layout: the same bits, both dtypes."""
+    rng = np.random.default_rng(3)
+    H = H_PRE + H_POST
+    for dtype in (np.float32, np.float64):
+        B = 24
+        times = np.stack([time_grid(t, GRID) for t in rng.uniform(0.55, 0.85, B)])
+        q = rng.uniform(-4, 4, (B, H, 7)).astype(dtype)
+        q[:, :, 2] = dtype(LIM.q_hi[2])  # exactly on a bound
+        qd = rng.normal(0, 3, (B, H, 7)).astype(dtype)
+        want = _project_reference(q, qd, times, LIM)
+        big = project_limits(q.copy(), qd.copy(), times, LIM)  # B >= 16: the time-major path
+        small = [
+            project_limits(q[i : i + 3].copy(), qd[i : i + 3].copy(), times[i : i + 3], LIM)
+            for i in range(0, B, 3)
+        ]
+        qt = np.ascontiguousarray(q.transpose(1, 2, 0))
+        vt = np.ascontiguousarray(qd.transpose(1, 2, 0))
+        project_limits_time_major(qt, vt, times, LIM)
+        for got_q, got_qd in (
+            big,
+            (np.concatenate([s[0] for s in small]), np.concatenate([s[1] for s in small])),
+            (qt.transpose(2, 0, 1), vt.transpose(2, 0, 1)),
+        ):
+            assert got_q.tobytes() == want[0].tobytes()
+            assert got_qd.tobytes() == want[1].tobytes()
+
+
+def test_batched_synthesis_matches_single_queries(fitted):
+    ds, model, _, _ = fitted
+    cond = np.concatenate([ds.cond, ds.cond[:8] + 0.01])  # 128 states
+    one = Synthesizer(model, ood_threshold=4.5, batch_min=10**9)  # the numpy path for all
+    ref = one.synthesize(cond)
+    for precision, atol in (("float32", 1e-4), ("bfloat16", 0.05)):
+        syn = Synthesizer(model, ood_threshold=4.5, batch_precision=precision, batch_min=64)
+        got = syn.synthesize(cond)  # the torch batch path
+        assert got.q.shape == ref.q.shape == (len(cond), H_PRE + H_POST, 7)
+        np.testing.assert_allclose(got.q, ref.q, atol=atol)
+        np.testing.assert_allclose(got.qd, ref.qd, atol=2 * atol)
+        np.testing.assert_allclose(got.t_c, ref.t_c, atol=atol)
+        np.testing.assert_array_equal(got.out_of_distribution, ref.out_of_distribution)
+        assert not limit_violations(got.q, got.qd, got.times, model.lim)["any"].any()
+        if precision == "bfloat16":  # coarser, but not by much
+            assert 0 < np.abs(got.q - ref.q).max()
+            assert np.sqrt(np.mean((got.q - ref.q) ** 2)) < 0.01
+        np.testing.assert_array_equal(syn.synthesize(cond[:3]).q, ref.q[:3])  # small: numpy
+    with pytest.raises(ValueError, match="batch_precision"):
+        Synthesizer(model, ood_threshold=4.5, batch_precision="float16")
 
 
 def test_load_errors(tmp_path, fitted):

@@ -17,7 +17,7 @@ import numpy as np
 import torch
 
 from kinocatch.dataset import N_JOINTS, time_grid
-from kinocatch.manifold import ManifoldModel, project_limits
+from kinocatch.manifold import ManifoldModel, project_limits, project_limits_time_major
 from kinocatch.throws import ballistic_state
 
 
@@ -41,6 +41,9 @@ class Reference:
             self.mahalanobis[k : k + 1],
             self.out_of_distribution[k : k + 1],
         )
+
+
+BATCH_PRECISIONS = ("float32", "bfloat16")
 
 
 def _silu_(x: np.ndarray) -> np.ndarray:
@@ -97,7 +100,20 @@ class Synthesizer:
     decoder layer.  The forward pass then is matmuls, bias adds and in-place SiLUs in ``dtype``.
     """
 
-    def __init__(self, model: ManifoldModel, ood_threshold: float, dtype=np.float32):
+    def __init__(
+        self,
+        model: ManifoldModel,
+        ood_threshold: float,
+        dtype=np.float32,
+        batch_precision: str = "float32",
+        batch_min: int = 64,
+    ):
+        if batch_precision not in BATCH_PRECISIONS:
+            raise ValueError(
+                f"batch_precision must be one of {BATCH_PRECISIONS}, got {batch_precision!r}"
+            )
+        if batch_min < 1:
+            raise ValueError(f"batch_min must be >= 1, got {batch_min}")
         self.model = model
         self.dtype = dtype
         self.threshold = float(ood_threshold)
@@ -116,8 +132,11 @@ class Synthesizer:
         W0, b0, act0 = dec[0]
         Wc, bc = fold_in(W0[d:], b0)
         sc = np.concatenate([n.xi_scale, [n.tc_std]])
+        mean_out = np.concatenate([n.xi_mean, [n.tc_mean]])
+        self.batch_precision, self.batch_min = batch_precision, int(batch_min)
+        self._batch = self._export_batch(cmap, W0[:d], Wc, bc, dec[1:], sc, mean_out)
         dec[-1][0] = dec[-1][0] * sc[None, :]
-        dec[-1][1] = dec[-1][1] * sc + np.concatenate([n.xi_mean, [n.tc_mean]])
+        dec[-1][1] = dec[-1][1] * sc + mean_out
         cast = [[W.astype(dtype), b.astype(dtype), a] for W, b, a in cmap]
         self.map_layers = cast
         self.dec_in = (W0[:d].astype(dtype), Wc.astype(dtype), bc.astype(dtype), act0)
@@ -131,6 +150,74 @@ class Synthesizer:
         # time_grid(t_c) = t_c * scale + offset (pre part scales with t_c, post part shifts)
         g0, g1 = (time_grid(t, self.grid_cfg) for t in (0.0, 1.0))
         self._grid_offset, self._grid_scale = g0, g1 - g0
+
+    def _export_batch(self, cmap, Wz, Wc, bc, dec, scale, mean) -> dict:
+        """Torch tensors of the batched forward pass (see :meth:`_decode_batch`)."""
+        hi = torch.float64 if self.dtype == np.float64 else torch.float32
+        lo = torch.bfloat16 if self.batch_precision == "bfloat16" else hi
+
+        def t(a, dt=hi):
+            return torch.tensor(np.ascontiguousarray(a), dtype=dt)
+
+        W_out, b_out, _ = dec[-1]  # scaled, but without the mean: centred in low precision
+        W_out, b_out = W_out * scale[None, :], b_out * scale
+        return {
+            # the first layer sees the raw state: it stays in ``dtype``, the rest may not
+            "map": [
+                (t(W, hi if k == 0 else lo), t(b, hi if k == 0 else lo), a)
+                for k, (W, b, a) in enumerate(cmap)
+            ],
+            "Wz": t(Wz),
+            "Wc": t(Wc),
+            "bc": t(bc),
+            "hidden": [(t(W, lo), t(b, lo)) for W, b, _ in dec[:-1]],
+            "W_out_T": t(W_out.T, lo),  # (D+1, hidden)
+            "b_out": t(b_out[:, None], lo),
+            "mean": mean[:, None].astype(self.dtype),
+            "low": lo,
+            "high": hi,
+        }
+
+    def _decode_batch(self, x: np.ndarray) -> np.ndarray:
+        """``G(M(c), c)`` for a validated batch ``x`` (B, 6) as time-major ``(D+1, B)`` array.
+
+        Torch (one call per layer, MKL / oneDNN).  The condition map and the decoder's first
+        layer run in ``dtype``; the hidden and output layers in ``batch_precision``: bfloat16
+        uses the CPU's matrix units where it has them (AMX), at about 3 significant digits.  The
+        output layer is applied transposed, so rows are the channels of ``xi`` (time-major) and
+        the limit projection runs SIMD over the batch.
+        """
+        P = self._batch
+        F = torch.nn.functional
+        with torch.no_grad():
+            xt = torch.from_numpy(np.ascontiguousarray(x, dtype=self.dtype))
+            h = xt
+            for k, (W, b, act) in enumerate(P["map"]):
+                h = torch.addmm(b, h, W)
+                if act:
+                    F.silu(h, inplace=True)
+                if k == 0:
+                    h = h.to(P["low"])
+            h = torch.addmm(P["bc"], xt, P["Wc"]).addmm_(h.to(P["high"]), P["Wz"])
+            h = F.silu(h.to(P["low"]), inplace=True)
+            for W, b in P["hidden"]:
+                h = F.silu(torch.addmm(b, h, W), inplace=True)
+            out = torch.addmm(P["b_out"], P["W_out_T"], h.T).to(P["high"]).numpy()  # (D+1, B)
+        out += P["mean"]
+        return out
+
+    def _synthesize_batch(self, x: np.ndarray) -> Reference:
+        out = self._decode_batch(x)
+        B, d = x.shape[0], self.H * N_JOINTS
+        qt = out[:d].reshape(self.H, N_JOINTS, B)
+        qdt = out[d : 2 * d].reshape(self.H, N_JOINTS, B)
+        tc = np.maximum(out[2 * d].astype(float), 0.05)
+        times = tc[:, None] * self._grid_scale + self._grid_offset
+        project_limits_time_major(qt, qdt, times, self.model.lim)
+        m = self._mahalanobis(x)
+        return Reference(
+            qt.transpose(2, 0, 1), qdt.transpose(2, 0, 1), tc, times, m, m > self.threshold
+        )
 
     # ---------------------------------------------------------------------------------------
     def _check(self, x0) -> np.ndarray:
@@ -195,6 +282,8 @@ class Synthesizer:
         x = self._check(x0)
         if z is not None:
             z = self._check_latent(z, x.shape[0])
+        elif x.shape[0] >= self.batch_min:
+            return self._synthesize_batch(x)
         xi, tc, _ = self.decode_raw(x, z)
         return self._reference(x, xi, tc)
 
