@@ -223,6 +223,9 @@ manifold:                    # fit_manifold stage (SPEC 6): conditional autoenco
   refine_lambda: 1.0e-2
   refine_beta: 0.1
   refine_fd_eps: 1.0e-3
+  correct_ik_iters: 20       # interception correction of the *_corrected methods (IK at t_c)
+  correct_ik_damping: 0.05
+  correct_rest_weight: 0.02  # pull towards the decoded catch pose
 
 control:                     # compliant tracking controller (SPEC 7)
   soft_outer_m: 0.3          # stiffness starts dropping at this perceived palm-object distance
@@ -253,10 +256,12 @@ evaluate:                    # evaluate stage (SPEC 8): Table I on the test thro
                              # chosen on validation throws (benchmarks/validation_sweep.py)
   estimate_steps_per_method:  # the best window per method in the same sweep; others: estimate_steps
     ours_replan: 0
+    ours_replan_corrected: 0
     nearest: 12
     promp: 12
     online_opt: 8
-  methods: [baseline, ours, ours_refined, ours_stiff, ours_no_geo, ours_replan, nearest, promp, online_opt]
+  methods: [baseline, ours, ours_refined, ours_stiff, ours_no_geo, ours_replan, ours_corrected,
+            ours_replan_corrected, nearest, promp, online_opt]
   n_test_throws: 300         # the same seeded test throws as train.test_seed (never trained on)
   test_seed: 2024
   n_bootstrap: 2000

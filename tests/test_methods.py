@@ -2,18 +2,22 @@
 
 import json
 
+import mujoco
 import numpy as np
 import pandas as pd
 import pytest
 from conftest import analytic_dataset
 
+from kinocatch import dataset as kd
 from kinocatch import training
 from kinocatch.evaluation import episode_seeds, run_episodes
-from kinocatch.manifold import Limits, fit, split_indices
+from kinocatch.manifold import Limits, fit, limit_violations, split_indices
 from kinocatch.methods import ReferenceMethod, build_methods
 from kinocatch.params import PLANNING_METHODS, load_params
 from kinocatch.reporting import bootstrap_ci, method_summary, table1, to_latex, to_markdown
 from kinocatch.sensitivity import PerturbedPerception
+from kinocatch.synthesis import Reference, interception_target, velocity_frame
+from kinocatch.throws import ballistic_state
 
 ALL = ["baseline", *PLANNING_METHODS]
 
@@ -81,6 +85,48 @@ def test_every_method_runs_one_episode_with_valid_metrics(artifacts):
     assert len(methods["ours"].plan_ms) == 1 and len(methods["ours_replan"].replan_ms) > 0
     with pytest.raises(ValueError, match="unknown method"):
         build_methods(p, root, ds, ["teleport"])
+
+
+def test_interception_correction_puts_the_palm_on_the_target(artifacts):
+    p, root, ds = artifacts
+    meth = build_methods(p, root, ds, ["ours_corrected"])["ours_corrected"]
+    corr = meth.planner.correction
+    m, ix = corr.mj_model, corr.site
+    H, k_c = ds.horizon, corr.k_c
+    x0 = np.array([2.5, 0.1, 1.1, -4.0, -0.1, 2.0])
+    t_c = 0.6
+    times = kd.time_grid(t_c, ds.grid)
+    home = np.asarray(p.env.arm.home_q)
+    q = np.tile(home, (H, 1))
+    ref = Reference(q[None], np.zeros((1, H, 7)), np.array([t_c]), times[None], np.zeros(1),
+                    np.zeros(1, bool))  # fmt: skip
+    data = mujoco.MjData(m)
+
+    def palm(qa):
+        data.qpos[corr.qpos_adr] = qa
+        mujoco.mj_kinematics(m, data)
+        return data.site_xpos[ix].copy()
+
+    # a reachable target 2-3 cm from the catch pose: the palm of a nearby pose
+    target = palm(home + np.array([0.05, -0.04, 0.03, 0.05, 0.0, 0.04, 0.0]))
+    xs = ballistic_state(x0, t_c, corr.g)
+    corr.offset = velocity_frame(xs[3:]).T @ (target - xs[:3])
+    np.testing.assert_allclose(interception_target(x0, t_c, corr.g, corr.offset), target)
+    assert np.linalg.norm(palm(home) - target) > 0.02
+    out = corr(ref, x0)
+    assert np.linalg.norm(palm(out.q[0, k_c]) - target) < 2e-3  # on target at t_c
+    np.testing.assert_allclose(out.q[0, 0], home)  # unchanged at launch (blend weight 0)
+    np.testing.assert_allclose(out.qd[0, 0], 0.0, atol=1e-12)
+    np.testing.assert_allclose(out.q[0, k_c:], np.tile(out.q[0, k_c], (H - k_c, 1)))  # held
+    dq = out.q[0, k_c] - home
+    assert 0.01 < np.abs(dq).max() < 0.3
+    # velocities are the blend's derivative: they integrate to the offset over [0, t_c]
+    np.testing.assert_allclose(np.trapezoid(out.qd[0, : k_c + 1], times[: k_c + 1], axis=0), dq,
+                               atol=0.1 * np.abs(dq).max())  # fmt: skip
+    assert not limit_violations(out.q, out.qd, out.times, corr.lim)["any"].any()
+    np.testing.assert_array_equal(ref.q[0], q)  # the input is left alone
+    with pytest.raises(ValueError, match="initial states"):
+        corr(ref, np.stack([x0, x0]))
 
 
 def test_same_throws_and_draws_for_every_method(artifacts):

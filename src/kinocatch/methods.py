@@ -7,8 +7,9 @@ method also sees the later observations.  To add a method, write such a class an
 :data:`METHOD_BUILDERS`.
 
 * ``baseline``: the RL policy executed directly (:class:`kinocatch.training.PolicyMethod`);
-* ``ours``, ``ours_no_geo``, ``ours_stiff``, ``ours_refined``, ``ours_replan``, ``nearest``,
-  ``promp``: a reference from a planner + the compliant controller (:class:`ReferenceMethod`);
+* ``ours``, ``ours_no_geo``, ``ours_stiff``, ``ours_refined``, ``ours_replan``,
+  ``ours_corrected``, ``ours_replan_corrected``, ``nearest``, ``promp``: a reference from a
+  planner + the compliant controller (:class:`ReferenceMethod`);
 * ``online_opt``: the CasADi/IPOPT direct-transcription planner + the same controller.
 """
 
@@ -30,7 +31,7 @@ from kinocatch.fk_torch import ArmFK
 from kinocatch.manifold import ManifoldModel, split_indices
 from kinocatch.online_opt import OnlineOptPlanner
 from kinocatch.params import Params
-from kinocatch.synthesis import Synthesizer, velocity_frame
+from kinocatch.synthesis import InterceptionCorrection, Synthesizer, velocity_frame
 from kinocatch.throws import ballistic_state, fit_launch_state
 
 
@@ -129,6 +130,16 @@ class RefinedPlanner:
         )
 
 
+class CorrectedPlanner:
+    """Manifold synthesis + :class:`~kinocatch.synthesis.InterceptionCorrection`."""
+
+    def __init__(self, synth: Synthesizer, correction: InterceptionCorrection):
+        self.synth, self.correction = synth, correction
+
+    def synthesize(self, x0):
+        return self.correction(self.synth.synthesize(x0), x0)
+
+
 class OnlineOptMethod(ReferenceMethod):
     """``online_opt``: plan with IPOPT from the estimated launch state, then track compliantly."""
 
@@ -164,7 +175,17 @@ class _BuildContext:
     fk: ArmFK
     arm_range: np.ndarray
     train_idx: np.ndarray
+    mj_model: object  # the arm's MuJoCo model (kinematics only)
+    ix: object  # its SceneIndex
     synths: dict = field(default_factory=dict)
+    _offset: np.ndarray | None = None
+
+    def offset(self) -> np.ndarray:
+        """The dataset's mean palm-object offset at t_c (:func:`palm_object_offset`), cached."""
+        if self._offset is None:
+            g = np.asarray(self.params.env.gravity)
+            self._offset = palm_object_offset(self.ds, self.fk, g, self.train_idx)
+        return self._offset
 
     def synth(self, variant: str) -> Synthesizer:
         """The (cached) synthesizer of models/manifold/<variant>."""
@@ -200,8 +221,29 @@ def _online_opt(ctx: _BuildContext):
 
 def _refined(ctx: _BuildContext):
     p = ctx.params
-    off = palm_object_offset(ctx.ds, ctx.fk, np.asarray(p.env.gravity), ctx.train_idx)
-    return ReferenceMethod("ours_refined", p, RefinedPlanner(ctx.synth("ours"), p, ctx.fk, off))
+    planner = RefinedPlanner(ctx.synth("ours"), p, ctx.fk, ctx.offset())
+    return ReferenceMethod("ours_refined", p, planner)
+
+
+def _corrected(ctx: _BuildContext, replan: bool):
+    p, m, ix = ctx.params, ctx.params.manifold, ctx.ix
+    synth = ctx.synth("ours")
+    correction = InterceptionCorrection(
+        ctx.mj_model,
+        ix.palm_site,
+        ix.arm_qpos,
+        ix.arm_dof,
+        ix.arm_range,
+        ctx.offset(),
+        p.env.gravity,
+        synth.model.lim,
+        synth.model.h_pre,
+        m.correct_ik_iters,
+        m.correct_ik_damping,
+        m.correct_rest_weight,
+    )
+    name = "ours_replan_corrected" if replan else "ours_corrected"
+    return ReferenceMethod(name, p, CorrectedPlanner(synth, correction), replan=replan)
 
 
 def _promp(ctx: _BuildContext):
@@ -221,6 +263,8 @@ METHOD_BUILDERS: dict[str, Callable[[_BuildContext], object]] = {
     "ours_replan": lambda ctx: ReferenceMethod(
         "ours_replan", ctx.params, ctx.synth("ours"), replan=True
     ),
+    "ours_corrected": lambda ctx: _corrected(ctx, replan=False),
+    "ours_replan_corrected": lambda ctx: _corrected(ctx, replan=True),
     "nearest": lambda ctx: ReferenceMethod(
         "nearest", ctx.params, NearestTrajectory(ctx.ds, ctx.train_idx)
     ),
@@ -239,7 +283,14 @@ def build_methods(params: Params, root: Path, ds: Dataset, names: list[str]) -> 
     ix = env.scene.ix
     train_idx, _, _ = split_indices(len(ds), m.val_fraction, m.test_fraction, m.split_seed)
     ctx = _BuildContext(
-        params, Path(root), ds, ArmFK(env.model, ix.palm_site, ix.arm_qpos), ix.arm_range, train_idx
+        params,
+        Path(root),
+        ds,
+        ArmFK(env.model, ix.palm_site, ix.arm_qpos),
+        ix.arm_range,
+        train_idx,
+        env.model,
+        ix,
     )
     out: dict = {}
     for name in names:

@@ -360,6 +360,9 @@ class ManifoldParams(_Strict):
     refine_lambda: PosFloat
     refine_beta: NonNegFloat
     refine_fd_eps: PosFloat
+    correct_ik_iters: PosInt
+    correct_ik_damping: PosFloat
+    correct_rest_weight: NonNegFloat
 
 
 # --------------------------------------------------------------------------------------------
@@ -393,6 +396,8 @@ PLANNING_METHODS = (
     "ours_stiff",
     "ours_no_geo",
     "ours_replan",
+    "ours_corrected",
+    "ours_replan_corrected",
     "nearest",
     "promp",
     "online_opt",

@@ -190,7 +190,9 @@ def build_report(root: Path = REPO_ROOT) -> str:
         "",
         "- Ablations behind the same interface: `ours_stiff` (manifold + stiff tracking), "
         "`ours_no_geo` (no L_geo / L_tan), `ours_refined` (latent refinement), `ours_replan` "
-        "(re-querying the manifold every control step from a refit launch state).",
+        "(re-querying the manifold every control step from a refit launch state), "
+        "`ours_corrected` / `ours_replan_corrected` (the same with the decoded catch pose moved "
+        "by IK onto the predicted interception point).",
         "- Extra baselines: `nearest` (nearest stored trajectory), `promp` (conditional ProMP), "
         "`online_opt` (CasADi + IPOPT direct transcription, solve time per throw).",
         f"- Latency benchmarks (`benchmarks/results/synthesis.json`): manifold p50 "

@@ -1,0 +1,134 @@
+"""Does `ours` lose its catches at the interception point?  A joint-space correction test.
+
+The manifold's trajectories reach the catch pose only to within its reconstruction error
+(about 0.08 rad per joint, several cm at the palm).  This benchmark measures what
+``synthesis.InterceptionCorrection`` (the ``*_corrected`` methods) changes: IK moves the decoded
+catch pose so that the palm sits at the ballistic prediction of the object at the decoded t_c
+plus the dataset's mean palm-object offset (the target of ``ours_refined``), blended in over
+[0, t_c].
+
+Runs on the validation throws (never the test throws), each method with and without the
+correction, plus the same two planned at launch from the *true* launch state (the chain of
+``replay_policy_commands.py``).  Reports the success rate and the palm's distance from the
+predicted object position at t_c.  Usage: ``python benchmarks/interception_correction.py
+[n_throws]``; writes ``benchmarks/results/interception_correction.json``.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+
+import mujoco
+import numpy as np
+import torch
+from validation import VALIDATION_SEED
+
+from kinocatch import dataset as kd
+from kinocatch.env import CatchEnv
+from kinocatch.evaluation import episode_seeds, run_episodes
+from kinocatch.fk_torch import ArmFK
+from kinocatch.io import write_json
+from kinocatch.manifold import ManifoldModel, split_indices
+from kinocatch.methods import ReferenceMethod, palm_object_offset
+from kinocatch.params import REPO_ROOT, load_params
+from kinocatch.synthesis import InterceptionCorrection, Reference, Synthesizer, interception_target
+
+
+class MeasuredPlanner:
+    """Synthesis, corrected or not, logging the palm's distance from the interception target."""
+
+    def __init__(self, synth: Synthesizer, correction: InterceptionCorrection, correct: bool):
+        self.synth, self.correction, self.correct = synth, correction, correct
+        c = correction
+        self.data = mujoco.MjData(c.mj_model)
+        self.palm_err: list[tuple[float, float]] = []  # (before, after) per query, m
+        self.ms: list[float] = []
+
+    def _dist(self, ref: Reference, x0: np.ndarray) -> float:
+        c = self.correction
+        self.data.qpos[c.qpos_adr] = ref.q[0, c.k_c]
+        mujoco.mj_kinematics(c.mj_model, self.data)
+        target = interception_target(x0, float(ref.t_c[0]), c.g, c.offset)
+        return float(np.linalg.norm(self.data.site_xpos[c.site] - target))
+
+    def synthesize(self, x0) -> Reference:
+        x0 = np.asarray(x0, dtype=float).reshape(6)
+        ref = self.synth.synthesize(x0)
+        before = self._dist(ref, x0)
+        if self.correct:
+            t0 = time.perf_counter()
+            ref = self.correction(ref, x0)
+            self.ms.append((time.perf_counter() - t0) * 1e3)
+        self.palm_err.append((before, self._dist(ref, x0)))
+        return ref
+
+
+class TrueStateMethod(ReferenceMethod):
+    """Plans at launch from the true launch state (a diagnostic, not a method)."""
+
+    def reset(self, env, obs, info):
+        self._x0_true = np.asarray(info["x0"], dtype=float)
+        super().reset(env, obs, info)
+
+    def _start(self, base, x0):
+        super()._start(base, self._x0_true)
+
+
+def main(n: int = 100) -> dict:
+    torch.set_num_threads(1)
+    p = load_params(profile="paper")
+    ds = kd.load(REPO_ROOT / "data" / "dataset.npz")
+    m = p.manifold
+    train_idx, _, _ = split_indices(len(ds), m.val_fraction, m.test_fraction, m.split_seed)
+    env = CatchEnv(p, variants=[next(iter(ds.variants))])
+    ix = env.scene.ix
+    fk = ArmFK(env.model, ix.palm_site, ix.arm_qpos)
+    offset = palm_object_offset(ds, fk, np.asarray(p.env.gravity), train_idx)
+    synth = Synthesizer(ManifoldModel.load(REPO_ROOT / "models" / "manifold" / "ours"), 4.5)
+    correction = InterceptionCorrection(
+        env.model, ix.palm_site, ix.arm_qpos, ix.arm_dof, ix.arm_range, offset, p.env.gravity,
+        synth.model.lim, synth.model.h_pre, m.correct_ik_iters, m.correct_ik_damping,
+        m.correct_rest_weight,
+    )  # fmt: skip
+    seeds = episode_seeds(n, VALIDATION_SEED)
+    out: dict = {"n_throws": n, "seed": VALIDATION_SEED, "offset_m": offset.tolist(), "runs": {}}
+    runs = [
+        ("true_state", TrueStateMethod, {"estimate_steps": 0}),
+        ("ours", ReferenceMethod, {}),
+        ("ours_replan", ReferenceMethod, {"replan": True}),
+    ]
+    for label, cls, kw in runs:
+        for correct in (False, True):
+            planner = MeasuredPlanner(synth, correction, correct)
+            name = label if label != "true_state" else "ours"
+            meth = cls(name, p, planner, **kw)
+            key = f"{label}{'_corrected' if correct else ''}"
+            df = run_episodes(p, meth, seeds, desc=key)
+            err = np.asarray(planner.palm_err)
+            first = [e[0] for e in err]  # includes every re-plan for ours_replan
+            out["runs"][key] = {
+                "success_rate": float(df["success"].mean()),
+                "palm_target_dist_m_median": float(np.median(first)),
+                "palm_target_dist_after_m_median": float(np.median(err[:, 1])),
+                "correction_ms_median": float(np.median(planner.ms)) if planner.ms else None,
+                "n_queries": int(len(err)),
+                "contact_rate": float(df["first_contact_time_s"].notna().mean()),
+                "arm_contact_rate": float(df["arm_contact"].mean()),
+                "interception_error_m_median": float(df["interception_error_m"].median()),
+            }
+            r = out["runs"][key]
+            print(
+                f"{key:<26} {100 * r['success_rate']:5.1f} %   palm-target "
+                f"{100 * r['palm_target_dist_m_median']:.1f} -> "
+                f"{100 * r['palm_target_dist_after_m_median']:.1f} cm, arm contact "
+                f"{100 * r['arm_contact_rate']:.0f} %, interception error "
+                f"{100 * r['interception_error_m_median']:.1f} cm"
+            )
+    env.close()
+    write_json(REPO_ROOT / "benchmarks" / "results" / "interception_correction.json", out)
+    return out
+
+
+if __name__ == "__main__":
+    main(int(sys.argv[1]) if len(sys.argv) > 1 else 100)
