@@ -8,10 +8,12 @@ plus the dataset's mean palm-object offset (the target of ``ours_refined``), ble
 [0, t_c].
 
 Runs on the validation throws (never the test throws), each method with and without the
-correction, plus the same two planned at launch from the *true* launch state (the chain of
-``replay_policy_commands.py``).  Reports the success rate and the palm's distance from the
-predicted object position at t_c.  Usage: ``python benchmarks/interception_correction.py
-[n_throws]``; writes ``benchmarks/results/interception_correction.json``.
+correction, plus ``ours`` with and without it planned at launch from the *true* launch state
+(as in ``replay_policy_commands.py``).  Reports the success rate, the palm's distance from the
+interception target at t_c, object-arm contacts, the closest palm-object distance, and how far
+the measured joints (and the commanded target) are from the reference at t_c.
+Usage: ``python benchmarks/interception_correction.py [n_throws]``; writes
+``benchmarks/results/interception_correction.json``.
 """
 
 from __future__ import annotations
@@ -75,6 +77,28 @@ class TrueStateMethod(ReferenceMethod):
         super()._start(base, self._x0_true)
 
 
+def tracked(cls):
+    """``cls`` logging, once per episode at the first control step at or after t_c, how far the
+    measured joints and the commanded joint target are from the reference (max over joints)."""
+
+    class Tracked(cls):
+        def reset(self, env, obs, info):
+            super().reset(env, obs, info)
+            self.track = getattr(self, "track", [])
+            self._logged = False
+
+        def step(self, env, obs):
+            b = env.unwrapped
+            if self.planned and not self._logged and b.command_time >= self.ctrl.t_c:
+                q_ref, _ = self.ctrl.reference_at(b.command_time)
+                q = b.data.qpos[b.scene.ix.arm_qpos]
+                self.track.append((np.abs(q - q_ref).max(), np.abs(b.q_target - q_ref).max()))
+                self._logged = True
+            return super().step(env, obs)
+
+    return Tracked
+
+
 def main(n: int = 100) -> dict:
     torch.set_num_threads(1)
     p = load_params(profile="paper")
@@ -102,7 +126,7 @@ def main(n: int = 100) -> dict:
         for correct in (False, True):
             planner = MeasuredPlanner(synth, correction, correct)
             name = label if label != "true_state" else "ours"
-            meth = cls(name, p, planner, **kw)
+            meth = tracked(cls)(name, p, planner, **kw)
             key = f"{label}{'_corrected' if correct else ''}"
             df = run_episodes(p, meth, seeds, desc=key)
             err = np.asarray(planner.palm_err)
@@ -116,6 +140,8 @@ def main(n: int = 100) -> dict:
                 "contact_rate": float(df["first_contact_time_s"].notna().mean()),
                 "arm_contact_rate": float(df["arm_contact"].mean()),
                 "interception_error_m_median": float(df["interception_error_m"].median()),
+                "joint_lag_at_t_c_rad_median": float(np.median([t[0] for t in meth.track])),
+                "target_lag_at_t_c_rad_median": float(np.median([t[1] for t in meth.track])),
             }
             r = out["runs"][key]
             print(
@@ -123,7 +149,8 @@ def main(n: int = 100) -> dict:
                 f"{100 * r['palm_target_dist_m_median']:.1f} -> "
                 f"{100 * r['palm_target_dist_after_m_median']:.1f} cm, arm contact "
                 f"{100 * r['arm_contact_rate']:.0f} %, interception error "
-                f"{100 * r['interception_error_m_median']:.1f} cm"
+                f"{100 * r['interception_error_m_median']:.1f} cm, |q - q_ref| at t_c "
+                f"{r['joint_lag_at_t_c_rad_median']:.3f} rad"
             )
     env.close()
     write_json(REPO_ROOT / "benchmarks" / "results" / "interception_correction.json", out)

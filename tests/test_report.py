@@ -19,3 +19,13 @@ def test_readme_table1_is_the_committed_table():
     assert sync_readme_table(readme, table) == readme, (
         "README Table I differs from tables/table1.md; run python -m kinocatch.report --sync-readme"
     )
+
+
+def test_interval_above_needs_the_whole_interval_above():
+    from kinocatch.report import _ci_above
+
+    base = {"success_rate_ci95": [0.57, 0.68]}
+    assert _ci_above({"success_rate_ci95": [0.69, 0.79]}, base, "success_rate") is True
+    assert _ci_above({"success_rate_ci95": [0.62, 0.72]}, base, "success_rate") is False
+    assert _ci_above({"success_rate_ci95": [None, None]}, base, "success_rate") is None
+    assert _ci_above({}, base, "success_rate") is None

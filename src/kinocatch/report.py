@@ -34,6 +34,14 @@ def _load(root: Path, rel: str) -> dict:
         raise ValueError(f"{rel} is not valid JSON: {err}") from err
 
 
+def _ci_above(a: dict, b: dict, key: str) -> bool | None:
+    """Whether ``a``'s 95 % interval of ``key`` lies entirely above ``b``'s (None: unknown)."""
+    ia, ib = a.get(f"{key}_ci95"), b.get(f"{key}_ci95")
+    if not ia or not ib or None in ia or None in ib:
+        return None
+    return ia[0] > ib[1]
+
+
 def _ci(r: dict, key: str, scale: float = 1.0, digits: int = 1) -> str:
     v, ci = r.get(key), r.get(f"{key}_ci95") or [None, None]
     if v is None:
@@ -79,10 +87,12 @@ def build_report(root: Path = REPO_ROOT) -> str:
         return ours[key] <= po[key]
 
     def beats_baseline(key, higher=False):
+        if higher:
+            return _ci_above(ours, base, key)
         a, b = ours.get(f"{key}_ci95"), base.get(f"{key}_ci95")
         if not a or not b or None in a or None in b:
             return None
-        return a[0] > b[1] if higher else a[1] < b[0]
+        return a[1] < b[0]
 
     claims = []
     sr = ours.get("success_rate")
@@ -198,10 +208,20 @@ def build_report(root: Path = REPO_ROOT) -> str:
         f"- Latency benchmarks (`benchmarks/results/synthesis.json`): manifold p50 "
         f"{syn.get('single_p50_ms', float('nan')):.4f} ms, p99 "
         f"{syn.get('single_p99_ms', float('nan')):.4f} ms, "
-        f"batch 1024 {syn.get('batch1024_ms', float('nan')):.2f} ms; kNN p50 "
+        f"batch 1024 {syn.get('batch1024_ms', float('nan')):.2f} ms (bfloat16 layers: "
+        f"{syn.get('batch1024_bf16_ms', float('nan')):.2f} ms); kNN p50 "
         f"{syn.get('knn', {}).get('single_p50_ms', float('nan')):.4f} ms; ProMP p50 "
         f"{syn.get('promp', {}).get('single_p50_ms', float('nan')):.4f} ms.",
     ]
+    above = [
+        f"`{n}` {_ci(r, 'success_rate', 100)} %"
+        for n, r in M.items()
+        if n != "baseline" and _ci_above(r, base, "success_rate")
+    ]
+    lines.append(
+        f"- Methods whose 95 % success interval lies above the baseline's "
+        f"({_ci(base, 'success_rate', 100)} %): " + (", ".join(above) or "none") + "."
+    )
     tr = sens.get("transient")
     if tr:
 
