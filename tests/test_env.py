@@ -186,3 +186,28 @@ def test_throughput_measurement_replays_the_env_physics(params):
     assert r["env_vs_raw_throughput_ratio"] == pytest.approx(
         r["env_steps_per_s"] / r["raw_physics_steps_per_s_over_frame_skip"]
     )
+
+
+def test_free_flight_follows_the_ballistic_prediction_whatever_the_mass(params):
+    """The object's mass is set per episode; the model's derived constants must follow it.
+
+    Without ``mj_setConst`` after the mass change, MuJoCo's mass matrix of the free body kept
+    the nominal mass while gravity used the new one: the object flew with gravity scaled by
+    mass / nominal mass and ended up to 13 cm off its ballistic path at t = 0.5 s.
+    """
+    from kinocatch.throws import ballistic_state
+
+    e = CatchEnv(params, randomize=True)
+    lo, hi = params.objects.mass_range_kg
+    for seed, mass in ((0, lo), (1, hi), (2, 0.5 * (lo + hi))):
+        _, info = e.reset(seed=seed, options={"mass": mass})
+        x0 = info["x0"]
+        for _ in range(20):  # 0.4 s: before the object can reach the arm
+            e.step(np.zeros(ACT_DIM, np.float32))
+            assert e.rec.first_contact_t is None
+        t = e.data.time
+        err = np.linalg.norm(e.object_state()[:3] - ballistic_state(x0, t, e.g)[:3])
+        # what is left is the integrator's own error, g dt t / 2 (about 4 mm at 0.4 s), plus
+        # the gravity tilt of the control randomization (at most 0.2 deg)
+        assert err < 0.008, (mass, err)
+    e.close()

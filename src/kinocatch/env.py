@@ -248,6 +248,10 @@ class CatchEnv(gym.Env):
         m.body_inertia[ix.object_body] = self.scene.nominal_obj_inertia * (
             mass / NOMINAL_OBJECT_MASS
         )
+        # the model's derived constants (subtree masses, which MuJoCo's mass matrix of a free
+        # body uses, and the inverse weights) must follow the new masses and inertias: without
+        # this the object flew with gravity scaled by mass / nominal mass (see README)
+        mujoco.mj_setConst(m, d)
 
         mujoco.mj_resetData(m, d)
         d.qpos[ix.arm_qpos] = self.home_q
