@@ -252,12 +252,12 @@ online_opt:                  # the CasADi + IPOPT direct-transcription baseline 
   tol: 1.0e-4
 
 evaluate:                    # evaluate stage (SPEC 8): Table I on the test throws
-  estimate_steps: 8          # launch-state estimate: LS fit of the first 8+1 observations (0.16 s);
+  estimate_steps: 12         # launch-state estimate: LS fit of the first 12+1 observations (0.24 s);
                              # chosen on validation throws (benchmarks/validation_sweep.py)
   estimate_steps_per_method:  # the best window per method in the same sweep; others: estimate_steps
     ours_replan: 0
     ours_replan_corrected: 0
-    nearest: 12
+    nearest: 5
     promp: 12
     online_opt: 8
   methods: [baseline, ours, ours_refined, ours_stiff, ours_no_geo, ours_replan, ours_corrected,
