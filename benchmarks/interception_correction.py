@@ -24,6 +24,7 @@ import time
 import mujoco
 import numpy as np
 import torch
+from estimate_vs_true_state import TrueStatePlanning
 from validation import VALIDATION_SEED
 
 from kinocatch import dataset as kd
@@ -66,17 +67,6 @@ class MeasuredPlanner:
         return ref
 
 
-class TrueStateMethod(ReferenceMethod):
-    """Plans at launch from the true launch state (a diagnostic, not a method)."""
-
-    def reset(self, env, obs, info):
-        self._x0_true = np.asarray(info["x0"], dtype=float)
-        super().reset(env, obs, info)
-
-    def _start(self, base, x0):
-        super()._start(base, self._x0_true)
-
-
 def tracked(cls):
     """``cls`` logging, once per episode at the first control step at or after t_c, how far the
     measured joints and the commanded joint target are from the reference (max over joints)."""
@@ -111,24 +101,20 @@ def main(n: int = 100) -> dict:
     offset = palm_object_offset(ds, fk, np.asarray(p.env.gravity), train_idx)
     synth = Synthesizer(ManifoldModel.load(REPO_ROOT / "models" / "manifold" / "ours"), 4.5)
     correction = InterceptionCorrection(
-        env.model, ix.palm_site, ix.arm_qpos, ix.arm_dof, ix.arm_range, offset, p.env.gravity,
-        synth.model.lim, synth.model.h_pre, m.correct_ik_iters, m.correct_ik_damping,
-        m.correct_rest_weight,
+        ix, synth.model, offset, p.env.gravity,
+        m.correct_ik_iters, m.correct_ik_damping, m.correct_rest_weight,
     )  # fmt: skip
     seeds = episode_seeds(n, VALIDATION_SEED)
     out: dict = {"n_throws": n, "seed": VALIDATION_SEED, "offset_m": offset.tolist(), "runs": {}}
-    runs = [
-        ("true_state", TrueStateMethod, {"estimate_steps": 0}),
-        ("ours", ReferenceMethod, {}),
-        ("ours_replan", ReferenceMethod, {"replan": True}),
-    ]
-    for label, cls, kw in runs:
+    runs = [("true_state", {}), ("ours", {}), ("ours_replan", {"replan": True})]
+    for label, kw in runs:
         for correct in (False, True):
             planner = MeasuredPlanner(synth, correction, correct)
             name = label if label != "true_state" else "ours"
-            meth = tracked(cls)(name, p, planner, **kw)
+            meth = tracked(ReferenceMethod)(name, p, planner, **kw)
             key = f"{label}{'_corrected' if correct else ''}"
-            df = run_episodes(p, meth, seeds, desc=key)
+            run = TrueStatePlanning(meth) if label == "true_state" else meth
+            df = run_episodes(p, run, seeds, desc=key)
             err = np.asarray(planner.palm_err)
             first = [e[0] for e in err]  # includes every re-plan for ours_replan
             out["runs"][key] = {

@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from kinocatch.assets import SceneIndex
 from kinocatch.baselines import ConditionalProMP, NearestTrajectory
 from kinocatch.control import CompliantController
 from kinocatch.dataset import Dataset
@@ -173,10 +174,8 @@ class _BuildContext:
     root: Path
     ds: Dataset
     fk: ArmFK
-    arm_range: np.ndarray
     train_idx: np.ndarray
-    mj_model: object  # the arm's MuJoCo model (kinematics only)
-    ix: object  # its SceneIndex
+    ix: SceneIndex  # of a scene with the arm (its model for kinematics only)
     synths: dict = field(default_factory=dict)
     _offset: np.ndarray | None = None
 
@@ -208,7 +207,7 @@ def _online_opt(ctx: _BuildContext):
     planner = OnlineOptPlanner(
         p.online_opt,
         ctx.fk,
-        ctx.arm_range,
+        ctx.ix.arm_range,
         p.env.arm.vel_limit_rad_s,
         p.env.arm.acc_limit_rad_s2,
         p.env.gravity,
@@ -226,18 +225,13 @@ def _refined(ctx: _BuildContext):
 
 
 def _corrected(ctx: _BuildContext, replan: bool):
-    p, m, ix = ctx.params, ctx.params.manifold, ctx.ix
+    p, m = ctx.params, ctx.params.manifold
     synth = ctx.synth("ours")
     correction = InterceptionCorrection(
-        ctx.mj_model,
-        ix.palm_site,
-        ix.arm_qpos,
-        ix.arm_dof,
-        ix.arm_range,
+        ctx.ix,
+        synth.model,
         ctx.offset(),
         p.env.gravity,
-        synth.model.lim,
-        synth.model.h_pre,
         m.correct_ik_iters,
         m.correct_ik_damping,
         m.correct_rest_weight,
@@ -287,9 +281,7 @@ def build_methods(params: Params, root: Path, ds: Dataset, names: list[str]) -> 
         Path(root),
         ds,
         ArmFK(env.model, ix.palm_site, ix.arm_qpos),
-        ix.arm_range,
         train_idx,
-        env.model,
         ix,
     )
     out: dict = {}

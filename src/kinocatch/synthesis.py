@@ -382,34 +382,30 @@ def interception_target(x0: np.ndarray, t_c: float, g, offset: np.ndarray) -> np
 class InterceptionCorrection:
     """Moves a reference's catch pose so that the palm meets the predicted object at t_c.
 
-    The decoded catch pose misses the interception point by the manifold's error (a median
-    3.5 cm on validation throws).  IK with MuJoCo's Jacobians (:func:`kinematics.solve_ik`,
-    position only, warm-started at and regularized towards the decoded catch pose ``q(t_c)``)
-    finds the nearby pose whose palm sits on :func:`interception_target` at the decoded t_c.
-    The joint offset ``dq`` is blended in with a smoothstep ``w(t)`` over ``[0, t_c]`` (zero
-    velocity at both ends) and held after t_c; ``qd`` gets ``w'(t) dq``.  The limit projection
-    then runs again.  About 0.2 ms per reference.
+    The decoded catch pose misses the interception point by the manifold's error (a few cm at
+    the palm).  IK with MuJoCo's Jacobians (:func:`kinematics.solve_ik`, position only,
+    warm-started at and regularized towards the decoded catch pose ``q(t_c)``) finds the nearby
+    pose whose palm sits on :func:`interception_target` at the decoded t_c.  The joint offset
+    ``dq`` is blended in with a smoothstep ``w(t)`` over ``[0, t_c]`` (zero velocity at both
+    ends) and held after t_c; ``qd`` gets ``w'(t) dq``.  The limit projection then runs again.
+    ``ix``: the :class:`~kinocatch.assets.SceneIndex` of a scene with the arm (its model is
+    used for kinematics only); ``model``: the manifold (its limits and catch sample).
     """
 
     def __init__(
         self,
-        mj_model,
-        palm_site: int,
-        qpos_adr: np.ndarray,
-        dof_adr: np.ndarray,
-        q_range: np.ndarray,
+        ix,
+        model: ManifoldModel,
         offset: np.ndarray,
         g,
-        lim,
-        h_pre: int,
         iters: int,
         damping: float,
         rest_weight: float,
     ):
-        self.mj_model, self.data = mj_model, mujoco.MjData(mj_model)
-        self.site, self.qpos_adr, self.dof_adr = palm_site, qpos_adr, dof_adr
-        self.q_range, self.offset = q_range, np.asarray(offset, dtype=float)
-        self.g, self.lim, self.k_c = np.asarray(g, dtype=float), lim, h_pre - 1
+        self.mj_model, self.data = ix.model, mujoco.MjData(ix.model)
+        self.site, self.qpos_adr, self.dof_adr = ix.palm_site, ix.arm_qpos, ix.arm_dof
+        self.q_range, self.offset = ix.arm_range, np.asarray(offset, dtype=float)
+        self.g, self.lim, self.k_c = np.asarray(g, dtype=float), model.lim, model.h_pre - 1
         self.iters, self.damping, self.rest_weight = iters, damping, rest_weight
 
     def __call__(self, ref: Reference, x0) -> Reference:
