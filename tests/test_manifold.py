@@ -1,3 +1,5 @@
+import copy
+
 import numpy as np
 import pytest
 import torch
@@ -14,6 +16,7 @@ from kinocatch.manifold import (
     limit_violations,
     loss_dyn,
     loss_tan,
+    mlp,
     project_limits,
     project_limits_time_major,
     segment_length,
@@ -165,6 +168,23 @@ def test_save_load_round_trip_and_numpy_export(fitted, tmp_path):
     ref = syn.synthesize(ds.cond[:5])
     assert ref.times.shape == (5, H) and ref.q.shape == (5, H, 7)
     assert not limit_violations(ref.q, ref.qd, ref.times, m2.lim)["any"].any()
+
+
+def test_fused_single_query_path_matches_the_layer_by_layer_export(fitted):
+    """The single-query forward (M folded into the decoder's first layer) is the same network."""
+    ds, model, _, _ = fitted
+    lin = copy.deepcopy(model.net)
+    lin.cmap = mlp([6, model.config["latent_dim"]]).double()  # a linear M: folded entirely
+    for net in (model.net, lin):
+        m = ManifoldModel(net, model.norm, model.lim, model.config)
+        for dtype, tol in ((np.float32, 1e-5), (np.float64, 1e-12)):
+            syn = Synthesizer(m, ood_threshold=4.5, dtype=dtype)
+            xi, tc, _ = syn.decode_raw(ds.cond[:6])
+            out = syn._decode_fused(ds.cond[:6])
+            np.testing.assert_allclose(out[:, :-1], xi, atol=tol)
+            np.testing.assert_allclose(out[:, -1], tc, atol=tol)
+            np.testing.assert_allclose(syn._decode_fused(ds.cond[2]), out[2], atol=tol)  # 1-D
+            np.testing.assert_allclose(syn.fast_xi(ds.cond[2]), xi[2], atol=tol)
 
 
 def test_project_limits_enforces_every_limit_and_keeps_feasible_trajectories():

@@ -90,3 +90,24 @@ def test_control_pipeline(params):
     out2 = r.command(np.full(19, 0.097), 7)[:7]
     np.testing.assert_allclose(out1, 0.095)
     np.testing.assert_allclose(out2, 0.095)
+
+
+def test_dynamics_draws_leave_the_derived_constants_current(params):
+    """apply() and restore() on their own (no env reset) keep mj_setConst's constants current."""
+    import mujoco  # noqa: PLC0415
+
+    env = CatchEnv(params, variants=["box_smaller"], randomize=True)
+    m, dyn = env.model, env.scene.dyn
+    derived = ("body_invweight0", "dof_invweight0", "body_subtreemass")
+
+    def stale() -> list[str]:
+        before = {k: getattr(m, k).copy() for k in derived}
+        mujoco.mj_setConst(m, mujoco.MjData(m))  # what the constants should be
+        return [k for k in derived if not np.array_equal(getattr(m, k), before[k])]
+
+    rng = np.random.default_rng(0)
+    for _ in range(3):
+        dyn.apply(rng)  # new inertias
+        assert stale() == []
+        dyn.restore()
+        assert stale() == []

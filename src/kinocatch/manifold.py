@@ -552,7 +552,7 @@ def project_limits(
     np.minimum(dv, amax, out=dv)
     np.negative(amax, out=amax)
     np.maximum(dv, amax, out=dv)
-    np.cumsum(dv, axis=0, out=dv)
+    np.add.accumulate(dv, axis=0, out=dv)  # np.cumsum without its Python wrapper
     np.add(dv, qd_t[:1], out=qd_t[1:])
     np.minimum(qd, lim.qd_max, out=qd)
     np.maximum(qd, -lim.qd_max, out=qd)

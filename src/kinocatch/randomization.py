@@ -40,7 +40,11 @@ class DynamicsRandomizer:
     """Per-episode multiplicative perturbation of a model's dynamics parameters.
 
     ``robot_bodies``/``robot_dofs`` restrict the inertia / joint perturbations to the robot (the
-    object's mass and inertia are set separately from the sampled object mass).
+    object's mass and inertia are set separately from the sampled object mass).  After changing
+    the model, :meth:`restore` and :meth:`apply` recompute its derived constants
+    (``mj_setConst``, on a scratch ``MjData``): MuJoCo's mass matrix uses them, so a model whose
+    inertias changed without it simulates with stale masses.  Whoever changes a mass or inertia
+    afterwards (the env sets the object's) must call ``mj_setConst`` again.
     """
 
     def __init__(self, model: mujoco.MjModel, cfg: DynamicsRandomization, robot_bodies, robot_dofs):
@@ -50,17 +54,26 @@ class DynamicsRandomizer:
         self.robot_dofs = np.asarray(robot_dofs, dtype=int)
         self.nominal = {f: getattr(model, f).copy() for f in _DYN_FIELDS}
         self.nominal_gravity = model.opt.gravity.copy()
+        self._scratch = mujoco.MjData(model)  # mj_setConst's workspace
+
+    def _set_const(self) -> None:
+        mujoco.mj_setConst(self.model, self._scratch)
 
     def restore(self) -> None:
-        """Copy the nominal parameters back (exactly)."""
+        """Copy the nominal parameters back (exactly), with the derived constants."""
+        self._restore()
+        self._set_const()
+
+    def _restore(self) -> None:
         for f, v in self.nominal.items():
             getattr(self.model, f)[:] = v
         self.model.opt.gravity[:] = self.nominal_gravity
 
     def apply(self, rng: np.random.Generator) -> dict[str, np.ndarray]:
         """Restore, then draw and apply new factors; returns the factors (empty if disabled)."""
-        self.restore()
+        self._restore()
         if not self.cfg.enabled:
+            self._set_const()
             return {}
         m, c = self.model, self.cfg
         dofs, bodies = self.robot_dofs, self.robot_bodies
@@ -84,6 +97,7 @@ class DynamicsRandomizer:
         # and bias disagree would also get a steady-state offset; see README design decisions)
         m.actuator_gainprm[:, 0] *= f["actuator_gain"]
         m.actuator_biasprm[:, 1:3] *= f["actuator_gain"][:, None]
+        self._set_const()
         return f
 
 

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 import torch
+from scipy.special import expit
 
 from kinocatch.dataset import N_JOINTS, time_grid
 from kinocatch.kinematics import solve_ik
@@ -49,11 +50,8 @@ BATCH_PRECISIONS = ("float32", "bfloat16")
 
 
 def _silu_(x: np.ndarray) -> np.ndarray:
-    """SiLU in place (x / (1 + exp(-x))) with one temporary: the cheapest form in numpy."""
-    t = np.negative(x)
-    np.exp(t, out=t)
-    t += 1.0
-    return np.divide(x, t, out=x)
+    """SiLU in place, ``x * sigmoid(x)``: two ufunc calls (scipy's ``expit`` is one)."""
+    return np.multiply(x, expit(x), out=x)
 
 
 def _export(seq: torch.nn.Sequential, dtype) -> list[list]:
@@ -143,15 +141,57 @@ class Synthesizer:
         self.map_layers = cast
         self.dec_in = (W0[:d].astype(dtype), Wc.astype(dtype), bc.astype(dtype), act0)
         self.dec_layers = [[W.astype(dtype), b.astype(dtype), a] for W, b, a in dec[1:]]
+        self._fused = self._export_fused(cmap, W0[:d], Wc, bc, act0)
         self.D = model.config["dim"]
         self.H = model.horizon
         cov = np.asarray(model.config["cond_cov"]) + 1e-9 * np.eye(6)
         self.cond_mean = np.asarray(model.config["cond_mean"])
-        self.cond_prec = np.linalg.inv(cov)
+        # ||x - mean||_P with P = L L^T is ||(x - mean) @ L||: one matmul, no quadratic form
+        self._cond_chol = np.linalg.cholesky(np.linalg.inv(cov))
         self.grid_cfg = model.grid
         # time_grid(t_c) = t_c * scale + offset (pre part scales with t_c, post part shifts)
         g0, g1 = (time_grid(t, self.grid_cfg) for t in (0.0, 1.0))
         self._grid_offset, self._grid_scale = g0, g1 - g0
+
+    def _export_fused(self, cmap, Wz, Wc, bc, act0) -> tuple:
+        """The single-query form of ``G(M(c), c)``'s first layers, with ``M`` folded in.
+
+        ``M``'s last layer is linear and feeds the decoder's latent weights ``Wz`` only, so the
+        two are one matrix; ``M``'s first layer and the decoder's condition weights ``Wc`` both
+        read the raw state, so they are one matmul (``W_in``).  Fewer numpy calls per query
+        (:meth:`_decode_fused`); the same function up to float rounding.
+        """
+        *m_act, (W_last, b_last, _) = cmap
+        W_zd, b_dec = W_last @ Wz, b_last @ Wz + bc
+        if m_act:
+            (W_first, b_first, _), *m_hidden = m_act
+            W_in = np.hstack([W_first, Wc])
+            b_in = np.concatenate([b_first, b_dec])
+            n_map = W_first.shape[1]
+        else:  # a linear M: the whole first decoder layer reads the state
+            W_in, b_in, n_map, m_hidden = Wc + W_zd, b_dec, 0, []
+        dt = self.dtype
+        return (
+            W_in.astype(dt),
+            b_in.astype(dt),
+            n_map,
+            [[W.astype(dt), b.astype(dt), a] for W, b, a in m_hidden],
+            W_zd.astype(dt),
+            act0,
+        )
+
+    def _decode_fused(self, x: np.ndarray) -> np.ndarray:
+        """Network output ``[xi, t_c]`` (..., D+1) for validated state(s) ``x`` (6,) or (B, 6)."""
+        W_in, b_in, n_map, m_hidden, W_zd, act0 = self._fused
+        u = x.astype(self.dtype) @ W_in
+        u += b_in
+        h = u[..., n_map:]  # the decoder's first layer, condition part (+ all biases)
+        if n_map:
+            a = _forward(m_hidden, _silu_(u[..., :n_map]))
+            h += a @ W_zd
+        if act0:
+            _silu_(h)
+        return _forward(self.dec_layers, h)
 
     def _export_batch(self, cmap, Wz, Wc, bc, dec, scale, mean) -> dict:
         """Torch tensors of the batched forward pass (see :meth:`_decode_batch`)."""
@@ -235,8 +275,9 @@ class Synthesizer:
         return x
 
     def _mahalanobis(self, x: np.ndarray) -> np.ndarray:
-        d = x - self.cond_mean
-        return np.sqrt(np.sum((d @ self.cond_prec) * d, axis=1))
+        y = (x - self.cond_mean) @ self._cond_chol
+        y *= y
+        return np.sqrt(y.sum(axis=1))
 
     def mahalanobis(self, x0) -> np.ndarray:
         """Mahalanobis distance (B,) of initial state(s) from the training conditions."""
@@ -257,8 +298,8 @@ class Synthesizer:
         return out[:, : self.D], out[:, self.D], z
 
     def fast_xi(self, x0: np.ndarray) -> np.ndarray:
-        """The bare network for one validated state (6,): the flat xi (1, D) only, no checks."""
-        return self.decode_raw(x0[None])[0]
+        """The bare network for one validated state (6,): the flat xi (D,) only, no checks."""
+        return self._decode_fused(x0)[: self.D]
 
     def _reference(self, x: np.ndarray, xi: np.ndarray, tc: np.ndarray) -> Reference:
         B = x.shape[0]
@@ -284,10 +325,13 @@ class Synthesizer:
         x = self._check(x0)
         if z is not None:
             z = self._check_latent(z, x.shape[0])
-        elif x.shape[0] >= self.batch_min:
+            xi, tc, _ = self.decode_raw(x, z)
+            return self._reference(x, xi, tc)
+        B = x.shape[0]
+        if B >= self.batch_min:
             return self._synthesize_batch(x)
-        xi, tc, _ = self.decode_raw(x, z)
-        return self._reference(x, xi, tc)
+        out = self._decode_fused(x[0] if B == 1 else x).reshape(B, -1)  # 1-D: numpy's GEMV
+        return self._reference(x, out[:, : self.D], out[:, self.D])
 
     def _check_latent(self, z, batch: int) -> np.ndarray:
         """A latent (d,) or (batch, d) as a finite (batch, d) array, else ``ValueError``."""
