@@ -6,7 +6,8 @@ Uses the committed artifacts (models/manifold/ours, data/dataset.npz).  Single q
 one call at a time over held-out conditions (p50 / p99), the batch as one call over 1024 states:
 the API's torch batch path in float32 (the default) and in bfloat16, and the numpy path that
 single queries take.  The bfloat16 path's distance from float32 is measured on the held-out
-conditions.
+conditions.  The CasADi/IPOPT planner of `online_opt` is timed on the first ``--n-opt`` of the
+same conditions in the same run (its solve dominates; it is not cache-bound like the network).
 Prints a table and writes benchmarks/results/synthesis.json.
 """
 
@@ -26,15 +27,21 @@ import torch  # noqa: E402
 
 from kinocatch import dataset as kd  # noqa: E402
 from kinocatch.baselines import ConditionalProMP, NearestTrajectory  # noqa: E402
+from kinocatch.env import CatchEnv  # noqa: E402
 from kinocatch.io import write_json  # noqa: E402
 from kinocatch.manifold import ManifoldModel, split_indices  # noqa: E402
+from kinocatch.methods import build_methods  # noqa: E402
 from kinocatch.params import REPO_ROOT, load_params  # noqa: E402
 from kinocatch.synthesis import Synthesizer  # noqa: E402
 
 
-def _time_single(fn, queries: np.ndarray, n: int) -> dict:
-    for q in queries[:200]:
-        fn(q)  # warm up
+def _time_single(fn, queries: np.ndarray, n: int, warmup: int = 200, warmup_s: float = 1.0):
+    """p50 / p99 / mean of ``n`` one-at-a-time calls, after ``warmup`` calls and ``warmup_s``."""
+    t_end = time.perf_counter() + warmup_s  # caches, branch predictors and the clock ramp up
+    k = 0
+    while k < warmup or time.perf_counter() < t_end:
+        fn(queries[k % len(queries)])
+        k += 1
     ts = np.empty(n)
     for k in range(n):
         q = queries[k % len(queries)]
@@ -77,9 +84,23 @@ def _precision_gap(exact: Synthesizer, low: Synthesizer, cond: np.ndarray, xi) -
     return out
 
 
+def _time_online_opt(p, ds, queries: np.ndarray, n: int) -> dict:
+    """IPOPT interception plans from the home pose, one state after another (warm-started from
+    the previous solution, as in the evaluation), on the same held-out conditions."""
+    planner = build_methods(p, REPO_ROOT, ds, ["online_opt"])["online_opt"].planner
+    env = CatchEnv(p, variants=[next(iter(ds.variants))])
+    radius, home = env.scene.variant.bounding_radius, env.home_q.copy()
+    env.close()
+    plan = lambda q: planner.plan(q, home, radius, 0.0)  # noqa: E731
+    out = _time_single(plan, queries[:n], n, warmup=5, warmup_s=0.0)
+    out["n"] = int(n)
+    return out
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--n", type=int, default=20000)
+    ap.add_argument("--n-opt", type=int, default=100, help="online_opt plans to time")
     ap.add_argument("--profile", default=None)
     args = ap.parse_args()
     torch.set_num_threads(1)
@@ -123,6 +144,8 @@ def main() -> None:
     out["knn"]["n_library"] = int(len(tr))
     out["promp"] = _time_single(promp.synthesize, queries, args.n)
     out["promp"]["batch1024_ms"] = _time_batch(promp.synthesize, batch)
+    out["online_opt"] = _time_online_opt(p, ds, queries, args.n_opt)
+    out["online_opt_over_api_p50"] = out["online_opt"]["single_p50_ms"] / out["single_p50_ms"]
     out["goals"] = {"single_p50_ms": 0.05, "single_p99_ms": 0.2, "batch1024_ms": 5.0}
     print(f"{'method':<22} {'p50 ms':>9} {'p99 ms':>9} {'batch1024 ms':>13}")
     print(
@@ -138,6 +161,11 @@ def main() -> None:
     print(
         f"{'manifold (torch eager)':<22} {out['torch_eager']['single_p50_ms']:9.4f} "
         f"{out['torch_eager']['single_p99_ms']:9.4f}"
+    )
+    print(
+        f"{'online_opt (IPOPT)':<22} {out['online_opt']['single_p50_ms']:9.4f} "
+        f"{out['online_opt']['single_p99_ms']:9.4f}   "
+        f"({out['online_opt_over_api_p50']:.0f}x the API's p50)"
     )
     for k in ("knn", "promp"):
         print(

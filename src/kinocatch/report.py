@@ -157,11 +157,15 @@ def build_report(root: Path = REPO_ROOT) -> str:
     sp = ev.get("online_opt_over_ours_plan_time")
     oo_sr = M.get("online_opt", {}).get("success_rate", 1.0)
     fast = None if sp is None or sr is None else bool(sp >= 500 and sr >= oo_sr)
+    bench = syn.get("online_opt_over_api_p50")
+    bench_txt = "" if bench is None else f" ({bench:.0f}x warm, in the latency benchmark)"
     claims.append(
         (
             "No online optimization needed: >= 500x faster than online_opt at >= its success",
             ">= 500x",
-            "-" if sp is None else f"{sp:.0f}x; success {sr:.1%} vs {oo_sr:.1%}",
+            "-"
+            if sp is None
+            else f"{sp:.0f}x in the episode loop{bench_txt}; success {sr:.1%} vs {oo_sr:.1%}",
             _verdict(fast),
         )
     )
@@ -211,7 +215,9 @@ def build_report(root: Path = REPO_ROOT) -> str:
         f"batch 1024 {syn.get('batch1024_ms', float('nan')):.2f} ms (bfloat16 layers: "
         f"{syn.get('batch1024_bf16_ms', float('nan')):.2f} ms); kNN p50 "
         f"{syn.get('knn', {}).get('single_p50_ms', float('nan')):.4f} ms; ProMP p50 "
-        f"{syn.get('promp', {}).get('single_p50_ms', float('nan')):.4f} ms.",
+        f"{syn.get('promp', {}).get('single_p50_ms', float('nan')):.4f} ms; `online_opt`'s "
+        f"IPOPT plan p50 {syn.get('online_opt', {}).get('single_p50_ms', float('nan')):.1f} ms "
+        "in the same run.",
     ]
     above = [
         f"`{n}` {_ci(r, 'success_rate', 100)} %"
