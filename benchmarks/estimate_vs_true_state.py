@@ -4,7 +4,9 @@ Runs the manifold methods on validation throws (their own seed, never the test t
 planned from the least-squares launch-state estimate, as in Table I, and planned at launch from
 the *true* launch state (an oracle no real system has).  The gap between the two is what the
 estimate costs; the gap between the oracle and the RL baseline is what the open-loop reference
-costs.  Usage: ``python benchmarks/estimate_vs_true_state.py [n_throws]``; writes
+costs.  A third run of ``ours`` plans from the true state but only when the estimate would
+(after its window), splitting the estimate's cost into its error and its wait.
+Usage: ``python benchmarks/estimate_vs_true_state.py [n_throws]``; writes
 ``benchmarks/results/estimate_vs_true_state.json``.  Uses the committed paper-profile artifacts.
 """
 
@@ -46,6 +48,21 @@ class TrueStatePlanning:
         return self.inner.step(env, obs)
 
 
+class TrueStateLatePlanning(ReferenceMethod):
+    """Plans from the true launch state, but when the estimate would (after its window).
+
+    Against :class:`TrueStatePlanning` this isolates what waiting for the estimate costs;
+    against the method itself, what the estimate's error costs.
+    """
+
+    def reset(self, env, obs, info):
+        self._x0_true = np.asarray(info["x0"], dtype=float)
+        super().reset(env, obs, info)
+
+    def _estimate(self, base) -> np.ndarray:
+        return self._x0_true
+
+
 def main(n: int = 100) -> dict:
     torch.set_num_threads(1)
     p = load_params(profile="paper")
@@ -57,6 +74,9 @@ def main(n: int = 100) -> dict:
     runs = [methods[k] for k in names]
     oracle = build_methods(p, REPO_ROOT, ds, ["ours", "ours_refined"])
     runs += [TrueStatePlanning(m) for m in oracle.values()]
+    late = TrueStateLatePlanning("ours", p, methods["ours"].planner)
+    late.name = f"ours_true_state_after_{late.estimate_steps}_steps"
+    runs.append(late)
     for m in runs:
         df = run_episodes(p, m, seeds, desc=m.name)
         out["success_rate"][m.name] = float(df["success"].mean())
