@@ -111,3 +111,6 @@ def test_dynamics_draws_leave_the_derived_constants_current(params):
         assert stale() == []
         dyn.restore()
         assert stale() == []
+    dyn.apply(rng, object_mass=0.07)  # and a new object mass
+    assert m.body_mass[env.scene.ix.object_body] == 0.07
+    assert stale() == []

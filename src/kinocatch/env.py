@@ -29,7 +29,7 @@ import mujoco
 import numpy as np
 from gymnasium import spaces
 
-from kinocatch.assets import NOMINAL_OBJECT_MASS, SceneIndex, as_slice, build_model
+from kinocatch.assets import SceneIndex, as_slice, build_model
 from kinocatch.metrics import NO_CONTACT, ContactMonitor, EpisodeRecorder, episode_metrics
 from kinocatch.objects import get_variant, make_variants, sample_mass
 from kinocatch.params import Params, load_params
@@ -57,9 +57,10 @@ class _Scene:
         m, ix = self.model, self.ix
         robot_bodies = [b for b in range(1, m.nbody) if b != ix.object_body]
         robot_dofs = np.concatenate([ix.arm_dof, ix.hand_dof])
-        self.dyn = DynamicsRandomizer(m, params.randomization.dynamics, robot_bodies, robot_dofs)
+        self.dyn = DynamicsRandomizer(
+            m, params.randomization.dynamics, robot_bodies, robot_dofs, ix.object_body
+        )
         self.monitor = ContactMonitor(m, ix.geom_class, ix.object_geom)
-        self.nominal_obj_inertia = m.body_inertia[ix.object_body].copy()
         # the per-step reads and writes as slices where the addresses are consecutive
         self.arm_q, self.arm_v = as_slice(ix.arm_qpos), as_slice(ix.arm_dof)
         self.ten, self.tips = as_slice(ix.tendons), as_slice(ix.tip_sites)
@@ -240,18 +241,15 @@ class CatchEnv(gym.Env):
             raise ValueError(f"object mass {mass} kg is far outside objects.mass_range_kg")
         self.mass = mass
 
-        # dynamics randomization on top of the exact nominal model, then the object's mass
-        self.dyn_factors = (
-            self.scene.dyn.apply(rng) if self._dyn_enabled else (self.scene.dyn.restore() or {})
-        )
-        m.body_mass[ix.object_body] = mass
-        m.body_inertia[ix.object_body] = self.scene.nominal_obj_inertia * (
-            mass / NOMINAL_OBJECT_MASS
-        )
-        # the model's derived constants (subtree masses, which MuJoCo's mass matrix of a free
-        # body uses, and the inverse weights) must follow the new masses and inertias: without
-        # this the object flew with gravity scaled by mass / nominal mass (see README)
-        mujoco.mj_setConst(m, d)
+        # dynamics randomization on top of the exact nominal model, and the object's mass; the
+        # randomizer recomputes the model's derived constants (without that the object flew
+        # with gravity scaled by mass / nominal mass: see README)
+        dyn = self.scene.dyn
+        if self._dyn_enabled:
+            self.dyn_factors = dyn.apply(rng, object_mass=mass)
+        else:
+            dyn.restore(object_mass=mass)
+            self.dyn_factors = {}
 
         mujoco.mj_resetData(m, d)
         d.qpos[ix.arm_qpos] = self.home_q

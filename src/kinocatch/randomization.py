@@ -39,41 +39,61 @@ _DYN_FIELDS = (
 class DynamicsRandomizer:
     """Per-episode multiplicative perturbation of a model's dynamics parameters.
 
-    ``robot_bodies``/``robot_dofs`` restrict the inertia / joint perturbations to the robot (the
-    object's mass and inertia are set separately from the sampled object mass).  After changing
-    the model, :meth:`restore` and :meth:`apply` recompute its derived constants
-    (``mj_setConst``, on a scratch ``MjData``): MuJoCo's mass matrix uses them, so a model whose
-    inertias changed without it simulates with stale masses.  Whoever changes a mass or inertia
-    afterwards (the env sets the object's) must call ``mj_setConst`` again.
+    ``robot_bodies``/``robot_dofs`` restrict the inertia / joint perturbations to the robot.
+    The thrown object's mass is not perturbed but drawn per episode: :meth:`apply` and
+    :meth:`restore` take it as ``object_mass`` and scale the object's inertia with it
+    (``object_body`` is required for that).  After changing the model, both recompute its
+    derived constants (``mj_setConst``, on a scratch ``MjData``): MuJoCo's mass matrix uses
+    them, so a model whose masses changed without it simulates with stale ones.
     """
 
-    def __init__(self, model: mujoco.MjModel, cfg: DynamicsRandomization, robot_bodies, robot_dofs):
+    def __init__(
+        self,
+        model: mujoco.MjModel,
+        cfg: DynamicsRandomization,
+        robot_bodies,
+        robot_dofs,
+        object_body: int | None = None,
+    ):
         self.model = model
         self.cfg = cfg
         self.robot_bodies = np.asarray(robot_bodies, dtype=int)
         self.robot_dofs = np.asarray(robot_dofs, dtype=int)
+        self.object_body = object_body
         self.nominal = {f: getattr(model, f).copy() for f in _DYN_FIELDS}
         self.nominal_gravity = model.opt.gravity.copy()
         self._scratch = mujoco.MjData(model)  # mj_setConst's workspace
 
-    def _set_const(self) -> None:
-        mujoco.mj_setConst(self.model, self._scratch)
+    def restore(self, object_mass: float | None = None) -> None:
+        """Copy the nominal parameters back (exactly), then set the object's mass, if given."""
+        self._copy_nominal()
+        self._finish(object_mass)
 
-    def restore(self) -> None:
-        """Copy the nominal parameters back (exactly), with the derived constants."""
-        self._restore()
-        self._set_const()
-
-    def _restore(self) -> None:
+    def _copy_nominal(self) -> None:
         for f, v in self.nominal.items():
             getattr(self.model, f)[:] = v
         self.model.opt.gravity[:] = self.nominal_gravity
 
-    def apply(self, rng: np.random.Generator) -> dict[str, np.ndarray]:
-        """Restore, then draw and apply new factors; returns the factors (empty if disabled)."""
-        self._restore()
+    def _finish(self, object_mass: float | None) -> None:
+        """Set the object's mass (inertia scaled with it) and recompute the derived constants."""
+        if object_mass is not None:
+            if self.object_body is None:
+                raise ValueError("object_mass needs the randomizer's object_body")
+            b, n = self.object_body, self.nominal
+            self.model.body_mass[b] = object_mass
+            self.model.body_inertia[b] = n["body_inertia"][b] * (object_mass / n["body_mass"][b])
+        mujoco.mj_setConst(self.model, self._scratch)
+
+    def apply(
+        self, rng: np.random.Generator, object_mass: float | None = None
+    ) -> dict[str, np.ndarray]:
+        """Restore, draw and apply new factors, set the object's mass; returns the factors.
+
+        The factors are empty if the randomization is disabled.
+        """
+        self._copy_nominal()
         if not self.cfg.enabled:
-            self._set_const()
+            self._finish(object_mass)
             return {}
         m, c = self.model, self.cfg
         dofs, bodies = self.robot_dofs, self.robot_bodies
@@ -97,7 +117,7 @@ class DynamicsRandomizer:
         # and bias disagree would also get a steady-state offset; see README design decisions)
         m.actuator_gainprm[:, 0] *= f["actuator_gain"]
         m.actuator_biasprm[:, 1:3] *= f["actuator_gain"][:, None]
-        self._set_const()
+        self._finish(object_mass)
         return f
 
 

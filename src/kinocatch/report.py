@@ -87,12 +87,7 @@ def build_report(root: Path = REPO_ROOT) -> str:
         return ours[key] <= po[key]
 
     def beats_baseline(key, higher=False):
-        if higher:
-            return _ci_above(ours, base, key)
-        a, b = ours.get(f"{key}_ci95"), base.get(f"{key}_ci95")
-        if not a or not b or None in a or None in b:
-            return None
-        return a[1] < b[0]
+        return _ci_above(ours, base, key) if higher else _ci_above(base, ours, key)
 
     claims = []
     sr = ours.get("success_rate")

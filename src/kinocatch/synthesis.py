@@ -253,13 +253,19 @@ class Synthesizer:
         B, d = x.shape[0], self.H * N_JOINTS
         qt = out[:d].reshape(self.H, N_JOINTS, B)
         qdt = out[d : 2 * d].reshape(self.H, N_JOINTS, B)
-        tc = np.maximum(out[2 * d].astype(float), 0.05)
-        times = tc[:, None] * self._grid_scale + self._grid_offset
+        tc, times = self._timing(out[2 * d])
         project_limits_time_major(qt, qdt, times, self.model.lim)
+        return self._flagged(x, qt.transpose(2, 0, 1), qdt.transpose(2, 0, 1), tc, times)
+
+    def _timing(self, tc: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Decoded t_c (B,) floored at 0.05 s, and the sample times (B, H) on its grid."""
+        tc = np.maximum(tc.astype(float), 0.05)
+        return tc, tc[:, None] * self._grid_scale + self._grid_offset  # == time_grid, vectorized
+
+    def _flagged(self, x, q, qd, tc, times) -> Reference:
+        """The projected trajectories as a :class:`Reference`, with the OOD flags of ``x``."""
         m = self._mahalanobis(x)
-        return Reference(
-            qt.transpose(2, 0, 1), qdt.transpose(2, 0, 1), tc, times, m, m > self.threshold
-        )
+        return Reference(q, qd, tc, times, m, m > self.threshold)
 
     # ---------------------------------------------------------------------------------------
     def _check(self, x0) -> np.ndarray:
@@ -307,11 +313,9 @@ class Synthesizer:
         # contiguous copies: the projection's passes run ~3x faster than on strided views
         q = np.ascontiguousarray(xi[:, :d]).reshape(B, self.H, N_JOINTS)
         qd = np.ascontiguousarray(xi[:, d:]).reshape(B, self.H, N_JOINTS)
-        tc = np.maximum(tc.astype(float), 0.05)
-        times = tc[:, None] * self._grid_scale + self._grid_offset  # == time_grid, vectorized
+        tc, times = self._timing(tc)
         project_limits(q, qd, times, self.model.lim)
-        m = self._mahalanobis(x)
-        return Reference(q, qd, tc, times, m, m > self.threshold)
+        return self._flagged(x, q, qd, tc, times)
 
     def synthesize(self, x0, z=None) -> Reference:
         """Reference trajectory (or a batch) for initial object state(s) ``x0`` (6,) / (B, 6).
