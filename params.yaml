@@ -101,9 +101,13 @@ reward:
     collision: 5.0
     limit: 0.2
     drop: 20.0
-    success: 20.0      # terminal bonus for a strict success
+    success: 20.0      # terminal bonus for a strict success (see success_impact_share)
+    contact_speed: 2.0 # once at first contact, per match_scale_m_s of relative contact speed
   dist_scale_m: 0.15
   vel_scale_m_s: 1.0
+  match_scale_m_s: 3.0     # velocity matching and contact speed: a 5 m/s mismatch still has a gradient
+  success_impact_share: 0.5  # this share of the success bonus scales with the catch's softness:
+  gentle_force_n: [25.0, 50.0]  # full at <= 25 N of peak force, none at >= 50 N
   force_threshold_n: 5.0
   force_scale_n: 20.0      # r_impact = -(F_peak - threshold)_+ / scale per control step
   impulse_scale_n: 50.0
@@ -126,10 +130,11 @@ scripted:
   normal_up_blend: 0.0
   close_distance_m: 0.12
   preshape_synergy: 1.2
-  cushion_distance_m: 0.08
-  cushion_time_s: 0.12
-  approach_distance_m: 0.08
-  approach_time_s: 0.1
+  contact_palm_speed_m_s: 1.75   # the give: palm speed along the object's direction at t_c
+  joint_speed_fraction: 0.95     # joint velocities of that motion within this x the limit
+  give_damping: 0.1              # damped least squares for that joint velocity
+  approach_time_s: 0.3           # Hermite segment that accelerates the palm into the give
+  cushion_time_s: 0.3            # ... and the one that brings it to rest after contact
   min_catch_time_s: 0.5
   fingers_down: true
   aim_offset_m: 0.02

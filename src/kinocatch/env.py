@@ -30,7 +30,13 @@ import numpy as np
 from gymnasium import spaces
 
 from kinocatch.assets import SceneIndex, as_slice, build_model
-from kinocatch.metrics import NO_CONTACT, ContactMonitor, EpisodeRecorder, episode_metrics
+from kinocatch.metrics import (
+    NO_CONTACT,
+    ContactMonitor,
+    EpisodeRecorder,
+    contact_approach,
+    episode_metrics,
+)
 from kinocatch.objects import get_variant, make_variants, sample_mass
 from kinocatch.params import Params, load_params
 from kinocatch.randomization import ControlRandomizer, DynamicsRandomizer, ObservationRandomizer
@@ -280,6 +286,7 @@ class CatchEnv(gym.Env):
         self.reward_sums: dict[str, float] = {}
         self._last_contact = (False, False, False)
         self._near = False
+        self._contact_rewarded = False
         self.unstable = False
         obs = self._perceive(self.object_state())
         return obs, {"variant": name, "x0": throw.x0, "mass": mass}
@@ -355,7 +362,9 @@ class CatchEnv(gym.Env):
             dist = math.dist(o, palm)
             pv = self.palm_velocity()
             ov = d.qvel[od : od + 3]
-            self.rec.add(d.time, s, float(ov[2]), math.dist(ov, pv), dist)
+            nrm = d.site_xmat[ix.palm_site][2::3]  # the palm normal (site z axis)
+            rel_n = -float((ov - pv).dot(nrm))  # speed into the palm
+            self.rec.add(d.time, s, float(ov[2]), math.dist(ov, pv), dist, rel_n, math.hypot(*ov))
             peak = max(peak, self.rec.force_n[-1])
             hand |= s.hand
             arm |= s.arm
@@ -380,7 +389,10 @@ class CatchEnv(gym.Env):
         rel_speed = vector_norm(obj[3:] - palm_vel)
         self._near = dist < self.params.env.soft_zone_m
         if not self.rec.t or self.rec.t[-1] < d.time:  # keep one sample per control step
-            self.rec.add(d.time, NO_CONTACT, float(obj[5]), rel_speed, dist)
+            rel_n = -float((obj[3:] - palm_vel).dot(normal))
+            self.rec.add(
+                d.time, NO_CONTACT, float(obj[5]), rel_speed, dist, rel_n, vector_norm(obj[3:])
+            )
         intercept_dist = vector_norm(self.intercept - palm)
         in_buffer = t_contact is not None and d.time - t_contact <= self.params.env.drag_buffer_s
         if t_contact is None:
@@ -395,6 +407,14 @@ class CatchEnv(gym.Env):
         if terminated or truncated:  # computed once, used by the reward and the info
             metrics = episode_metrics(self.rec.arrays(), t_contact, cfg_s)
         success = bool(truncated and metrics["success"])
+        # relative contact speed, once: in the step whose substeps saw the first contact
+        contact_speed = 0.0
+        if t_contact is not None and not self._contact_rewarded:
+            self._contact_rewarded = True
+            app = contact_approach(self.rec.arrays(), t_contact)
+            contact_speed = app["rel_contact_speed_m_s"]
+            if not math.isfinite(contact_speed):
+                contact_speed = rel_speed
         rin = RewardInput(
             stage=stage,
             palm_to_intercept_m=intercept_dist,
@@ -414,6 +434,8 @@ class CatchEnv(gym.Env):
             q_lo=sc.q_lo,
             q_hi=sc.q_hi,
             success=success,
+            contact_speed_m_s=contact_speed,
+            episode_peak_force_n=max(self.rec.force_n, default=0.0),
         )
         reward, terms = compute_reward(rin, self.params.reward)
         self.prev_force = peak

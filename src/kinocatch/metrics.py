@@ -85,14 +85,27 @@ class EpisodeRecorder:
     obj_vz: list = field(default_factory=list)  # object vertical velocity per substep
     rel_speed: list = field(default_factory=list)  # object speed relative to palm per substep
     palm_dist: list = field(default_factory=list)  # palm-object distance per substep
+    rel_normal: list = field(default_factory=list)  # relative speed into the palm (along -normal)
+    obj_speed: list = field(default_factory=list)  # object speed per substep
     hand: list = field(default_factory=list)
     arm: list = field(default_factory=list)
     floor: list = field(default_factory=list)
     max_torque_nm: float = 0.0
     first_contact_t: float | None = None
 
-    def add(self, t: float, s: ContactSample, vz: float, rel_speed: float, dist: float) -> None:
+    def add(
+        self,
+        t: float,
+        s: ContactSample,
+        vz: float,
+        rel_speed: float,
+        dist: float,
+        rel_normal: float = math.nan,
+        obj_speed: float = math.nan,
+    ) -> None:
         self.t.append(t)
+        self.rel_normal.append(rel_normal)
+        self.obj_speed.append(obj_speed)
         f = s.force_robot
         self.force_n.append(math.sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]))
         self.obj_vz.append(vz)
@@ -111,6 +124,8 @@ class EpisodeRecorder:
             "obj_vz": np.asarray(self.obj_vz),
             "rel_speed": np.asarray(self.rel_speed),
             "palm_dist": np.asarray(self.palm_dist),
+            "rel_normal": np.asarray(self.rel_normal),
+            "obj_speed": np.asarray(self.obj_speed),
             "hand": np.asarray(self.hand, dtype=bool),
             "arm": np.asarray(self.arm, dtype=bool),
             "floor": np.asarray(self.floor, dtype=bool),
@@ -142,6 +157,53 @@ def is_success(rec: dict[str, np.ndarray], cfg: SuccessParams) -> bool:
     )
 
 
+def pulse_width(t: np.ndarray, force: np.ndarray) -> float:
+    """Width (s) of the force pulse around its peak: the span where force >= half the peak.
+
+    The contiguous run of samples at or above half the peak that contains the peak, plus one
+    sample period (a single-sample spike has the width of one substep).
+    """
+    if t.size == 0 or force.max() <= 0:
+        return math.nan
+    k = int(np.argmax(force))
+    above = force >= 0.5 * force[k]
+    lo = k
+    while lo > 0 and above[lo - 1]:
+        lo -= 1
+    hi = k
+    while hi < t.size - 1 and above[hi + 1]:
+        hi += 1
+    dt = float(np.median(np.diff(t))) if t.size > 1 else 0.0
+    return float(t[hi] - t[lo] + dt)
+
+
+def contact_approach(rec: dict[str, np.ndarray], first_contact_t: float | None) -> dict:
+    """Relative speed of the object to the palm at the substep before first contact (SPEC 3.7).
+
+    ``rel_contact_speed_m_s``: the norm; ``rel_contact_normal_speed_m_s``: its component into
+    the palm (along minus the palm normal); ``incoming_speed_m_s``: the object's own speed then.
+    NaN without contact or without a recorded substep before it.
+    """
+    out = {
+        "rel_contact_speed_m_s": math.nan,
+        "rel_contact_normal_speed_m_s": math.nan,
+        "incoming_speed_m_s": math.nan,
+    }
+    if first_contact_t is None:
+        return out
+    before = np.nonzero(rec["t"] < first_contact_t)[0]
+    if before.size == 0:
+        return out
+    k = int(before[-1])
+    out["rel_contact_speed_m_s"] = float(rec["rel_speed"][k])
+    # records built by hand (tests, older callers) may lack the two optional channels
+    if "rel_normal" in rec:
+        out["rel_contact_normal_speed_m_s"] = float(rec["rel_normal"][k])
+    if "obj_speed" in rec:
+        out["incoming_speed_m_s"] = float(rec["obj_speed"][k])
+    return out
+
+
 def episode_metrics(
     rec: dict[str, np.ndarray], first_contact_t: float | None, cfg: SuccessParams
 ) -> dict:
@@ -158,6 +220,8 @@ def episode_metrics(
         "floor_contact": bool(rec["floor"].any()),
         "arm_contact": bool(rec["arm"].any()),
         "duration_s": float(t[-1]) if t.size else 0.0,
+        "force_pulse_width_s": pulse_width(t, rec["force_n"]),
+        **contact_approach(rec, first_contact_t),
     }
     if first_contact_t is not None:
         after = t >= first_contact_t

@@ -210,17 +210,30 @@ class RewardWeights(_Strict):
     limit: float
     drop: float
     success: float
+    contact_speed: NonNegFloat
 
 
 class RewardParams(_Strict):
     weights: RewardWeights
     dist_scale_m: PosFloat
     vel_scale_m_s: PosFloat
+    match_scale_m_s: PosFloat
+    success_impact_share: Prob
+    gentle_force_n: tuple[NonNegFloat, NonNegFloat]
     force_threshold_n: NonNegFloat
     force_scale_n: PosFloat
     impulse_scale_n: PosFloat
     enclosure_radius_m: PosFloat
     limit_margin_rad: PosFloat
+
+    @model_validator(mode="after")
+    def _validate(self) -> RewardParams:
+        lo, hi = self.gentle_force_n
+        if not lo < hi:
+            raise ValueError(
+                f"reward.gentle_force_n: the soft force must be below the hard one, got {lo}, {hi}"
+            )
+        return self
 
 
 class SuccessParams(_Strict):
@@ -243,10 +256,11 @@ class ScriptedParams(_Strict):
     normal_up_blend: Prob
     close_distance_m: PosFloat
     preshape_synergy: NonNegFloat
-    cushion_distance_m: NonNegFloat
-    cushion_time_s: PosFloat
-    approach_distance_m: NonNegFloat
+    contact_palm_speed_m_s: NonNegFloat  # palm speed along the object's direction at t_c
+    joint_speed_fraction: Prob  # of the joint velocity limit, for that motion
+    give_damping: PosFloat  # damped least squares of that joint velocity
     approach_time_s: PosFloat
+    cushion_time_s: PosFloat
     min_catch_time_s: PosFloat
     fingers_down: bool
     aim_offset_m: float

@@ -62,6 +62,20 @@ def r_impact(peak_force_n: float, threshold_n: float, scale_n: float) -> float:
     return -max(0.0, peak_force_n - threshold_n) / scale_n
 
 
+def r_contact_speed(rel_contact_speed_m_s: float, scale_m_s: float) -> float:
+    """Impact speed penalty (<= 0), once at first contact: -(relative contact speed) / scale.
+
+    The first impact peak is proportional to the object's speed relative to the palm when it
+    arrives, so this is the term that rewards a palm moving with the object.
+    """
+    return -max(0.0, rel_contact_speed_m_s) / scale_m_s
+
+
+def gentle_fraction(peak_force_n: float, soft_n: float, hard_n: float) -> float:
+    """Softness of a catch: 1 at or below ``soft_n`` of peak force, 0 at or above ``hard_n``."""
+    return float(min(1.0, max(0.0, (hard_n - peak_force_n) / (hard_n - soft_n))))
+
+
 # ---- stage 3: post-catch --------------------------------------------------------------------
 def r_grasp(tip_dists_m: np.ndarray, radius_m: float) -> float:
     """Fingertip enclosure: fraction of fingertips within ``radius_m`` of the object."""
@@ -117,6 +131,8 @@ class RewardInput:
     q_lo: np.ndarray
     q_hi: np.ndarray
     success: bool  # terminal strict success (last step only)
+    contact_speed_m_s: float = 0.0  # relative contact speed, in the first-contact step only
+    episode_peak_force_n: float = 0.0  # the episode's peak so far (scales the success bonus)
 
 
 def compute_reward(x: RewardInput, cfg: RewardParams) -> tuple[float, dict[str, float]]:
@@ -132,7 +148,7 @@ def compute_reward(x: RewardInput, cfg: RewardParams) -> tuple[float, dict[str, 
             / cfg.dist_scale_m
         )
     elif x.stage == 2:
-        terms["s2_vel"] = w.vel * r_vel(x.palm_vel, x.obj_vel, cfg.vel_scale_m_s)
+        terms["s2_vel"] = w.vel * r_vel(x.palm_vel, x.obj_vel, cfg.match_scale_m_s)
         if x.in_contact_buffer:
             speed = vector_norm(x.incoming_vel)
             terms["s2_drag"] = w.drag * r_drag(x.palm_vel, x.incoming_vel, speed)
@@ -143,10 +159,16 @@ def compute_reward(x: RewardInput, cfg: RewardParams) -> tuple[float, dict[str, 
     terms["s2_impact"] = w.impact * r_impact(
         x.peak_force_n, cfg.force_threshold_n, cfg.force_scale_n
     )
+    if x.contact_speed_m_s > 0:
+        terms["s2_contact"] = w.contact_speed * r_contact_speed(
+            x.contact_speed_m_s, cfg.match_scale_m_s
+        )
     terms["pen_impulse"] = -w.impulse * p_impulse(x.force_change_n, cfg.impulse_scale_n)
     terms["pen_collision"] = -w.collision * p_collision(x.arm_contact)
     terms["pen_limit"] = -w.limit * p_limit(x.q, x.q_lo, x.q_hi, cfg.limit_margin_rad)
     terms["pen_drop"] = -w.drop * p_drop(x.floor_contact)
     if x.success:
-        terms["success"] = w.success
+        # part of the bonus is paid only for a soft catch: gentleness is worth a real share
+        g = gentle_fraction(x.episode_peak_force_n, *cfg.gentle_force_n)
+        terms["success"] = w.success * (1.0 - cfg.success_impact_share * (1.0 - g))
     return float(sum(terms.values())), terms

@@ -1,17 +1,27 @@
-"""A scripted catcher: ballistic prediction + IK + velocity matching + finger closing.
+"""A scripted catcher that gives: ballistic prediction + IK + a palm moving with the object.
 
-It shows that the throw distribution is catchable by this robot and hand, and it is a reference
-for the learned methods.  It sees the perfect initial object state (no perception), plans once at
-launch and then runs open loop:
+It shows that the throw distribution is catchable by this robot and hand, it is the base that
+the learned residual policy corrects (:mod:`kinocatch.actions`), and it is a reference for the
+learned methods.  It sees the initial object state it is given, plans once and runs open loop:
 
 1. choose the interception instant t_c where the predicted flight path passes closest to a
    nominal catch point in front of the robot;
-2. solve IK (MuJoCo Jacobians) for a palm pose that faces the incoming object (normal blended
-   towards up), thumb side down so the thumb closes the cup from below;
-3. drive the arm there as fast as the velocity/acceleration limits allow;
-4. from first contact (or t_c), retreat the palm along the incoming direction by
-   ``cushion_distance_m`` over ``cushion_time_s`` (impact absorption);
-5. pre-shape the fingers, and close them once the object is within ``close_distance_m``.
+2. solve IK (MuJoCo Jacobians) for a palm pose at the interception point that faces the
+   incoming object, thumb side down so the thumb closes the cup from below;
+3. give: at t_c the palm moves along the object's direction at ``contact_palm_speed_m_s``, so
+   the object meets a palm that runs away from it (relative contact speed below the incoming
+   speed; the first impact peak scales with it).  The joint velocity at the catch pose comes
+   from the palm's position Jacobian by damped least squares, with joints that would exceed the
+   velocity limit saturated and the rest re-solved (the palm's orientation is left free);
+4. the approach is a cubic Hermite segment in joint space over ``approach_time_s``, from
+   wherever the joint target is when it starts to (q_c, qdot_c) at t_c;
+5. from first contact (or t_c) a second Hermite segment brings the arm to rest over
+   ``cushion_time_s``, the cushion: the palm decelerates the object over about
+   ``contact_palm_speed_m_s * cushion_time_s / 2``;
+6. pre-shape the fingers, and close them once the object is within ``close_distance_m``.
+
+The joint targets go through the env's velocity/acceleration limiter
+(:meth:`kinocatch.env.CatchEnv.step_command`) with the segment's velocity as feed-forward.
 """
 
 from __future__ import annotations
@@ -25,10 +35,46 @@ from kinocatch.params import ScriptedParams
 from kinocatch.throws import ballistic_positions, ballistic_state
 
 
+def hermite(t: float, t0: float, t1: float, q0, v0, q1, v1) -> np.ndarray:
+    """Cubic Hermite point at ``t`` between (q0, v0) at t0 and (q1, v1) at t1 (held outside)."""
+    h = t1 - t0
+    s = min(1.0, max(0.0, (t - t0) / h))
+    s2, s3 = s * s, s * s * s
+    return (
+        (2 * s3 - 3 * s2 + 1) * q0
+        + (s3 - 2 * s2 + s) * h * v0
+        + (-2 * s3 + 3 * s2) * q1
+        + (s3 - s2) * h * v1
+    )
+
+
+def saturated_dls(J: np.ndarray, target: np.ndarray, limit: float, damping: float) -> np.ndarray:
+    """Joint velocities for Cartesian velocity ``target`` within +-``limit`` per joint.
+
+    Damped least squares; joints beyond the limit are fixed at it and the others re-solved for
+    what is left (saturation in the null space), so one fast joint does not scale the whole
+    motion down.
+    """
+    n = J.shape[1]
+    qd = np.zeros(n)
+    free = np.ones(n, dtype=bool)
+    eye = damping**2 * np.eye(J.shape[0])
+    for _ in range(n):
+        Jf = J[:, free]
+        rest = target - J[:, ~free] @ qd[~free]
+        qd[free] = Jf.T @ np.linalg.solve(Jf @ Jf.T + eye, rest)
+        over = free & (np.abs(qd) > limit)
+        if not over.any():
+            break
+        qd[over] = np.sign(qd[over]) * limit
+        free &= ~over
+    return np.clip(qd, -limit, limit)
+
+
 def plan_catch(
     env: CatchEnv, x0: np.ndarray, cfg: ScriptedParams, warm: dict | None = None
 ) -> dict:
-    """Plan interception time, palm targets and joint targets for initial state ``x0``.
+    """Plan interception time, catch pose and the palm-speed joint velocity for state ``x0``.
 
     ``warm`` (a previous plan of the same episode) warm-starts the IK, which then converges in
     a few iterations: re-planning from a refined state estimate is cheap.
@@ -48,49 +94,55 @@ def plan_catch(
     # the wrist: the palm site's -y axis is the finger direction
     fingers = -R[:, 1]
     palm_c = xc[:3] - normal * (r + cfg.object_standoff_m) - fingers * cfg.aim_offset_m
-    palm_cushion = palm_c + v_hat * cfg.cushion_distance_m
-    palm_pre = palm_c - v_hat * cfg.approach_distance_m
     m = env.model
     scratch = getattr(env.scene, "ik_scratch", None)
     if scratch is None:
         scratch = env.scene.ik_scratch = mujoco.MjData(m)
     ix = env.scene.ix
     home = env.home_q
-
-    def ik(target: np.ndarray, q_start: np.ndarray, q_rest: np.ndarray):
-        return solve_ik(
-            m,
-            scratch,
-            ix.palm_site,
-            ix.arm_qpos,
-            ix.arm_dof,
-            q_start,
-            ix.arm_range,
-            target,
-            R,
-            iters=cfg.ik_iters,
-            damping=cfg.ik_damping,
-            q_rest=q_rest,
-        )
-
     w = warm or {}
-    q_c, e_p, e_r = ik(palm_c, w.get("q_c", home), home)
-    q_cush, _, _ = ik(palm_cushion, w.get("q_cushion", q_c), q_c)
-    q_pre, _, _ = ik(palm_pre, w.get("q_pre", q_c), q_c)
+    q_c, e_p, e_r = solve_ik(
+        m,
+        scratch,
+        ix.palm_site,
+        ix.arm_qpos,
+        ix.arm_dof,
+        w.get("q_c", home),
+        ix.arm_range,
+        palm_c,
+        R,
+        iters=cfg.ik_iters,
+        damping=cfg.ik_damping,
+        q_rest=home,
+    )
+    # joint velocity that moves the palm along the object's direction at the catch pose
+    scratch.qpos[ix.arm_qpos] = q_c
+    mujoco.mj_kinematics(m, scratch)
+    mujoco.mj_comPos(m, scratch)
+    jacp = np.zeros((3, m.nv))
+    mujoco.mj_jacSite(m, scratch, jacp, None, ix.palm_site)
+    vmax = cfg.joint_speed_fraction * env.params.env.arm.vel_limit_rad_s
+    qd_c = saturated_dls(
+        jacp[:, ix.arm_dof], cfg.contact_palm_speed_m_s * v_hat, vmax, cfg.give_damping
+    )
+    lo, hi = ix.arm_range[:, 0], ix.arm_range[:, 1]
     return {
         "t_c": t_c,
-        "q_pre": q_pre,
         "q_c": q_c,
-        "q_cushion": q_cush,
+        "qd_c": qd_c,
+        # where the approach starts and the cushion ends, to first order (mean speed x time)
+        "q_pre": np.clip(q_c - 0.5 * cfg.approach_time_s * qd_c, lo, hi),
+        "q_cushion": np.clip(q_c + 0.5 * cfg.cushion_time_s * qd_c, lo, hi),
         "ik_pos_err": e_p,
         "ik_rot_err": e_r,
         "palm_c": palm_c,
         "normal": normal,
+        "palm_speed_planned_m_s": float((jacp[:, ix.arm_dof] @ qd_c) @ v_hat),
     }
 
 
 class ScriptedCatcher:
-    """Open-loop scripted catching; call :meth:`reset` after ``env.reset`` then :meth:`act`."""
+    """Open-loop scripted catching; call :meth:`reset` after ``env.reset`` then :meth:`command`."""
 
     def __init__(self, cfg: ScriptedParams):
         self.cfg = cfg
@@ -98,32 +150,45 @@ class ScriptedCatcher:
     def reset(self, env: CatchEnv, x0: np.ndarray, warm: dict | None = None) -> dict:
         self.plan = plan_catch(env, np.asarray(x0, dtype=float), self.cfg, warm)
         self.t_start_cushion = None
+        # (t0, q0, qd0) where the approach / cushion segment starts, fixed when it starts
+        self._approach_start = None
+        self._cushion_start = None
         return self.plan
 
+    def _reference(self, env: CatchEnv, t: float) -> tuple[np.ndarray, np.ndarray]:
+        c, plan = self.cfg, self.plan
+        if self.t_start_cushion is None:
+            t_c = plan["t_c"]
+            if t < t_c - c.approach_time_s:
+                return plan["q_pre"], np.zeros(7)
+            if self._approach_start is None:
+                # start from the joint target as it is now (on time or late), at least a few
+                # control steps before t_c
+                t0 = min(t, t_c - 2 * env.dt)
+                self._approach_start = (t0, env.q_target.copy(), env.qd_ref.copy())
+            t0, q0, v0 = self._approach_start
+            end = (t_c, plan["q_c"], plan["qd_c"])
+        else:
+            if self._cushion_start is None:
+                self._cushion_start = (t, env.q_target.copy(), env.qd_ref.copy())
+            t0, q0, v0 = self._cushion_start
+            end = (t0 + c.cushion_time_s, plan["q_cushion"], np.zeros(7))
+        q = hermite(t, t0, end[0], q0, v0, end[1], end[2])
+        q_next = hermite(t + env.dt, t0, end[0], q0, v0, end[1], end[2])
+        return q, (q_next - q) / env.dt
+
     def command(self, env: CatchEnv, obj: np.ndarray | None = None):
-        """Absolute joint target, finger synergy and feed-forward velocity (or None).
+        """Joint target, finger synergy and feed-forward joint velocity for this control step.
 
         ``obj`` is the object state used for the closing trigger (default: the true state).
         """
-        c, plan = self.cfg, self.plan
-        t = env.data.time
+        t = env.command_time
         if self.t_start_cushion is None and (
-            env.rec.first_contact_t is not None or t >= plan["t_c"]
+            env.rec.first_contact_t is not None or t >= self.plan["t_c"]
         ):
             self.t_start_cushion = t
-        t_app = plan["t_c"] - c.approach_time_s
-        if self.t_start_cushion is None:
-            if t < t_app:
-                q = plan["q_pre"]
-            else:  # constant-velocity approach along the incoming direction, through q_c
-                s = (t + env.dt - t_app) / c.approach_time_s
-                q = plan["q_pre"] + s * (plan["q_c"] - plan["q_pre"])
-                return q, self._synergy(env, obj), (plan["q_c"] - plan["q_pre"]) / c.approach_time_s
-        else:
-            s = min(1.0, (t - self.t_start_cushion) / c.cushion_time_s)
-            s = 0.5 - 0.5 * np.cos(np.pi * s)  # smooth deceleration profile
-            q = (1 - s) * plan["q_c"] + s * plan["q_cushion"]
-        return q, self._synergy(env, obj), None
+        q, qd = self._reference(env, t)
+        return q, self._synergy(env, obj), qd
 
     def _synergy(self, env: CatchEnv, obj: np.ndarray | None = None) -> float:
         c, h = self.cfg, env.params.env.hand

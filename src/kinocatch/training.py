@@ -6,7 +6,9 @@
    ``checkpoint_every`` steps it writes a checkpoint (policy + optimizer, VecNormalize statistics,
    learning-curve history, config hash) into the checkpoint folder; a later call with the same
    config resumes from the newest one.  Every ``eval_every`` steps it evaluates the deterministic
-   policy on a fixed validation throw set and keeps the best checkpoint by validation success.
+   policy on a fixed validation throw set and keeps the best checkpoint by validation score:
+   the mean of the reward's success bonus (success, worth less the harder the catch), so a
+   checkpoint that catches as often but more softly wins.
 3. :class:`PolicyMethod` loads a saved policy + statistics and acts through the common evaluation
    interface (:func:`kinocatch.evaluation.run_episodes`).
 
@@ -39,6 +41,7 @@ from kinocatch.actions import wrap_action_mode
 from kinocatch.env import CatchEnv
 from kinocatch.io import write_json
 from kinocatch.params import Params
+from kinocatch.reward import gentle_fraction
 
 POLICY_FILE = "policy.zip"
 VECNORM_FILE = "vecnormalize.pkl"
@@ -129,8 +132,9 @@ class History:
 
     train: list[dict] = field(default_factory=list)
     val: list[dict] = field(default_factory=list)
-    best_val_success: float = -1.0
+    best_val_success: float = -1.0  # validation success of the best-score checkpoint
     best_step: int = -1
+    best_val_score: float = -1.0
     wall_s: float = 0.0
     env_steps_s: float = 0.0  # wall time spent in rollout collection
 
@@ -140,6 +144,19 @@ class History:
     @classmethod
     def from_json(cls, d: dict) -> History:
         return cls(**d)
+
+
+def validation_score(episodes, cfg) -> float:
+    """Mean success bonus of the reward over episodes, per unit weight, in [0, 1].
+
+    A catch counts 1 when it is soft (peak force at or below ``cfg.gentle_force_n[0]``) and
+    ``1 - cfg.success_impact_share`` when it is hard; a miss counts 0.
+    """
+    if len(episodes) == 0:
+        return 0.0
+    g = [gentle_fraction(f, *cfg.gentle_force_n) for f in episodes["peak_contact_force_n"]]
+    bonus = 1.0 - cfg.success_impact_share * (1.0 - np.asarray(g))
+    return float(np.mean(episodes["success"].to_numpy(dtype=float) * bonus))
 
 
 def _episode_row(infos: list[dict]) -> dict | None:
@@ -228,15 +245,18 @@ class TrainingCallback(BaseCallback):
         seeds = episode_seeds(self.cfg.n_val_throws, self.cfg.val_seed)
         df = run_episodes(self.params, method, seeds, progress=False)
         sr = float(df["success"].mean())
+        score = validation_score(df, self.params.reward)
         self.history.val.append(
             {
                 "step": int(self.num_timesteps),
                 "val_success_rate": sr,
+                "val_score": score,
                 "val_peak_force_n": float(df["peak_contact_force_n"].median()),
             }
         )
-        if sr > self.history.best_val_success:
-            self.history.best_val_success, self.history.best_step = sr, int(self.num_timesteps)
+        if score > self.history.best_val_score:
+            self.history.best_val_score, self.history.best_step = score, int(self.num_timesteps)
+            self.history.best_val_success = sr
             save_policy(self.model, self.model.get_env(), self.ckpt_dir / "best", self.params)
         if self.verbose:
             print(f"[val] step {self.num_timesteps}: success {sr:.3f}")
