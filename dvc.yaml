@@ -146,6 +146,7 @@ stages:
       - src/kinocatch/actions.py
       - src/kinocatch/training.py
       - src/kinocatch/dataset.py
+      - src/kinocatch/impact_filter.py
       - assets
       - models/policy
     params:
@@ -169,6 +170,10 @@ stages:
       - figures/dataset_coverage.png:
           cache: false
       - figures/dataset_coverage.pdf:
+          cache: false
+      - figures/dataset_filter.png:
+          cache: false
+      - figures/dataset_filter.pdf:
           cache: false
     metrics:
       - metrics/dataset.json:

@@ -189,6 +189,10 @@ dataset:                     # build_dataset stage (SPEC 5)
   post_window_s: 0.3
   retime_tol_rad: 0.01
   interpolation: linear      # keeps the recorded reference inside the velocity/acceleration limits
+  filter:                    # impact-aware filter of the successes (benchmarks/dataset_filter.py)
+    max_rel_contact_ratio: 0.75  # relative contact speed / incoming speed
+    max_peak_force_n: 40.0
+    min_trajectories: 2000       # fewer left: build_dataset stops
 
 manifold:                    # fit_manifold stage (SPEC 6): conditional autoencoder + geometry
   latent_dim: 6

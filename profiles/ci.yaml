@@ -20,6 +20,10 @@ train:
   n_test_throws: 4
 dataset:
   n_throws: 12
+  filter:
+    max_rel_contact_ratio: 1.0
+    max_peak_force_n: 200.0
+    min_trajectories: 0
 manifold:
   enc_hidden: [32]
   dec_hidden: [32, 32]

@@ -3,6 +3,7 @@ import pytest
 
 from kinocatch.control import CompliantController
 from kinocatch.env import CatchEnv
+from kinocatch.scripted import hermite, run_scripted_episode, saturated_dls
 from kinocatch.throws import Throw
 
 # a throw that lands far in front of the robot: nothing touches the arm for the first 0.5 s
@@ -116,3 +117,38 @@ def test_joint_target_starting_late_catches_up(env, params):
         q_ref, _ = ctrl.reference_at(env.command_time)
         errs.append(np.abs(q_ref - env.q_target).max())
     assert errs[0] > 0.02 and max(errs[-5:]) < 2e-3, np.round(errs, 4)
+
+
+def test_hermite_meets_its_end_conditions():
+    q0, v0, q1, v1 = np.zeros(7), np.ones(7), np.full(7, 0.5), np.full(7, 2.0)
+    np.testing.assert_allclose(hermite(0.2, 0.2, 0.5, q0, v0, q1, v1), q0)
+    np.testing.assert_allclose(hermite(0.5, 0.2, 0.5, q0, v0, q1, v1), q1)
+    np.testing.assert_allclose(hermite(0.9, 0.2, 0.5, q0, v0, q1, v1), q1)  # held after
+    h = 1e-6
+    slope = hermite(0.5, 0.2, 0.5, q0, v0, q1, v1) - hermite(0.5 - h, 0.2, 0.5, q0, v0, q1, v1)
+    np.testing.assert_allclose(slope / h, v1, rtol=1e-4)
+
+
+def test_saturated_dls_keeps_the_limit_and_the_direction_when_it_can():
+    rng = np.random.default_rng(0)
+    J = rng.normal(size=(3, 7))
+    target = np.array([1.0, -0.5, 0.3])
+    qd = saturated_dls(J, target, limit=10.0, damping=1e-3)  # no joint near its limit
+    np.testing.assert_allclose(J @ qd, target, atol=1e-4)
+    qd = saturated_dls(J, 20 * target, limit=1.0, damping=1e-3)
+    assert np.abs(qd).max() <= 1.0 + 1e-12
+    # more speed along the target than scaling the unconstrained solution into the limits
+    free = np.linalg.pinv(J) @ (20 * target)
+    scaled = free / np.abs(free).max()
+    u = target / np.linalg.norm(target)
+    assert (J @ qd) @ u > (J @ scaled) @ u
+
+
+def test_scripted_catcher_gives_at_contact(params):
+    """The base planner's palm moves along the object's direction when the object arrives."""
+    env = CatchEnv(params, variants=["sphere_larger"], randomize=False)
+    info = run_scripted_episode(env, params.scripted, seed=3)
+    m = info["metrics"]
+    assert m["rel_contact_speed_m_s"] < 0.9 * m["incoming_speed_m_s"]
+    assert info["plan"]["palm_speed_planned_m_s"] > 0.5 * params.scripted.contact_palm_speed_m_s
+    env.close()

@@ -3,10 +3,19 @@ import pandas as pd
 import pytest
 
 from kinocatch import dataset as kd
-from kinocatch.params import DatasetParams
+from kinocatch import impact_filter as kf
+from kinocatch.params import DatasetFilterParams, DatasetParams
 
 CFG = DatasetParams(
-    n_throws=10, seed=0, horizon_pre=35, horizon_post=15, post_window_s=0.3, retime_tol_rad=0.01
+    n_throws=10,
+    seed=0,
+    horizon_pre=35,
+    horizon_post=15,
+    post_window_s=0.3,
+    retime_tol_rad=0.01,
+    filter=DatasetFilterParams(
+        max_rel_contact_ratio=1.0, max_peak_force_n=100.0, min_trajectories=0
+    ),
 )
 
 
@@ -158,3 +167,38 @@ def test_dataset_grid_keeps_the_interpolation_it_was_built_with():
         k = int(np.flatnonzero(df["success"])[0])
         q_h, qd_h = kd.resample(trajs[k]["t"], trajs[k]["q"], trajs[k]["qd"], ds.t_c[0], ds.grid)
         np.testing.assert_allclose(kd.pack(q_h, qd_h), ds.xi[0], atol=1e-6)
+
+
+def _impact_rows():
+    return pd.DataFrame(
+        {
+            "success": [True, True, True, False, True],
+            "rel_contact_speed_m_s": [3.0, 4.5, 3.0, 2.0, np.nan],
+            "incoming_speed_m_s": [5.0, 5.0, 5.0, 5.0, np.nan],
+            "peak_contact_force_n": [30.0, 44.0, 60.0, 20.0, 0.0],
+        }
+    )
+
+
+def test_impact_filter_counts_each_criterion():
+    cfg = DatasetFilterParams(max_rel_contact_ratio=0.7, max_peak_force_n=50.0, min_trajectories=1)
+    r = kf.impact_filter(_impact_rows(), cfg)
+    # row 0 passes; row 1 too fast (0.9); row 2 too hard; row 3 failed; row 4 no contact (NaN)
+    assert r.keep.tolist() == [True, False, False, False, False]
+    assert r.n_success == 4 and r.n_kept == 1 and r.n_removed == 3
+    assert r.removed == {"rel_contact_ratio": 2, "peak_force": 1}
+    kf.check_enough(r, cfg)
+    with pytest.raises(ValueError, match="min_trajectories = 2"):
+        kf.check_enough(r, cfg.model_copy(update={"min_trajectories": 2}))
+    with pytest.raises(KeyError, match="rel_contact_speed_m_s"):
+        kf.impact_filter(_impact_rows().drop(columns="rel_contact_speed_m_s"), cfg)
+
+
+def test_build_keeps_only_the_filtered_successes():
+    df, trajs = _episodes()
+    keep = df["success"].to_numpy().copy()
+    keep[0] = False
+    ds = kd.build(df, trajs, CFG, ["sphere_larger", "box_smaller"], keep=keep)
+    assert ds.seed.tolist() == df.loc[keep, "seed"].tolist()
+    with pytest.raises(ValueError, match="not successes"):
+        kd.build(df, trajs, CFG, ["sphere_larger", "box_smaller"], keep=np.ones(len(df), bool))

@@ -1,7 +1,9 @@
 import mujoco
 import numpy as np
+import pytest
 from conftest import palm_up_scene
 
+from kinocatch import metrics as M
 from kinocatch.metrics import ContactMonitor, EpisodeRecorder, episode_metrics, is_success
 
 
@@ -94,3 +96,28 @@ def test_episode_metrics_windows(params):
     assert m["success"]
     er = EpisodeRecorder()
     assert er.first_contact_t is None
+
+
+def test_pulse_width_is_the_half_maximum_span_around_the_peak():
+    t = np.arange(10) * 0.002
+    f = np.array([0, 0, 10, 30, 40, 25, 15, 0, 30, 0], dtype=float)
+    # >= 20 N around the peak: samples 3..5 (the later 30 N spike is a separate pulse)
+    assert M.pulse_width(t, f) == pytest.approx(3 * 0.002)
+    assert np.isnan(M.pulse_width(t, np.zeros(10)))
+
+
+def test_contact_approach_reads_the_substep_before_first_contact():
+    rec = {
+        "t": np.array([0.1, 0.2, 0.3]),
+        "rel_speed": np.array([5.0, 3.5, 0.5]),
+        "rel_normal": np.array([4.8, 3.2, 0.1]),
+        "obj_speed": np.array([5.1, 5.0, 1.0]),
+    }
+    out = M.contact_approach(rec, 0.3)
+    assert out == {
+        "rel_contact_speed_m_s": 3.5,
+        "rel_contact_normal_speed_m_s": 3.2,
+        "incoming_speed_m_s": 5.0,
+    }
+    assert np.isnan(M.contact_approach(rec, None)["rel_contact_speed_m_s"])
+    assert np.isnan(M.contact_approach(rec, 0.1)["rel_contact_speed_m_s"])

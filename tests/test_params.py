@@ -27,6 +27,12 @@ def test_env_variable_selects_profile(monkeypatch):
         ("env.integrator", "leapfrog", "env.integrator"),
         ("evaluate.estimate_steps_per_method", {"baseline": 3}, "not planning methods"),
         ("evaluate.estimate_steps_per_method", {"ours": -1}, "estimate_steps_per_method"),
+        ("reward.gentle_force_n", [50.0, 25.0], "reward.gentle_force_n"),
+        ("reward.success_impact_share", 1.5, "reward.success_impact_share"),
+        ("reward.weights.contact_speed", -1.0, "reward.weights.contact_speed"),
+        ("dataset.filter.max_rel_contact_ratio", 0.0, "dataset.filter.max_rel_contact_ratio"),
+        ("dataset.filter.max_peak_force_n", -5.0, "dataset.filter.max_peak_force_n"),
+        ("scripted.contact_palm_speed_m_s", -1.0, "scripted.contact_palm_speed_m_s"),
     ],
 )
 def test_bad_values_name_the_key(key, value, fragment):

@@ -25,8 +25,18 @@ REQUIRED_METRICS = {  # SPEC 14
         "env_steps_per_s",
         "train_wall_s",
         "total_timesteps",
+        "zero_action_test_success_rate",
+        "zero_action_test_peak_contact_force_n",
     ],
-    "metrics/dataset.json": ["n_trajectories", "policy_success_rate", "horizon", "n_per_variant"],
+    "metrics/dataset.json": [
+        "n_trajectories",
+        "policy_success_rate",
+        "horizon",
+        "n_per_variant",
+        "median_rel_contact_speed_m_s",
+        "median_incoming_speed_m_s",
+        "n_removed_by_filter",
+    ],
     "metrics/manifold.json": [
         "rec_rmse_q_rad",
         "rec_rmse_qdot_rad_s",
@@ -43,6 +53,7 @@ EVAL_KEYS = [
     "peak_contact_force_n",
     "net_force_n",
     "peak_velocity_mm_s",
+    "rel_contact_speed_m_s",
     "plan_latency_ms",
 ]
 IGNORE = shutil.ignore_patterns(

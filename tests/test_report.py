@@ -1,5 +1,6 @@
 import pytest
 
+from kinocatch import report
 from kinocatch.params import REPO_ROOT
 from kinocatch.report import TABLE1_END, TABLE1_START, sync_readme_table
 
@@ -29,3 +30,11 @@ def test_interval_above_needs_the_whole_interval_above():
     assert _ci_above({"success_rate_ci95": [0.62, 0.72]}, base, "success_rate") is False
     assert _ci_above({"success_rate_ci95": [None, None]}, base, "success_rate") is None
     assert _ci_above({}, base, "success_rate") is None
+
+
+def test_a_reference_number_far_off_either_way_is_not_reproduced():
+    r = {"success_rate_ci95": [0.81, 0.89]}
+    assert report._matches(r, "success_rate", 0.85) == "reproduced"
+    assert report._matches(r, "success_rate", 0.547).startswith("**not reproduced**")
+    assert "higher" in report._matches(r, "success_rate", 0.547)
+    assert "lower" in report._matches(r, "success_rate", 0.95)

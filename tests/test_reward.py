@@ -74,4 +74,29 @@ def test_compute_reward_stages_and_weights(params):
     assert best - bad > 2 * best
     assert tb["pen_collision"] == -cfg.weights.collision
     _, ts = R.compute_reward(_inp(stage=3, success=True), cfg)
-    assert ts["success"] == cfg.weights.success
+    assert ts["success"] == cfg.weights.success  # no force at all: the full bonus
+
+
+def test_contact_speed_and_softness_terms():
+    assert R.r_contact_speed(3.0, 3.0) == pytest.approx(-1.0)
+    assert R.r_contact_speed(-1.0, 3.0) == 0.0
+    assert R.gentle_fraction(20.0, 25.0, 50.0) == 1.0
+    assert R.gentle_fraction(37.5, 25.0, 50.0) == pytest.approx(0.5)
+    assert R.gentle_fraction(80.0, 25.0, 50.0) == 0.0
+
+
+def test_gentleness_is_worth_a_real_share_of_the_return(params):
+    """A soft catch earns more than a hard one by a margin set in params, not by rounding."""
+    cfg = params.reward
+    lo, hi = cfg.gentle_force_n
+    _, soft = R.compute_reward(_inp(stage=3, success=True, episode_peak_force_n=lo), cfg)
+    _, hard = R.compute_reward(_inp(stage=3, success=True, episode_peak_force_n=hi), cfg)
+    gap = soft["success"] - hard["success"]
+    assert gap == pytest.approx(cfg.weights.success * cfg.success_impact_share)
+    assert gap >= 0.25 * cfg.weights.success
+    # the first-contact term: paid once, proportional to the relative contact speed
+    _, fast = R.compute_reward(_inp(stage=2, contact_speed_m_s=5.0), cfg)
+    _, slow = R.compute_reward(_inp(stage=2, contact_speed_m_s=2.5), cfg)
+    assert fast["s2_contact"] == pytest.approx(2 * slow["s2_contact"]) and fast["s2_contact"] < 0
+    _, none = R.compute_reward(_inp(stage=2), cfg)
+    assert "s2_contact" not in none

@@ -29,7 +29,7 @@ import numpy as np
 import pandas as pd
 from scipy.interpolate import CubicHermiteSpline
 
-from kinocatch.params import DatasetParams
+from kinocatch.params import DatasetFilterParams, DatasetParams
 
 N_JOINTS = 7
 DATASET_VERSION = 2  # 2: times on the control clock (1: physics time)
@@ -48,6 +48,10 @@ def grid_params(
         post_window_s=post_window_s,
         retime_tol_rad=1.0,
         interpolation=interpolation,
+        # unused by the grid functions; the filter that keeps every success
+        filter=DatasetFilterParams(
+            max_rel_contact_ratio=1e9, max_peak_force_n=1e9, min_trajectories=0
+        ),
     )
 
 
@@ -161,13 +165,24 @@ def build(
     trajs: list[dict],
     cfg: DatasetParams,
     variants: list[str],
+    keep: np.ndarray | None = None,
 ) -> Dataset:
-    """Keep exactly the episodes whose metrics say success and resample them (SPEC 5)."""
+    """Resample the episodes to keep (SPEC 5): ``keep`` (bool per row), default the successes.
+
+    The dataset filter (:func:`kinocatch.impact_filter.impact_filter`) gives ``keep``; a row
+    kept must be a success.
+    """
     if len(episodes) != len(trajs):
         raise ValueError(f"{len(episodes)} episode rows but {len(trajs)} trajectories")
+    success = episodes["success"].to_numpy(dtype=bool)
+    keep = success if keep is None else np.asarray(keep, dtype=bool)
+    if keep.shape != success.shape:
+        raise ValueError(f"keep must have one flag per episode ({success.size}), got {keep.shape}")
+    if (keep & ~success).any():
+        raise ValueError("keep selects episodes that are not successes")
     xi, cond, tc, vid, mass, seeds = [], [], [], [], [], []
-    for (_, row), tr in zip(episodes.iterrows(), trajs, strict=True):
-        if not bool(row["success"]):
+    for k, ((_, row), tr) in enumerate(zip(episodes.iterrows(), trajs, strict=True)):
+        if not keep[k]:
             continue
         t_c = float(row["first_contact_time_s"])
         if "t_phys" in tr:  # physics time of first contact -> the control clock of tr["t"]
@@ -276,6 +291,32 @@ def load(path: str | Path) -> Dataset:
     return ds
 
 
+_FILTER_ROWS = (
+    ("rel_contact_speed_m_s", "relative contact speed (m/s), median [10 %, 90 %]"),
+    ("incoming_speed_m_s", "incoming speed (m/s), median [10 %, 90 %]"),
+    ("rel_contact_ratio", "relative / incoming speed, median [10 %, 90 %]"),
+    ("peak_contact_force_n", "peak contact force (N), median [10 %, 90 %]"),
+)
+
+
+def quantiles(x) -> list[float] | None:
+    """[10 %, 50 %, 90 %] quantiles of the finite values of ``x`` (None if there are none)."""
+    x = np.asarray(x, dtype=float)
+    x = x[np.isfinite(x)]
+    if x.size == 0:
+        return None
+    return [float(v) for v in np.quantile(x, [0.1, 0.5, 0.9])]
+
+
+def _q(v: list[float] | None) -> str:
+    return "-" if v is None else f"{v[1]:.2f} [{v[0]:.2f}, {v[2]:.2f}]"
+
+
+def _removed_text(metrics: dict) -> str:
+    r = metrics.get("removed_by_criterion", {})
+    return ", ".join(f"{k}: {v}" for k, v in r.items()) or "none"
+
+
 def dataset_card(ds: Dataset, metrics: dict, per_variant: pd.DataFrame) -> str:
     """Markdown dataset card (counts, raw success, horizon, coverage, t_c), from the metrics."""
     lines = [
@@ -287,7 +328,9 @@ def dataset_card(ds: Dataset, metrics: dict, per_variant: pd.DataFrame) -> str:
         f"- rollouts of the trained policy: {metrics['n_rollouts']} seeded throws, all variants, "
         "randomization on",
         f"- raw policy success rate (strict, SPEC 3.7): {metrics['policy_success_rate']:.1%}",
-        f"- kept trajectories (successes only): {metrics['n_trajectories']}",
+        f"- successful episodes: {metrics['n_success']}; removed by the impact-aware filter: "
+        f"{metrics['n_removed_by_filter']} ({_removed_text(metrics)}); kept trajectories: "
+        f"{metrics['n_trajectories']}",
         f"- horizon H = {ds.horizon} ({ds.horizon_pre} samples over [0, t_c], {ds.horizon_post} "
         f"over (t_c, t_c + {ds.post_window_s} s]); xi = [q_1..q_H, qdot_1..qdot_H], D = "
         f"{ds.xi.shape[1]}",
@@ -305,6 +348,12 @@ def dataset_card(ds: Dataset, metrics: dict, per_variant: pd.DataFrame) -> str:
             f"| {v} | {int(r['n'])} | {r['success_rate']:.1%} | {int(r['kept'])} | "
             f"{r['peak_contact_force_n']:.1f} |"
         )
+    lines += ["", "## Impact-aware filter (successful episodes)", ""]
+    lines += ["| | before the filter | after the filter |", "|---|---|---|"]
+    for key, label in _FILTER_ROWS:
+        b, a = metrics["filter_before"].get(key), metrics["filter_after"].get(key)
+        lines.append(f"| {label} | {_q(b)} | {_q(a)} |")
+    lines += ["", "![filter](../figures/dataset_filter.png)"]
     lines += ["", "## Condition space coverage (kept trajectories)", ""]
     if len(ds):
         lines += ["| | min | mean | max |", "|---|---|---|---|"]

@@ -10,6 +10,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from kinocatch.evaluation import run_episodes
+from kinocatch.metrics import contact_approach, pulse_width
 
 METHOD_COLORS = {"baseline": "tab:red", "ours": "tab:blue"}
 
@@ -56,25 +57,53 @@ def _aligned(records: list[dict], key: str, anchor: str, window: tuple[float, fl
 
 
 def impact_profiles_figure(records: dict[str, list[dict]]):
-    """Contact force aligned at its peak, object vertical velocity aligned at first contact."""
-    fig, ax = plt.subplots(1, 2, figsize=(11, 3.8))
-    for name, recs in records.items():
+    """Impact profiles, one column per method side by side on shared axes.
+
+    Top: contact force on the object aligned at its peak (mean and one standard deviation,
+    with the median peak and median force-pulse width); bottom: the object's speed relative to
+    the palm aligned at first contact, with the median relative contact speed.  A catch that
+    gives shows as a lower, wider pulse and a smaller speed at contact.
+    """
+    names = list(records)
+    fig, ax = plt.subplots(
+        2,
+        max(1, len(names)),
+        figsize=(5.0 * max(1, len(names)), 6.2),
+        squeeze=False,
+        sharex="row",
+        sharey="row",
+    )
+    for c, name in enumerate(names):
+        recs = records[name]
         col = METHOD_COLORS.get(name)
-        for a, key, anchor, win, lab in (
-            (ax[0], "force_n", "peak", (-0.03, 0.12), "time from force peak (s)"),
-            (ax[1], "obj_vz", "contact", (-0.1, 0.4), "time from first contact (s)"),
+        for r, (key, anchor, win) in enumerate(
+            (("force_n", "peak", (-0.02, 0.06)), ("rel_speed", "contact", (-0.05, 0.3)))
         ):
             g, Y = _aligned(recs, key, anchor, win)
             with np.errstate(all="ignore"):
                 mu, sd = np.nanmean(Y, axis=0), np.nanstd(Y, axis=0)
-            a.plot(g, mu, color=col, label=f"{name} (n={len(Y)})")
+            a = ax[r, c]
+            a.plot(g, mu, color=col)
             a.fill_between(g, mu - sd, mu + sd, color=col, alpha=0.2)
-            a.set_xlabel(lab)
-    ax[0].set(ylabel="contact force on object (N)", title="impact force, peak-aligned")
-    ax[1].set(ylabel="object v_z (m/s)", title="object vertical velocity")
-    for a in ax:
-        a.grid(alpha=0.3)
-        a.legend(fontsize=8)
+            a.grid(alpha=0.3)
+        touched = [x for x in recs if x["first_contact_t"] is not None and x["t"].size > 1]
+        peak = np.median([x["force_n"].max() for x in touched]) if touched else np.nan
+        width = (
+            np.median([pulse_width(x["t"], x["force_n"]) for x in touched]) if touched else np.nan
+        )
+        v_rel = [
+            contact_approach(x, x["first_contact_t"])["rel_contact_speed_m_s"] for x in touched
+        ]
+        v_rel = np.nanmedian(v_rel) if touched else np.nan
+        ax[0, c].set_title(
+            f"{name} (n={len(touched)}): peak {peak:.1f} N, pulse {width * 1e3:.0f} ms (medians)",
+            fontsize=9,
+        )
+        ax[1, c].set_title(f"{name}: relative contact speed {v_rel:.2f} m/s (median)", fontsize=9)
+        ax[0, c].set_xlabel("time from force peak (s)")
+        ax[1, c].set_xlabel("time from first contact (s)")
+    ax[0, 0].set_ylabel("contact force on object (N)")
+    ax[1, 0].set_ylabel("object speed relative to palm (m/s)")
     fig.tight_layout()
     return fig
 

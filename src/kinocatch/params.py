@@ -324,6 +324,12 @@ class TrainParams(_Strict):
         return self
 
 
+class DatasetFilterParams(_Strict):
+    max_rel_contact_ratio: PosFloat  # relative contact speed / incoming speed
+    max_peak_force_n: PosFloat
+    min_trajectories: NonNegInt  # fewer left: the stage stops
+
+
 class DatasetParams(_Strict):
     n_throws: PosInt
     seed: NonNegInt
@@ -332,6 +338,7 @@ class DatasetParams(_Strict):
     post_window_s: PosFloat
     retime_tol_rad: PosFloat
     interpolation: Literal["hermite", "linear"] = "hermite"
+    filter: DatasetFilterParams
 
 
 # --------------------------------------------------------------------------------------------

@@ -137,11 +137,11 @@ def learning_curves_figure(curve: pd.DataFrame, val: pd.DataFrame):
     return fig
 
 
-def dataset_coverage_figure(ds, episodes: pd.DataFrame):
-    """Condition-space coverage (kept vs failed launches) and the distribution of t_c."""
+def dataset_coverage_figure(ds, episodes: pd.DataFrame, keep: np.ndarray | None = None):
+    """Condition-space coverage (kept vs other launches) and the distribution of t_c."""
     fig, ax = plt.subplots(1, 4, figsize=(16, 3.6))
     x0 = episodes[[f"x0_{i}" for i in range(6)]].to_numpy()
-    ok = episodes["success"].to_numpy(dtype=bool)
+    ok = episodes["success"].to_numpy(dtype=bool) if keep is None else np.asarray(keep, bool)
     for a, (i, j, lab) in zip(
         ax[:3],
         [
@@ -151,13 +151,42 @@ def dataset_coverage_figure(ds, episodes: pd.DataFrame):
         ],
         strict=True,
     ):
-        a.scatter(x0[~ok, i], x0[~ok, j], s=4, c="0.7", label="failed")
-        a.scatter(x0[ok, i], x0[ok, j], s=4, c="tab:blue", label="kept (success)")
+        a.scatter(x0[~ok, i], x0[~ok, j], s=4, c="0.7", label="failed or filtered out")
+        a.scatter(x0[ok, i], x0[ok, j], s=4, c="tab:blue", label="kept")
         a.set(xlabel=lab[0], ylabel=lab[1])
         a.grid(alpha=0.3)
     ax[0].legend(fontsize=7, markerscale=3)
     ax[3].hist(ds.t_c, bins=30, color="tab:blue")
     ax[3].set(title="interception time t_c", xlabel="s", ylabel="count")
-    fig.suptitle(f"dataset: {len(ds)} successful trajectories of {len(episodes)} rollouts")
+    fig.suptitle(f"dataset: {len(ds)} kept trajectories of {len(episodes)} rollouts")
+    fig.tight_layout()
+    return fig
+
+
+def dataset_filter_figure(episodes: pd.DataFrame, keep: np.ndarray, ratio: np.ndarray, cfg):
+    """Impact measures of the successful episodes before and after the dataset filter."""
+    success = episodes["success"].to_numpy(dtype=bool)
+    keep = np.asarray(keep, dtype=bool)
+    panels = (
+        ("relative contact speed (m/s)", episodes["rel_contact_speed_m_s"].to_numpy(float), None),
+        ("relative / incoming speed", np.asarray(ratio, float), cfg.max_rel_contact_ratio),
+        (
+            "peak contact force (N)",
+            episodes["peak_contact_force_n"].to_numpy(float),
+            cfg.max_peak_force_n,
+        ),
+    )
+    fig, ax = plt.subplots(1, 3, figsize=(13, 3.4))
+    for a, (lab, x, thr) in zip(ax, panels, strict=True):
+        fin = np.isfinite(x)
+        bins = np.histogram_bin_edges(x[fin & success], bins=30) if (fin & success).any() else 10
+        a.hist(x[fin & success], bins=bins, color="0.7", label=f"successes ({success.sum()})")
+        a.hist(x[fin & keep], bins=bins, color="tab:blue", label=f"kept ({keep.sum()})")
+        if thr is not None:
+            a.axvline(thr, color="k", ls="--", lw=1, label="threshold")
+        a.set(xlabel=lab, ylabel="episodes")
+        a.grid(alpha=0.3)
+    ax[0].legend(fontsize=7)
+    fig.suptitle("dataset filter: impact measures before (grey) and after (blue)")
     fig.tight_layout()
     return fig

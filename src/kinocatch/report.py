@@ -52,8 +52,28 @@ def _ci(r: dict, key: str, scale: float = 1.0, digits: int = 1) -> str:
     return s
 
 
+def _num(v, digits: int = 2) -> str:
+    return "-" if v is None else f"{v:.{digits}f}"
+
+
 def _verdict(ok: bool | None) -> str:
     return {True: "reproduced", False: "**not reproduced**", None: "n/a"}[ok]
+
+
+def _matches(r: dict, key: str, paper_value: float) -> str:
+    """Verdict on a number the paper reports for a reference (the baseline), not a claim to beat.
+
+    Reproduced when the paper's value lies inside our 95 % interval; otherwise not, saying in
+    which direction ours differs (a baseline far stronger than the paper's is not a reproduction
+    of it either).
+    """
+    ci = r.get(f"{key}_ci95")
+    if not ci or None in ci:
+        return _verdict(None)
+    if ci[0] <= paper_value <= ci[1]:
+        return _verdict(True)
+    side = "higher" if ci[0] > paper_value else "lower"
+    return f"{_verdict(False)} (here {side})"
 
 
 def stage_durations(root: Path) -> dict[str, float]:
@@ -96,7 +116,15 @@ def build_report(root: Path = REPO_ROOT) -> str:
             "Baseline (RL policy executed directly) success",
             f"{pb['success_rate']:.1%}",
             _ci(base, "success_rate", 100) + " %",
-            _verdict(base.get("success_rate", 0) >= pb["success_rate"]),
+            _matches(base, "success_rate", pb["success_rate"]),
+        )
+    )
+    claims.append(
+        (
+            "Baseline peak contact force",
+            f"{pb['peak_contact_force_n']} N",
+            _ci(base, "peak_contact_force_n") + " N",
+            _matches(base, "peak_contact_force_n", pb["peak_contact_force_n"]),
         )
     )
     claims.append(
@@ -131,6 +159,21 @@ def build_report(root: Path = REPO_ROOT) -> str:
             _verdict(beats_baseline("peak_contact_force_n")),
         )
     )
+    pol, zero = train.get("test_success_rate"), train.get("zero_action_test_success_rate")
+    fpol = train.get("test_peak_contact_force_n")
+    fzero = train.get("zero_action_test_peak_contact_force_n")
+    if None not in (pol, zero, fpol, fzero):
+        d_sr, d_f = pol - zero, (fzero - fpol) / fzero if fzero else 0.0
+        claims.append(
+            (
+                "The RL stage beats its non-learned part beyond the noise "
+                "(>= 6 points success or >= 10 % less mean peak force)",
+                "(issue target)",
+                f"policy {pol:.1%} / {fpol:.1f} N vs its zero-action base {zero:.1%} / "
+                f"{fzero:.1f} N ({d_sr * 100:+.1f} points, {d_f:+.1%} less force)",
+                _verdict(bool(d_sr >= 0.06 or d_f >= 0.10)),
+            )
+        )
     top = sens["methods"].get("ours", {}).get("success_mean", [None])[-1]
     claims.append(
         (
@@ -247,7 +290,10 @@ def build_report(root: Path = REPO_ROOT) -> str:
         f"({train['env_steps_per_s']:.0f} env steps/s), action mode `{train.get('action_mode')}`; "
         f"test success {train['test_success_rate']:.1%}",
         f"- dataset: {data['n_trajectories']} trajectories (policy success "
-        f"{data['policy_success_rate']:.1%}), H = {data['horizon']}",
+        f"{data['policy_success_rate']:.1%}; {data.get('n_removed_by_filter', 0)} successes "
+        f"removed by the impact-aware filter), H = {data['horizon']}; median relative contact "
+        f"speed {_num(data.get('median_rel_contact_speed_m_s'))} m/s against an incoming "
+        f"{_num(data.get('median_incoming_speed_m_s'))} m/s",
         f"- manifold (held out): generation RMSE {man['gen_rmse_q_rad']:.4f} rad / "
         f"{man['gen_rmse_qdot_rad_s']:.3f} rad/s (no_geo: {man['no_geo']['gen_rmse_q_rad']:.4f} / "
         f"{man['no_geo']['gen_rmse_qdot_rad_s']:.3f}); limit violations "

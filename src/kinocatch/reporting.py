@@ -25,12 +25,20 @@ PAPER_TABLE1 = {
         "peak_velocity_mm_s": 83.1,
     },
 }
-METRICS = ("success_rate", "peak_contact_force_n", "net_force_n", "peak_velocity_mm_s")
+METRICS = (
+    "success_rate",
+    "peak_contact_force_n",
+    "net_force_n",
+    "peak_velocity_mm_s",
+    "rel_contact_speed_m_s",
+)
+PAPER_METRICS = METRICS[:4]  # the paper reports no contact speed
 LABELS = {
     "success_rate": "Succ. (%)",
     "peak_contact_force_n": "Peak F_c (N)",
     "net_force_n": "Net F (N)",
     "peak_velocity_mm_s": "Peak v (mm/s)",
+    "rel_contact_speed_m_s": "Contact v_rel (m/s)",
     "plan_latency_ms": "Plan (ms)",
 }
 
@@ -72,6 +80,9 @@ def method_summary(df: pd.DataFrame, n_boot: int, seed: int) -> dict:
         caught = stable[stable["success"].astype(bool)]
         for m in METRICS[1:]:
             src = caught if m == "peak_velocity_mm_s" else touched
+            if m not in src:  # rows of an older run lack the newer columns
+                row[m], row[f"{m}_ci95"] = float("nan"), [float("nan"), float("nan")]
+                continue
             row[m], *ci = bootstrap_ci(src[m].to_numpy(), n_boot, seed)
             row[f"{m}_ci95"] = ci
         lat = g["plan_latency_ms"].to_numpy()
@@ -94,9 +105,10 @@ def table1(summary: dict) -> pd.DataFrame:
         row = {"method": name}
         for m in METRICS:
             scale = 100.0 if m == "success_rate" else 1.0
-            row[LABELS[m]] = _fmt(r[m], r[f"{m}_ci95"], scale)
-            paper = PAPER_TABLE1.get(name, {}).get(m)
-            row[f"paper {LABELS[m]}"] = "-" if paper is None else f"{paper * scale:.1f}"
+            row[LABELS[m]] = _fmt(r[m], r[f"{m}_ci95"], scale, 2 if m.endswith("_m_s") else 1)
+            if m in PAPER_METRICS:
+                paper = PAPER_TABLE1.get(name, {}).get(m)
+                row[f"paper {LABELS[m]}"] = "-" if paper is None else f"{paper * scale:.1f}"
         lat = r["plan_latency_ms"]
         row[LABELS["plan_latency_ms"]] = f"{lat:.3f}" if np.isfinite(lat) else "-"
         row["n"] = r["n_episodes"]
