@@ -5,20 +5,26 @@ Examples::
     kinocatch --seed 3 --variant sphere_larger
     kinocatch --x0 2.4 0.1 1.1 -3.6 -0.1 1.9 --variant box_smaller --method ours_replan \\
         --video catch.gif
+    python -m kinocatch --help
 
 It uses the committed artifacts (``models/policy``, ``models/manifold``, ``data/dataset.npz``)
-of the chosen profile; run ``dvc repro`` first on a fresh profile.
+of the chosen profile; run ``dvc repro`` first on a fresh profile.  Every argument is checked
+before anything is loaded or simulated: a bad one ends the command with one line on stderr and
+exit code 2.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import sys
 from pathlib import Path
 
 import numpy as np
+
+VIDEO_SUFFIXES = (".gif", ".mp4")
 
 
 def write_video(path, frames: list[np.ndarray], fps: int = 25) -> Path:
@@ -26,7 +32,7 @@ def write_video(path, frames: list[np.ndarray], fps: int = 25) -> Path:
     import imageio.v3 as iio
 
     path = Path(path)
-    if path.suffix not in (".gif", ".mp4"):
+    if path.suffix not in VIDEO_SUFFIXES:
         raise ValueError(f"video must be .gif or .mp4, got {path.suffix!r}")
     tmp = path.with_name(f".{path.name}.tmp{path.suffix}")
     try:
@@ -45,31 +51,110 @@ def _plain(v):
     return None if isinstance(v, float) and not np.isfinite(v) else v
 
 
-def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="kinocatch", description=__doc__.split("\n")[0])
-    ap.add_argument("--method", default="ours", help="ours, baseline, ours_replan, ... (SPEC 8)")
-    ap.add_argument("--seed", type=int, default=0, help="episode seed (throw, mass, randomization)")
+class _Parser(argparse.ArgumentParser):
+    """argparse, but an error is one line on stderr (no usage block) and exit code 2."""
+
+    def error(self, message: str):  # noqa: D102 (argparse's own)
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def method_names() -> list[str]:
+    """Every method the command can run (Table I's, without loading anything)."""
+    from kinocatch.params import PLANNING_METHODS
+
+    return ["baseline", *PLANNING_METHODS]
+
+
+def profile_names() -> list[str]:
+    """The parameter profiles: ``paper`` (params.yaml) and every ``profiles/<name>.yaml``."""
+    from kinocatch.params import REPO_ROOT
+
+    return ["paper", *sorted(p.stem for p in (REPO_ROOT / "profiles").glob("*.yaml"))]
+
+
+def variant_names(params) -> list[str]:
+    """Object variant names of ``params`` (``<shape>_<scale>``), as the env builds them."""
+    return [
+        f"{shape}_{scale}" for scale in params.objects.scales for shape in params.objects.shapes
+    ]
+
+
+def parse_args(argv: list[str] | None = None) -> tuple[argparse.Namespace, object]:
+    """Parse and check every argument; returns them and the loaded params.
+
+    Exits with code 2 and one line on stderr on any bad argument, before any model is loaded.
+    """
+    from kinocatch.params import ParamsError, load_params
+
+    methods, profiles = method_names(), profile_names()
+    try:  # the variants of the default profile, for --help
+        known = ", ".join(variant_names(load_params(profile="paper")))
+    except ParamsError:
+        known = "see params.yaml objects"
+    ap = _Parser(
+        prog="kinocatch",
+        description=__doc__.split("\n")[0],
+        epilog=f"Variants (<shape>_<scale>): {known}.",
+    )
+    ap.add_argument(
+        "--method",
+        default="ours",
+        choices=methods,
+        metavar="METHOD",
+        help="one of: " + ", ".join(methods) + " (default: ours)",
+    )
+    ap.add_argument("--seed", type=int, default=0, help="episode seed >= 0 (throw, mass, noise)")
     ap.add_argument(
         "--x0",
         type=float,
         nargs=6,
         metavar=("PX", "PY", "PZ", "VX", "VY", "VZ"),
-        help="initial object state (overrides the seed's throw)",
+        help="initial object state, 6 finite numbers (overrides the seed's throw)",
     )
     ap.add_argument("--variant", default=None, help="object variant, e.g. sphere_larger")
     ap.add_argument("--no-randomization", action="store_true")
-    ap.add_argument("--profile", default=None, help="parameter profile (default: paper)")
-    ap.add_argument("--video", default=None, help="write an .mp4 or .gif of the catch")
-    ap.add_argument("--fps", type=int, default=25)
+    ap.add_argument(
+        "--profile",
+        default=None,
+        metavar="PROFILE",
+        help="parameter profile: "
+        + ", ".join(profiles)
+        + " (default: $KINOCATCH_PROFILE or paper)",
+    )
+    ap.add_argument("--video", default=None, help="write a .gif or .mp4 of the catch")
+    ap.add_argument("--fps", type=int, default=25, help="video frame rate (> 0)")
     args = ap.parse_args(argv)
+    if args.seed < 0:
+        ap.error(f"--seed must be >= 0, got {args.seed}")
+    if args.x0 is not None and not all(math.isfinite(v) for v in args.x0):
+        ap.error(f"--x0 must be 6 finite numbers, got {' '.join(map(str, args.x0))}")
+    if args.video is not None and Path(args.video).suffix not in VIDEO_SUFFIXES:
+        ap.error(f"--video must end in .gif or .mp4, got {args.video!r}")
+    if args.fps <= 0:
+        ap.error(f"--fps must be > 0, got {args.fps}")
+    profile = args.profile or os.environ.get("KINOCATCH_PROFILE") or None
+    if profile is not None and profile not in profiles:
+        ap.error(f"unknown --profile {profile!r}; known: {', '.join(profiles)}")
+
+    try:
+        params = load_params(profile=profile)
+    except ParamsError as err:
+        ap.error(str(err).splitlines()[0])
+    variants = variant_names(params)
+    if args.variant is not None and args.variant not in variants:
+        ap.error(f"unknown --variant {args.variant!r}; known: {', '.join(variants)}")
+    return args, params
+
+
+def main(argv: list[str] | None = None) -> int:
+    args, params = parse_args(argv)
     os.environ.setdefault("MUJOCO_GL", "egl")
 
     from kinocatch import dataset as kd
     from kinocatch.evaluation import run_episodes
     from kinocatch.methods import build_methods
-    from kinocatch.params import REPO_ROOT, load_params
+    from kinocatch.params import REPO_ROOT
 
-    params = load_params(profile=args.profile)
     ds = kd.load(REPO_ROOT / "data" / "dataset.npz")
     method = build_methods(params, REPO_ROOT, ds, [args.method])[args.method]
     env = method.make_env(
