@@ -25,23 +25,30 @@ stages:
   env_check:
     cmd: python -m kinocatch.notebook notebooks/00_env_check.ipynb
     deps:
-      - notebooks/00_env_check.ipynb
       - src/kinocatch/__init__.py
-      - src/kinocatch/params.py
-      - src/kinocatch/assets.py
-      - src/kinocatch/objects.py
-      - src/kinocatch/throws.py
-      - src/kinocatch/randomization.py
-      - src/kinocatch/reward.py
-      - src/kinocatch/metrics.py
-      - src/kinocatch/env.py
-      - src/kinocatch/kinematics.py
-      - src/kinocatch/scripted.py
-      - src/kinocatch/evaluation.py
-      - src/kinocatch/throughput.py
       - src/kinocatch/io.py
       - src/kinocatch/notebook.py
-      - src/kinocatch/plotting.py
+      - src/kinocatch/params/__init__.py
+      - src/kinocatch/params/stages.py
+      - src/kinocatch/params/types.py
+      - src/kinocatch/params/world.py
+      - src/kinocatch/report/__init__.py
+      - src/kinocatch/report/plotting.py
+      - src/kinocatch/world/__init__.py
+      - src/kinocatch/world/assets.py
+      - src/kinocatch/world/env.py
+      - src/kinocatch/world/episodes.py
+      - src/kinocatch/world/kinematics.py
+      - src/kinocatch/world/metrics.py
+      - src/kinocatch/world/objects.py
+      - src/kinocatch/world/perception.py
+      - src/kinocatch/world/randomization.py
+      - src/kinocatch/world/reward.py
+      - src/kinocatch/world/scene.py
+      - src/kinocatch/world/scripted.py
+      - src/kinocatch/world/throughput.py
+      - src/kinocatch/world/throws.py
+      - notebooks/00_env_check.ipynb
       - assets
     params:
       - seed
@@ -76,24 +83,34 @@ stages:
     # so an interrupted run resumes from it; a fresh clone does not need it
     cmd: python -m kinocatch.notebook notebooks/01_train_rl.ipynb
     deps:
-      - notebooks/01_train_rl.ipynb
       - src/kinocatch/__init__.py
-      - src/kinocatch/params.py
-      - src/kinocatch/assets.py
-      - src/kinocatch/objects.py
-      - src/kinocatch/throws.py
-      - src/kinocatch/randomization.py
-      - src/kinocatch/reward.py
-      - src/kinocatch/metrics.py
-      - src/kinocatch/env.py
-      - src/kinocatch/kinematics.py
-      - src/kinocatch/scripted.py
-      - src/kinocatch/evaluation.py
       - src/kinocatch/io.py
+      - src/kinocatch/learn/__init__.py
+      - src/kinocatch/learn/actions.py
+      - src/kinocatch/learn/envs.py
+      - src/kinocatch/learn/policy.py
+      - src/kinocatch/learn/training.py
       - src/kinocatch/notebook.py
-      - src/kinocatch/plotting.py
-      - src/kinocatch/actions.py
-      - src/kinocatch/training.py
+      - src/kinocatch/params/__init__.py
+      - src/kinocatch/params/stages.py
+      - src/kinocatch/params/types.py
+      - src/kinocatch/params/world.py
+      - src/kinocatch/report/__init__.py
+      - src/kinocatch/report/plotting.py
+      - src/kinocatch/world/__init__.py
+      - src/kinocatch/world/assets.py
+      - src/kinocatch/world/env.py
+      - src/kinocatch/world/episodes.py
+      - src/kinocatch/world/kinematics.py
+      - src/kinocatch/world/metrics.py
+      - src/kinocatch/world/objects.py
+      - src/kinocatch/world/perception.py
+      - src/kinocatch/world/randomization.py
+      - src/kinocatch/world/reward.py
+      - src/kinocatch/world/scene.py
+      - src/kinocatch/world/scripted.py
+      - src/kinocatch/world/throws.py
+      - notebooks/01_train_rl.ipynb
       - assets
     params:
       - seed
@@ -127,26 +144,36 @@ stages:
   build_dataset:
     cmd: python -m kinocatch.notebook notebooks/02_build_dataset.ipynb
     deps:
-      - notebooks/02_build_dataset.ipynb
       - src/kinocatch/__init__.py
-      - src/kinocatch/params.py
-      - src/kinocatch/assets.py
-      - src/kinocatch/objects.py
-      - src/kinocatch/throws.py
-      - src/kinocatch/randomization.py
-      - src/kinocatch/reward.py
-      - src/kinocatch/metrics.py
-      - src/kinocatch/env.py
-      - src/kinocatch/kinematics.py
-      - src/kinocatch/scripted.py
-      - src/kinocatch/evaluation.py
       - src/kinocatch/io.py
+      - src/kinocatch/learn/__init__.py
+      - src/kinocatch/learn/actions.py
+      - src/kinocatch/learn/envs.py
+      - src/kinocatch/learn/policy.py
+      - src/kinocatch/manifold/__init__.py
+      - src/kinocatch/manifold/dataset.py
+      - src/kinocatch/manifold/impact_filter.py
       - src/kinocatch/notebook.py
-      - src/kinocatch/plotting.py
-      - src/kinocatch/actions.py
-      - src/kinocatch/training.py
-      - src/kinocatch/dataset.py
-      - src/kinocatch/impact_filter.py
+      - src/kinocatch/params/__init__.py
+      - src/kinocatch/params/stages.py
+      - src/kinocatch/params/types.py
+      - src/kinocatch/params/world.py
+      - src/kinocatch/report/__init__.py
+      - src/kinocatch/report/plotting.py
+      - src/kinocatch/world/__init__.py
+      - src/kinocatch/world/assets.py
+      - src/kinocatch/world/env.py
+      - src/kinocatch/world/episodes.py
+      - src/kinocatch/world/kinematics.py
+      - src/kinocatch/world/metrics.py
+      - src/kinocatch/world/objects.py
+      - src/kinocatch/world/perception.py
+      - src/kinocatch/world/randomization.py
+      - src/kinocatch/world/reward.py
+      - src/kinocatch/world/scene.py
+      - src/kinocatch/world/scripted.py
+      - src/kinocatch/world/throws.py
+      - notebooks/02_build_dataset.ipynb
       - assets
       - models/policy
     params:
@@ -181,26 +208,33 @@ stages:
   fit_manifold:
     cmd: python -m kinocatch.notebook notebooks/03_fit_manifold.ipynb
     deps:
-      - notebooks/03_fit_manifold.ipynb
       - src/kinocatch/__init__.py
-      - src/kinocatch/params.py
-      - src/kinocatch/assets.py
-      - src/kinocatch/objects.py
-      - src/kinocatch/throws.py
-      - src/kinocatch/randomization.py
-      - src/kinocatch/reward.py
-      - src/kinocatch/metrics.py
-      - src/kinocatch/env.py
-      - src/kinocatch/kinematics.py
-      - src/kinocatch/scripted.py
-      - src/kinocatch/evaluation.py
       - src/kinocatch/io.py
+      - src/kinocatch/manifold/__init__.py
+      - src/kinocatch/manifold/dataset.py
+      - src/kinocatch/manifold/fit.py
+      - src/kinocatch/manifold/geometry.py
+      - src/kinocatch/manifold/limits.py
+      - src/kinocatch/manifold/losses.py
+      - src/kinocatch/manifold/model.py
       - src/kinocatch/notebook.py
-      - src/kinocatch/plotting.py
-      - src/kinocatch/dataset.py
-      - src/kinocatch/manifold.py
-      - src/kinocatch/geometry.py
-      - src/kinocatch/manifold_plots.py
+      - src/kinocatch/params/__init__.py
+      - src/kinocatch/params/stages.py
+      - src/kinocatch/params/types.py
+      - src/kinocatch/params/world.py
+      - src/kinocatch/report/__init__.py
+      - src/kinocatch/report/manifold_plots.py
+      - src/kinocatch/world/__init__.py
+      - src/kinocatch/world/assets.py
+      - src/kinocatch/world/env.py
+      - src/kinocatch/world/metrics.py
+      - src/kinocatch/world/objects.py
+      - src/kinocatch/world/perception.py
+      - src/kinocatch/world/randomization.py
+      - src/kinocatch/world/reward.py
+      - src/kinocatch/world/scene.py
+      - src/kinocatch/world/throws.py
+      - notebooks/03_fit_manifold.ipynb
       - data/dataset.npz
     params:
       - seed
@@ -240,34 +274,50 @@ stages:
   evaluate:
     cmd: python -m kinocatch.notebook notebooks/04_evaluate.ipynb
     deps:
-      - notebooks/04_evaluate.ipynb
       - src/kinocatch/__init__.py
-      - src/kinocatch/params.py
-      - src/kinocatch/assets.py
-      - src/kinocatch/objects.py
-      - src/kinocatch/throws.py
-      - src/kinocatch/randomization.py
-      - src/kinocatch/reward.py
-      - src/kinocatch/metrics.py
-      - src/kinocatch/env.py
-      - src/kinocatch/kinematics.py
-      - src/kinocatch/scripted.py
-      - src/kinocatch/evaluation.py
+      - src/kinocatch/evaluation/__init__.py
+      - src/kinocatch/evaluation/statistics.py
       - src/kinocatch/io.py
+      - src/kinocatch/learn/__init__.py
+      - src/kinocatch/learn/actions.py
+      - src/kinocatch/learn/envs.py
+      - src/kinocatch/learn/policy.py
+      - src/kinocatch/manifold/__init__.py
+      - src/kinocatch/manifold/correction.py
+      - src/kinocatch/manifold/dataset.py
+      - src/kinocatch/manifold/fit.py
+      - src/kinocatch/manifold/fk_torch.py
+      - src/kinocatch/manifold/limits.py
+      - src/kinocatch/manifold/losses.py
+      - src/kinocatch/manifold/model.py
+      - src/kinocatch/manifold/synthesis.py
+      - src/kinocatch/methods/__init__.py
+      - src/kinocatch/methods/baselines.py
+      - src/kinocatch/methods/online_opt.py
+      - src/kinocatch/methods/registry.py
       - src/kinocatch/notebook.py
-      - src/kinocatch/plotting.py
-      - src/kinocatch/actions.py
-      - src/kinocatch/training.py
-      - src/kinocatch/dataset.py
-      - src/kinocatch/manifold.py
-      - src/kinocatch/synthesis.py
-      - src/kinocatch/baselines.py
-      - src/kinocatch/control.py
-      - src/kinocatch/methods.py
-      - src/kinocatch/online_opt.py
-      - src/kinocatch/fk_torch.py
-      - src/kinocatch/reporting.py
-      - src/kinocatch/eval_plots.py
+      - src/kinocatch/params/__init__.py
+      - src/kinocatch/params/stages.py
+      - src/kinocatch/params/types.py
+      - src/kinocatch/params/world.py
+      - src/kinocatch/report/__init__.py
+      - src/kinocatch/report/eval_plots.py
+      - src/kinocatch/report/tables.py
+      - src/kinocatch/world/__init__.py
+      - src/kinocatch/world/assets.py
+      - src/kinocatch/world/control.py
+      - src/kinocatch/world/env.py
+      - src/kinocatch/world/episodes.py
+      - src/kinocatch/world/kinematics.py
+      - src/kinocatch/world/metrics.py
+      - src/kinocatch/world/objects.py
+      - src/kinocatch/world/perception.py
+      - src/kinocatch/world/randomization.py
+      - src/kinocatch/world/reward.py
+      - src/kinocatch/world/scene.py
+      - src/kinocatch/world/scripted.py
+      - src/kinocatch/world/throws.py
+      - notebooks/04_evaluate.ipynb
       - models/policy
       - models/manifold
       - data/dataset.npz
@@ -315,33 +365,47 @@ stages:
   sensitivity:
     cmd: python -m kinocatch.notebook notebooks/05_sensitivity.ipynb
     deps:
-      - notebooks/05_sensitivity.ipynb
       - src/kinocatch/__init__.py
-      - src/kinocatch/params.py
-      - src/kinocatch/assets.py
-      - src/kinocatch/objects.py
-      - src/kinocatch/throws.py
-      - src/kinocatch/randomization.py
-      - src/kinocatch/reward.py
-      - src/kinocatch/metrics.py
-      - src/kinocatch/env.py
-      - src/kinocatch/kinematics.py
-      - src/kinocatch/scripted.py
-      - src/kinocatch/evaluation.py
+      - src/kinocatch/evaluation/__init__.py
+      - src/kinocatch/evaluation/sensitivity.py
       - src/kinocatch/io.py
+      - src/kinocatch/learn/__init__.py
+      - src/kinocatch/learn/actions.py
+      - src/kinocatch/learn/envs.py
+      - src/kinocatch/learn/policy.py
+      - src/kinocatch/manifold/__init__.py
+      - src/kinocatch/manifold/correction.py
+      - src/kinocatch/manifold/dataset.py
+      - src/kinocatch/manifold/fit.py
+      - src/kinocatch/manifold/fk_torch.py
+      - src/kinocatch/manifold/limits.py
+      - src/kinocatch/manifold/losses.py
+      - src/kinocatch/manifold/model.py
+      - src/kinocatch/manifold/synthesis.py
+      - src/kinocatch/methods/__init__.py
+      - src/kinocatch/methods/baselines.py
+      - src/kinocatch/methods/online_opt.py
+      - src/kinocatch/methods/registry.py
       - src/kinocatch/notebook.py
-      - src/kinocatch/plotting.py
-      - src/kinocatch/actions.py
-      - src/kinocatch/training.py
-      - src/kinocatch/dataset.py
-      - src/kinocatch/manifold.py
-      - src/kinocatch/synthesis.py
-      - src/kinocatch/baselines.py
-      - src/kinocatch/control.py
-      - src/kinocatch/methods.py
-      - src/kinocatch/online_opt.py
-      - src/kinocatch/fk_torch.py
-      - src/kinocatch/sensitivity.py
+      - src/kinocatch/params/__init__.py
+      - src/kinocatch/params/stages.py
+      - src/kinocatch/params/types.py
+      - src/kinocatch/params/world.py
+      - src/kinocatch/world/__init__.py
+      - src/kinocatch/world/assets.py
+      - src/kinocatch/world/control.py
+      - src/kinocatch/world/env.py
+      - src/kinocatch/world/episodes.py
+      - src/kinocatch/world/kinematics.py
+      - src/kinocatch/world/metrics.py
+      - src/kinocatch/world/objects.py
+      - src/kinocatch/world/perception.py
+      - src/kinocatch/world/randomization.py
+      - src/kinocatch/world/reward.py
+      - src/kinocatch/world/scene.py
+      - src/kinocatch/world/scripted.py
+      - src/kinocatch/world/throws.py
+      - notebooks/05_sensitivity.ipynb
       - models/policy
       - models/manifold
       - data/dataset.npz
@@ -379,10 +443,15 @@ stages:
   report:
     cmd: python -m kinocatch.report
     deps:
-      - src/kinocatch/report.py
-      - src/kinocatch/reporting.py
+      - src/kinocatch/__init__.py
       - src/kinocatch/io.py
-      - src/kinocatch/params.py
+      - src/kinocatch/params/__init__.py
+      - src/kinocatch/params/stages.py
+      - src/kinocatch/params/types.py
+      - src/kinocatch/params/world.py
+      - src/kinocatch/report/__init__.py
+      - src/kinocatch/report/__main__.py
+      - src/kinocatch/report/document.py
       - metrics/env_check.json
       - metrics/train.json
       - metrics/dataset.json

@@ -14,8 +14,8 @@ import time
 from pathlib import Path
 
 from kinocatch.io import write_json
+from kinocatch.learn.training import train
 from kinocatch.params import REPO_ROOT, load_params
-from kinocatch.training import train
 
 
 def main(steps: int = 100_000) -> dict:

@@ -14,11 +14,11 @@ import sys
 import torch
 from validation import VALIDATION_SEED
 
-from kinocatch import dataset as kd
-from kinocatch.evaluation import episode_seeds, run_episodes
 from kinocatch.io import write_json
-from kinocatch.methods import build_methods
+from kinocatch.manifold import dataset as kd
+from kinocatch.methods.registry import build_methods
 from kinocatch.params import REPO_ROOT, load_params
+from kinocatch.world.episodes import episode_seeds, run_episodes
 
 SEED = VALIDATION_SEED
 METHODS = ["ours", "ours_replan"]

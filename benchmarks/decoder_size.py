@@ -28,12 +28,13 @@ from manifold_seed_spread import METHODS, evaluate  # noqa: E402
 from synthesis import _time_single  # noqa: E402
 from validation import VALIDATION_SEED  # noqa: E402
 
-from kinocatch import dataset as kd  # noqa: E402
-from kinocatch.evaluation import episode_seeds  # noqa: E402
 from kinocatch.io import write_json  # noqa: E402
-from kinocatch.manifold import ManifoldModel, fit, heldout_metrics, split_indices  # noqa: E402
+from kinocatch.manifold import dataset as kd  # noqa: E402
+from kinocatch.manifold.fit import fit, heldout_metrics, split_indices  # noqa: E402
+from kinocatch.manifold.model import ManifoldModel  # noqa: E402
+from kinocatch.manifold.synthesis import Synthesizer  # noqa: E402
 from kinocatch.params import REPO_ROOT, load_params  # noqa: E402
-from kinocatch.synthesis import Synthesizer  # noqa: E402
+from kinocatch.world.episodes import episode_seeds  # noqa: E402
 
 WIDTHS = [[128, 128, 128], [256, 256, 128], [256, 256]]
 

@@ -3,7 +3,7 @@
     python benchmarks/env_throughput.py [--steps N] [--profile paper] [--top K]
 
 The raw loop replays the env's own episodes (same model draws, controls and substeps), episode
-by episode in turn with the env loop (:func:`kinocatch.throughput.measure_env_throughput`).
+by episode in turn with the env loop (:func:`kinocatch.world.throughput.measure_env_throughput`).
 Prints a table and writes benchmarks/results/env_throughput.json.  ``--top K`` (default 12)
 also profiles one run with cProfile and records the K functions with the most own time per env
 step (the profiler inflates small calls, so read it as a ranking, not as absolute times) and
@@ -21,10 +21,10 @@ from pathlib import Path
 
 import numpy as np
 
-from kinocatch.env import CatchEnv
 from kinocatch.io import write_json
 from kinocatch.params import REPO_ROOT, load_params
-from kinocatch.throughput import measure_env_throughput
+from kinocatch.world.env import CatchEnv
+from kinocatch.world.throughput import measure_env_throughput
 
 
 def step_profile(params, n_steps: int, top: int) -> dict:

@@ -18,11 +18,11 @@ import numpy as np
 import torch
 from validation import VALIDATION_SEED
 
-from kinocatch import dataset as kd
-from kinocatch.evaluation import episode_seeds, run_episodes
 from kinocatch.io import write_json
-from kinocatch.methods import ReferenceMethod, build_methods
+from kinocatch.manifold import dataset as kd
+from kinocatch.methods.registry import ReferenceMethod, build_methods
 from kinocatch.params import REPO_ROOT, load_params
+from kinocatch.world.episodes import episode_seeds, run_episodes
 
 SEED = VALIDATION_SEED
 

@@ -27,15 +27,17 @@ import torch
 from estimate_vs_true_state import TrueStatePlanning
 from validation import VALIDATION_SEED
 
-from kinocatch import dataset as kd
-from kinocatch.env import CatchEnv
-from kinocatch.evaluation import episode_seeds, run_episodes
-from kinocatch.fk_torch import ArmFK
 from kinocatch.io import write_json
-from kinocatch.manifold import ManifoldModel, split_indices
-from kinocatch.methods import ReferenceMethod, palm_object_offset
+from kinocatch.manifold import dataset as kd
+from kinocatch.manifold.correction import InterceptionCorrection, interception_target
+from kinocatch.manifold.fit import split_indices
+from kinocatch.manifold.fk_torch import ArmFK
+from kinocatch.manifold.model import ManifoldModel
+from kinocatch.manifold.synthesis import Reference, Synthesizer
+from kinocatch.methods.registry import ReferenceMethod, palm_object_offset
 from kinocatch.params import REPO_ROOT, load_params
-from kinocatch.synthesis import InterceptionCorrection, Reference, Synthesizer, interception_target
+from kinocatch.world.env import CatchEnv
+from kinocatch.world.episodes import episode_seeds, run_episodes
 
 
 class MeasuredPlanner:

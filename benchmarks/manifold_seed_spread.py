@@ -19,12 +19,13 @@ from pathlib import Path
 import torch
 from validation import VALIDATION_SEED
 
-from kinocatch import dataset as kd
-from kinocatch.evaluation import episode_seeds, run_episodes
 from kinocatch.io import write_json
-from kinocatch.manifold import ManifoldModel, fit, heldout_metrics, split_indices
-from kinocatch.methods import build_methods
+from kinocatch.manifold import dataset as kd
+from kinocatch.manifold.fit import fit, heldout_metrics, split_indices
+from kinocatch.manifold.model import ManifoldModel
+from kinocatch.methods.registry import build_methods
 from kinocatch.params import REPO_ROOT, load_params
+from kinocatch.world.episodes import episode_seeds, run_episodes
 
 SEED = VALIDATION_SEED
 METHODS = ["ours", "ours_replan"]

@@ -29,8 +29,9 @@ import torch
 from stable_baselines3.common.vec_env import VecNormalize
 
 from kinocatch.io import write_json
+from kinocatch.learn.envs import make_env, make_vec_env
+from kinocatch.learn.training import build_model
 from kinocatch.params import REPO_ROOT, load_params
-from kinocatch.training import build_model, make_env, make_vec_env
 
 
 def _time_env(env, n_steps: int, action_fn) -> float:

@@ -30,14 +30,14 @@ import numpy as np
 import torch
 from validation import VALIDATION_SEED
 
-from kinocatch import dataset as kd
-from kinocatch.control import CompliantController
-from kinocatch.evaluation import episode_seeds, run_episodes
 from kinocatch.io import write_json
-from kinocatch.manifold import ManifoldModel
-from kinocatch.methods import build_methods
+from kinocatch.manifold import dataset as kd
+from kinocatch.manifold.model import ManifoldModel
+from kinocatch.manifold.synthesis import Synthesizer
+from kinocatch.methods.registry import build_methods
 from kinocatch.params import REPO_ROOT, load_params
-from kinocatch.synthesis import Synthesizer
+from kinocatch.world.control import CompliantController
+from kinocatch.world.episodes import episode_seeds, run_episodes
 
 SEED = VALIDATION_SEED
 

@@ -25,14 +25,15 @@ import time  # noqa: E402
 import numpy as np  # noqa: E402
 import torch  # noqa: E402
 
-from kinocatch import dataset as kd  # noqa: E402
-from kinocatch.baselines import ConditionalProMP, NearestTrajectory  # noqa: E402
-from kinocatch.env import CatchEnv  # noqa: E402
 from kinocatch.io import write_json  # noqa: E402
-from kinocatch.manifold import ManifoldModel, split_indices  # noqa: E402
-from kinocatch.methods import build_methods  # noqa: E402
+from kinocatch.manifold import dataset as kd  # noqa: E402
+from kinocatch.manifold.fit import split_indices  # noqa: E402
+from kinocatch.manifold.model import ManifoldModel  # noqa: E402
+from kinocatch.manifold.synthesis import Synthesizer  # noqa: E402
+from kinocatch.methods.baselines import ConditionalProMP, NearestTrajectory  # noqa: E402
+from kinocatch.methods.registry import build_methods  # noqa: E402
 from kinocatch.params import REPO_ROOT, load_params  # noqa: E402
-from kinocatch.synthesis import Synthesizer  # noqa: E402
+from kinocatch.world.env import CatchEnv  # noqa: E402
 
 
 def _time_single(fn, queries: np.ndarray, n: int, warmup: int = 200, warmup_s: float = 1.0):

@@ -6,11 +6,11 @@ import mujoco
 import numpy as np
 import pytest
 
-from kinocatch.assets import SceneIndex, build_model
-from kinocatch.dataset import Dataset, pack, time_grid
-from kinocatch.kinematics import site_rotation_target, solve_ik
-from kinocatch.objects import make_variants
+from kinocatch.manifold.dataset import Dataset, pack, time_grid
 from kinocatch.params import load_params
+from kinocatch.world.assets import SceneIndex, build_model
+from kinocatch.world.kinematics import site_rotation_target, solve_ik
+from kinocatch.world.objects import make_variants
 
 
 @pytest.fixture(scope="session")

@@ -1,10 +1,10 @@
 import numpy as np
 import pytest
 
-from kinocatch.control import CompliantController
-from kinocatch.env import CatchEnv
-from kinocatch.scripted import hermite, run_scripted_episode, saturated_dls
-from kinocatch.throws import Throw
+from kinocatch.world.control import CompliantController
+from kinocatch.world.env import CatchEnv
+from kinocatch.world.scripted import hermite, run_scripted_episode, saturated_dls
+from kinocatch.world.throws import Throw
 
 # a throw that lands far in front of the robot: nothing touches the arm for the first 0.5 s
 FAR = Throw(

@@ -2,8 +2,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from kinocatch import dataset as kd
-from kinocatch import impact_filter as kf
+from kinocatch.manifold import dataset as kd
+from kinocatch.manifold import impact_filter as kf
 from kinocatch.params import DatasetFilterParams, DatasetParams
 
 CFG = DatasetParams(

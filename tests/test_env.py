@@ -4,9 +4,9 @@ import pytest
 from gymnasium.utils.env_checker import check_env as gym_check_env
 
 import kinocatch
-from kinocatch.env import ACT_DIM, OBS_DIM, CatchEnv
-from kinocatch.scripted import run_scripted_episode
-from kinocatch.throws import ClosestApproach, closest_approach
+from kinocatch.world.env import ACT_DIM, OBS_DIM, CatchEnv
+from kinocatch.world.scripted import run_scripted_episode
+from kinocatch.world.throws import ClosestApproach, closest_approach
 
 
 @pytest.fixture(scope="module")
@@ -177,7 +177,7 @@ def test_closest_approach_is_the_nearest_point_of_the_sampled_path():
 
 
 def test_throughput_measurement_replays_the_env_physics(params):
-    from kinocatch.throughput import measure_env_throughput
+    from kinocatch.world.throughput import measure_env_throughput
 
     r = measure_env_throughput(params, 120, seed=3)
     fs, j = params.env.frame_skip, params.randomization.control.timing_jitter_substeps
@@ -195,7 +195,7 @@ def test_free_flight_follows_the_ballistic_prediction_whatever_the_mass(params):
     the nominal mass while gravity used the new one: the object flew with gravity scaled by
     mass / nominal mass and ended up to 13 cm off its ballistic path at t = 0.5 s.
     """
-    from kinocatch.throws import ballistic_state
+    from kinocatch.world.throws import ballistic_state
 
     e = CatchEnv(params, randomize=True)
     lo, hi = params.objects.mass_range_kg

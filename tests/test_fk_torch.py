@@ -2,8 +2,8 @@ import mujoco
 import numpy as np
 import torch
 
-from kinocatch.assets import SceneIndex, build_model
-from kinocatch.fk_torch import ArmFK
+from kinocatch.manifold.fk_torch import ArmFK
+from kinocatch.world.assets import SceneIndex, build_model
 
 
 def test_torch_fk_matches_mujoco(params):

@@ -1,8 +1,8 @@
 import mujoco
 import numpy as np
 
-from kinocatch.assets import SceneIndex, build_model
-from kinocatch.kinematics import _orientation_error, dh_fk
+from kinocatch.world.assets import SceneIndex, build_model
+from kinocatch.world.kinematics import _orientation_error, dh_fk
 
 
 def test_mjcf_matches_dh_forward_kinematics(params):

@@ -5,37 +5,24 @@ import pytest
 import torch
 from conftest import analytic_dataset
 
-from kinocatch import geometry
-from kinocatch.dataset import Dataset, time_grid
-from kinocatch.manifold import (
+from kinocatch.manifold import geometry
+from kinocatch.manifold.dataset import Dataset, grid_params, time_grid
+from kinocatch.manifold.fit import fit, split_indices
+from kinocatch.manifold.limits import limit_violations, project_limits, project_limits_time_major
+from kinocatch.manifold.losses import loss_dyn, loss_tan, segment_length, w_sqnorm
+from kinocatch.manifold.model import (
     CondAutoencoder,
     Limits,
     ManifoldModel,
     channel_weights,
-    fit,
-    limit_violations,
-    loss_dyn,
-    loss_tan,
     mlp,
-    project_limits,
-    project_limits_time_major,
-    segment_length,
-    split_indices,
     time_steps,
-    w_sqnorm,
 )
-from kinocatch.params import DatasetParams, load_params
-from kinocatch.synthesis import Synthesizer
+from kinocatch.manifold.synthesis import Synthesizer
+from kinocatch.params import load_params
 
 H_PRE, H_POST = 8, 4
-GRID = DatasetParams(
-    n_throws=1,
-    seed=0,
-    horizon_pre=H_PRE,
-    horizon_post=H_POST,
-    post_window_s=0.3,
-    retime_tol_rad=0.01,
-)
+GRID = grid_params(H_PRE, H_POST, 0.3)
 LIM = Limits(np.full(7, -3.0), np.full(7, 3.0), 3.14, 40.0)
 
 

@@ -8,16 +8,20 @@ import pandas as pd
 import pytest
 from conftest import analytic_dataset
 
-from kinocatch import dataset as kd
-from kinocatch import training
-from kinocatch.evaluation import episode_seeds, run_episodes
-from kinocatch.manifold import Limits, fit, limit_violations, split_indices
-from kinocatch.methods import ReferenceMethod, build_methods
+from kinocatch.evaluation.sensitivity import PerturbedPerception
+from kinocatch.evaluation.statistics import bootstrap_ci, method_summary
+from kinocatch.learn import training
+from kinocatch.manifold import dataset as kd
+from kinocatch.manifold.correction import interception_target
+from kinocatch.manifold.fit import fit, split_indices
+from kinocatch.manifold.limits import limit_violations
+from kinocatch.manifold.model import Limits
+from kinocatch.manifold.synthesis import Reference, velocity_frame
+from kinocatch.methods.registry import ReferenceMethod, build_methods
 from kinocatch.params import PLANNING_METHODS, load_params
-from kinocatch.reporting import bootstrap_ci, method_summary, table1, to_latex, to_markdown
-from kinocatch.sensitivity import PerturbedPerception
-from kinocatch.synthesis import Reference, interception_target, velocity_frame
-from kinocatch.throws import ballistic_state
+from kinocatch.report.tables import table1, to_latex, to_markdown
+from kinocatch.world.episodes import episode_seeds, run_episodes
+from kinocatch.world.throws import ballistic_state
 
 ALL = ["baseline", *PLANNING_METHODS]
 
@@ -220,6 +224,6 @@ def test_estimate_window_per_method():
 
 
 def test_method_registry_matches_the_planning_method_names():
-    from kinocatch.methods import METHOD_BUILDERS
+    from kinocatch.methods.registry import METHOD_BUILDERS
 
     assert list(METHOD_BUILDERS) == ["baseline", *PLANNING_METHODS]

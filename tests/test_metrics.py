@@ -3,8 +3,8 @@ import numpy as np
 import pytest
 from conftest import palm_up_scene
 
-from kinocatch import metrics as M
-from kinocatch.metrics import ContactMonitor, EpisodeRecorder, episode_metrics, is_success
+from kinocatch.world import metrics as M
+from kinocatch.world.metrics import ContactMonitor, EpisodeRecorder, episode_metrics, is_success
 
 
 def _settle(params, variant, closed: bool, steps=1500, drop_height=None):

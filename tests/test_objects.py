@@ -2,8 +2,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from kinocatch.assets import SceneIndex, build_model
-from kinocatch.objects import get_variant, sample_mass
+from kinocatch.world.assets import SceneIndex, build_model
+from kinocatch.world.objects import get_variant, sample_mass
 
 
 def test_ten_variants_with_paper_sizes(variants):

@@ -1,7 +1,7 @@
 import numpy as np
 
-from kinocatch.env import CatchEnv
-from kinocatch.randomization import ControlRandomizer, ObservationRandomizer
+from kinocatch.world.env import CatchEnv
+from kinocatch.world.randomization import ControlRandomizer, ObservationRandomizer
 
 
 def test_dynamics_draws_within_ranges_and_restored_exactly(params):

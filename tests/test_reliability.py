@@ -6,11 +6,11 @@ import numpy as np
 import pytest
 import torch
 
-from kinocatch import dataset as kd
-from kinocatch import report
-from kinocatch.evaluation import ScriptedMethod, episode_seeds, run_episodes
-from kinocatch.manifold import loss_rec, loss_smooth
-from kinocatch.objects import make_variants
+from kinocatch.manifold import dataset as kd
+from kinocatch.manifold.losses import loss_rec, loss_smooth
+from kinocatch.report import document as report
+from kinocatch.world.episodes import ScriptedMethod, episode_seeds, run_episodes
+from kinocatch.world.objects import make_variants
 
 
 def _build(params, seeds):

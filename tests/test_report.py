@@ -1,8 +1,8 @@
 import pytest
 
-from kinocatch import report
 from kinocatch.params import REPO_ROOT
-from kinocatch.report import TABLE1_END, TABLE1_START, sync_readme_table
+from kinocatch.report import document as report
+from kinocatch.report.document import TABLE1_END, TABLE1_START, sync_readme_table
 
 
 def test_sync_readme_table_replaces_only_the_marked_block():
@@ -23,7 +23,7 @@ def test_readme_table1_is_the_committed_table():
 
 
 def test_interval_above_needs_the_whole_interval_above():
-    from kinocatch.report import _ci_above
+    from kinocatch.report.document import _ci_above
 
     base = {"success_rate_ci95": [0.57, 0.68]}
     assert _ci_above({"success_rate_ci95": [0.69, 0.79]}, base, "success_rate") is True

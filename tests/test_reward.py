@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from kinocatch import reward as R
+from kinocatch.world import reward as R
 
 
 def test_stage1_terms():

@@ -2,8 +2,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from kinocatch.assets import SceneIndex, build_model
-from kinocatch.throws import Throw, ballistic_state, in_box, sample_throws, validate_throw
+from kinocatch.world.assets import SceneIndex, build_model
+from kinocatch.world.throws import Throw, ballistic_state, in_box, sample_throws, validate_throw
 
 
 def test_sampled_throws_reach_target_at_flight_time(params):
@@ -69,7 +69,7 @@ def test_throw_outside_catch_zone_is_rejected(params):
 
 
 def test_fit_launch_state_recovers_the_launch_state(params):
-    from kinocatch.throws import fit_launch_state
+    from kinocatch.world.throws import fit_launch_state
 
     g = np.asarray(params.env.gravity)
     rng = np.random.default_rng(3)

@@ -5,9 +5,9 @@ import pandas as pd
 import pytest
 import torch
 
-from kinocatch import training
-from kinocatch.evaluation import ScriptedMethod, episode_seeds, run_episodes
+from kinocatch.learn import training
 from kinocatch.params import load_params
+from kinocatch.world.episodes import ScriptedMethod, episode_seeds, run_episodes
 
 
 @pytest.fixture(scope="module")
@@ -144,8 +144,8 @@ def test_run_episodes_calls_on_step_after_reset_and_every_step(params):
 
 
 def test_action_modes_step(params):
-    from kinocatch.actions import wrap_action_mode
-    from kinocatch.env import CatchEnv
+    from kinocatch.learn.actions import wrap_action_mode
+    from kinocatch.world.env import CatchEnv
 
     for mode, dim in (("joint", 8), ("cartesian", 7), ("residual", 8)):
         env = wrap_action_mode(CatchEnv(params, variants=["sphere_larger"]), mode, params.train)

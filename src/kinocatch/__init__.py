@@ -5,6 +5,6 @@ import gymnasium as gym
 ENV_ID = "kinocatch/Catch-v0"
 
 if ENV_ID not in gym.registry:
-    gym.register(id=ENV_ID, entry_point="kinocatch.env:CatchEnv")
+    gym.register(id=ENV_ID, entry_point="kinocatch.world.env:CatchEnv")
 
 __all__ = ["ENV_ID"]

@@ -150,10 +150,10 @@ def main(argv: list[str] | None = None) -> int:
     args, params = parse_args(argv)
     os.environ.setdefault("MUJOCO_GL", "egl")
 
-    from kinocatch import dataset as kd
-    from kinocatch.evaluation import run_episodes
-    from kinocatch.methods import build_methods
+    from kinocatch.manifold import dataset as kd
+    from kinocatch.methods.registry import build_methods
     from kinocatch.params import REPO_ROOT
+    from kinocatch.world.episodes import run_episodes
 
     ds = kd.load(REPO_ROOT / "data" / "dataset.npz")
     method = build_methods(params, REPO_ROOT, ds, [args.method])[args.method]

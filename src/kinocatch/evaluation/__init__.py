@@ -1,0 +1,1 @@
+"""Evaluating methods: Table I statistics with bootstrap intervals, and the sensitivity sweep."""

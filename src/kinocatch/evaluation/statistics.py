@@ -1,0 +1,84 @@
+"""Table I and friends: bootstrap intervals, method tables (md / csv / tex), paper numbers.
+
+Every number in a table comes from the per-episode DataFrame of
+:func:`kinocatch.world.episodes.run_episodes`; nothing is typed by hand except the paper's own
+reported values (:data:`PAPER_TABLE1`), shown beside ours.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+# the paper's Table I (peak v is reported in mm/s, see SPEC 3.7)
+PAPER_TABLE1 = {
+    "baseline": {
+        "success_rate": 0.547,
+        "peak_contact_force_n": 120.7,
+        "net_force_n": 9.85,
+        "peak_velocity_mm_s": 187.3,
+    },
+    "ours": {
+        "success_rate": 0.851,
+        "peak_contact_force_n": 32.1,
+        "net_force_n": 4.3,
+        "peak_velocity_mm_s": 83.1,
+    },
+}
+METRICS = (
+    "success_rate",
+    "peak_contact_force_n",
+    "net_force_n",
+    "peak_velocity_mm_s",
+    "rel_contact_speed_m_s",
+)
+PAPER_METRICS = METRICS[:4]  # the paper reports no contact speed
+
+
+def bootstrap_ci(
+    x: np.ndarray, n_boot: int, seed: int, stat=np.mean, level: float = 0.95
+) -> tuple[float, float, float]:
+    """Point estimate and percentile bootstrap interval of ``stat`` over the finite values."""
+    x = np.asarray(x, dtype=float)
+    x = x[np.isfinite(x)]
+    if x.size == 0:
+        return float("nan"), float("nan"), float("nan")
+    rng = np.random.default_rng(seed)
+    idx = rng.integers(0, x.size, size=(n_boot, x.size))
+    boots = stat(x[idx], axis=1)
+    a = (1 - level) / 2
+    return float(stat(x)), float(np.quantile(boots, a)), float(np.quantile(boots, 1 - a))
+
+
+def method_summary(df: pd.DataFrame, n_boot: int, seed: int) -> dict:
+    """Per method: each Table-I metric with its 95 % bootstrap interval, plus latency.
+
+    Success is over all episodes (an unstable episode is a failure).  Peak and net contact
+    force are over the episodes with contact, the peak (rebound) velocity over the successful
+    catches: after a miss it measures the object falling past the hand, not the impact.
+    Episodes flagged unstable (MuJoCo bad-velocity warning) are left out of the force and
+    velocity statistics; their count is reported.
+    """
+    out = {}
+    for name, g in df.groupby("method", sort=False):
+        row: dict = {"n_episodes": int(len(g))}
+        succ = g["success"].to_numpy(dtype=float)
+        row["success_rate"], *ci = bootstrap_ci(succ, n_boot, seed)
+        row["success_rate_ci95"] = ci
+        unstable = g["unstable"].to_numpy(dtype=bool) if "unstable" in g else np.zeros(len(g), bool)
+        row["n_unstable"] = int(unstable.sum())
+        stable = g[~unstable]
+        touched = stable[np.isfinite(stable["first_contact_time_s"])]
+        caught = stable[stable["success"].astype(bool)]
+        for m in METRICS[1:]:
+            src = caught if m == "peak_velocity_mm_s" else touched
+            if m not in src:  # rows of an older run lack the newer columns
+                row[m], row[f"{m}_ci95"] = float("nan"), [float("nan"), float("nan")]
+                continue
+            row[m], *ci = bootstrap_ci(src[m].to_numpy(), n_boot, seed)
+            row[f"{m}_ci95"] = ci
+        lat = g["plan_latency_ms"].to_numpy()
+        row["plan_latency_ms"], *ci = bootstrap_ci(lat, n_boot, seed, stat=np.median)
+        row["plan_latency_ms_ci95"] = ci
+        out[str(name)] = row
+    return out

@@ -1,0 +1,1 @@
+"""Learning to catch: the policy's action interfaces and PPO training (stable-baselines3)."""

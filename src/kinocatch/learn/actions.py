@@ -1,0 +1,128 @@
+"""Action interfaces for the learned policy (SPEC 4), as Gymnasium wrappers over ``CatchEnv``.
+
+``CatchEnv`` itself takes joint-target increments plus a grasp synergy (``joint`` mode).  Two
+alternatives are compared on a short training budget (README, design decisions):
+
+* ``cartesian``: ``action[:6]`` is a palm twist (linear m/s, angular rad/s, scaled from
+  [-1, 1]) mapped to joint velocities by damped least squares on MuJoCo's site Jacobian;
+  ``action[6]`` is the grasp synergy.
+* ``residual``: a scripted interceptor (:mod:`kinocatch.world.scripted`) planned from a
+  least-squares ballistic fit of the *observed* object states so far gives a base joint target
+  and synergy;
+  the policy adds a bounded correction ``action[:7] * residual_scale_rad`` and
+  ``action[7] * residual_synergy``.  The base sees only what the policy sees (noisy, delayed
+  object estimates), never the true state.
+
+Whatever the mode, the environment records joint-space ``q`` and ``qdot``.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import mujoco
+import numpy as np
+from gymnasium import spaces
+
+from kinocatch.params import ScriptedParams
+from kinocatch.world.env import CatchEnv
+from kinocatch.world.throws import fit_launch_state
+
+ACTION_MODES = ("joint", "cartesian", "residual")
+
+
+class CartesianAction(gym.ActionWrapper):
+    """Palm twist + grasp (7-D) -> joint increments + grasp (8-D) by damped least squares."""
+
+    def __init__(self, env: gym.Env, max_lin_m_s: float, max_ang_rad_s: float, damping: float):
+        super().__init__(env)
+        self.max_lin, self.max_ang, self.damping = max_lin_m_s, max_ang_rad_s, damping
+        self.action_space = spaces.Box(-1.0, 1.0, shape=(7,), dtype=np.float32)
+        base: CatchEnv = env.unwrapped
+        self._jacp = np.zeros((3, base.model.nv))
+        self._jacr = np.zeros((3, base.model.nv))
+
+    def action(self, action):
+        a = np.clip(np.asarray(action, dtype=float).reshape(-1), -1.0, 1.0)
+        base: CatchEnv = self.env.unwrapped
+        ix = base.scene.ix
+        if self._jacp.shape[1] != base.model.nv:
+            self._jacp = np.zeros((3, base.model.nv))
+            self._jacr = np.zeros((3, base.model.nv))
+        mujoco.mj_jacSite(base.model, base.data, self._jacp, self._jacr, ix.palm_site)
+        J = np.vstack([self._jacp[:, ix.arm_dof], self._jacr[:, ix.arm_dof]])
+        twist = np.concatenate([a[:3] * self.max_lin, a[3:6] * self.max_ang])
+        qd = J.T @ np.linalg.solve(J @ J.T + self.damping**2 * np.eye(6), twist)
+        vmax = base.params.env.arm.vel_limit_rad_s
+        return np.concatenate([np.clip(qd / vmax, -1.0, 1.0), [a[6]]]).astype(np.float32)
+
+
+class ResidualScripted(gym.Wrapper):
+    """Scripted interceptor from observed states + a bounded learned correction (8-D)."""
+
+    def __init__(
+        self,
+        env: gym.Env,
+        cfg: ScriptedParams,
+        residual_scale_rad: float,
+        residual_synergy: float,
+        replan_steps: tuple[int, ...],
+    ):
+        super().__init__(env)
+        from kinocatch.world.scripted import ScriptedCatcher  # noqa: PLC0415 (scripted imports env)
+
+        self.catcher = ScriptedCatcher(cfg)
+        self.scale = residual_scale_rad
+        self.syn_scale = residual_synergy
+        self.replan_steps = set(replan_steps)
+        self.action_space = spaces.Box(-1.0, 1.0, shape=(8,), dtype=np.float32)
+
+    def _replan(self, warm: dict | None = None) -> None:
+        base: CatchEnv = self.env.unwrapped
+        x0 = fit_launch_state(np.asarray(self._t), np.asarray(self._obs), base.g)
+        self.catcher.reset(base, x0, warm)
+        self.catcher.t_start_cushion = None
+
+    def reset(self, **kwargs) -> tuple[np.ndarray, dict[str, Any]]:
+        obs, info = self.env.reset(**kwargs)
+        self._t, self._obs = [0.0], [obs[:6].astype(float)]
+        self._k = 0
+        self._replan()
+        return obs, info
+
+    def step(self, action):
+        a = np.clip(np.asarray(action, dtype=float).reshape(-1), -1.0, 1.0)
+        base: CatchEnv = self.env.unwrapped
+        q, syn, qd = self.catcher.command(base, obj=self._obs[-1])
+        h = base.params.env.hand
+        syn = float(np.clip(syn + a[7] * self.syn_scale, h.open_synergy, h.closed_synergy))
+        obs, r, term, trunc, info = base.step_command(q + a[:7] * self.scale, syn, qd)
+        self._k += 1
+        self._t.append(base.data.time)
+        self._obs.append(obs[:6].astype(float))
+        if self._k in self.replan_steps and base.rec.first_contact_t is None:
+            cushion = self.catcher.t_start_cushion
+            # cold-started IK: the same target always gives the same joint solution (no path
+            # dependence through the redundant 7th DoF), so the recorded catches form one
+            # consistent family for the manifold
+            self._replan()
+            self.catcher.t_start_cushion = cushion
+        return obs, r, term, trunc, info
+
+
+def wrap_action_mode(env: CatchEnv, mode: str, cfg) -> gym.Env:
+    """Wrap ``env`` for action ``mode`` (one of :data:`ACTION_MODES`); ``cfg``: TrainParams."""
+    if mode == "joint":
+        return env
+    if mode == "cartesian":
+        return CartesianAction(env, cfg.cartesian_lin_m_s, cfg.cartesian_ang_rad_s, cfg.dls_damping)
+    if mode == "residual":
+        return ResidualScripted(
+            env,
+            env.params.scripted,
+            cfg.residual_scale_rad,
+            cfg.residual_synergy,
+            tuple(cfg.replan_steps),
+        )
+    raise ValueError(f"unknown action mode '{mode}', expected one of {ACTION_MODES}")

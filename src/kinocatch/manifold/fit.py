@@ -1,0 +1,222 @@
+"""Fitting the conditional autoencoder on the dataset (SPEC 6): train/validation/test split,
+neighbour pairs for the geometry terms, the training loop, held-out metrics.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+from tqdm.auto import tqdm
+
+from kinocatch.manifold.dataset import Dataset, time_grid
+from kinocatch.manifold.limits import limit_violations, project_limits
+from kinocatch.manifold.losses import loss_dyn, loss_geo, loss_rec, loss_smooth, loss_tan
+from kinocatch.manifold.model import (
+    CondAutoencoder,
+    Limits,
+    ManifoldModel,
+    Normalizer,
+    channel_weights,
+    time_steps,
+)
+from kinocatch.params import ManifoldParams
+
+
+# --------------------------------------------------------------------------------------------
+# splits, neighbors, fitting
+# --------------------------------------------------------------------------------------------
+def split_indices(n: int, val_fraction: float, test_fraction: float, seed: int):
+    """Seeded train / validation / test index split."""
+    perm = np.random.default_rng(seed).permutation(n)
+    n_te, n_va = int(round(n * test_fraction)), int(round(n * val_fraction))
+    return perm[n_te + n_va :], perm[n_te : n_te + n_va], perm[:n_te]
+
+
+def knn_pairs(xin: np.ndarray, cn: np.ndarray, k: int) -> np.ndarray:
+    """(i, j) pairs of each sample with its k nearest neighbors in (xi, c), normalized."""
+    feats = np.concatenate([xin / np.sqrt(xin.shape[1]), cn / np.sqrt(cn.shape[1])], axis=1)
+    sq = (feats**2).sum(1)
+    d2 = sq[:, None] + sq[None, :] - 2 * feats @ feats.T
+    np.fill_diagonal(d2, np.inf)
+    k = min(k, len(feats) - 1)
+    if k <= 0:
+        return np.zeros((0, 2), dtype=np.int64)
+    nn_idx = np.argpartition(d2, k - 1, axis=1)[:, :k]
+    i = np.repeat(np.arange(len(feats)), k)
+    return np.stack([i, nn_idx.reshape(-1)], axis=1)
+
+
+def fit(
+    ds: Dataset,
+    cfg: ManifoldParams,
+    lim: Limits,
+    train_idx: np.ndarray,
+    val_idx: np.ndarray,
+    use_geo: bool,
+    seed: int,
+    progress: bool = True,
+) -> tuple[ManifoldModel, list[dict]]:
+    """Fit the conditional autoencoder; ``use_geo=False`` is the ``no_geo`` ablation (l3=l4=0).
+
+    Keeps the weights with the lowest validation generation loss.  Returns the model and the
+    per-epoch history.
+    """
+    torch.manual_seed(seed)
+    rng = np.random.default_rng(seed)
+    norm = Normalizer.fit(ds, train_idx)
+    config = {
+        "dim": int(ds.xi.shape[1]),
+        "latent_dim": cfg.latent_dim,
+        "enc_hidden": list(cfg.enc_hidden),
+        "dec_hidden": list(cfg.dec_hidden),
+        "map_hidden": list(cfg.map_hidden),
+        "out_rank": cfg.out_rank,
+        "horizon_pre": ds.horizon_pre,
+        "horizon_post": ds.horizon_post,
+        "post_window_s": ds.post_window_s,
+        "interpolation": ds.interpolation,  # how the trajectories were resampled (ds.grid)
+        "use_geo": use_geo,
+        "variants": ds.variants,
+        "w_q": cfg.w_q,
+        "w_qd": cfg.w_qd,
+        # training-condition statistics: out-of-distribution flag of the synthesis API
+        "cond_mean": ds.cond[train_idx].mean(axis=0).tolist(),
+        "cond_cov": np.cov(ds.cond[train_idx].T).tolist()
+        if len(train_idx) > 6
+        else np.eye(6).tolist(),
+    }
+    net = CondAutoencoder(
+        config["dim"],
+        cfg.latent_dim,
+        list(cfg.enc_hidden),
+        list(cfg.dec_hidden),
+        list(cfg.map_hidden),
+        cfg.out_rank,
+    )
+    model = ManifoldModel(net, norm, lim, config)
+    w = channel_weights(ds.horizon, cfg.w_q, cfg.w_qd)
+    f64 = torch.float64
+    X = model.norm_xi(torch.as_tensor(ds.xi.astype(np.float64)))
+    C = model.norm_c(torch.as_tensor(ds.cond, dtype=f64))
+    TC = torch.as_tensor(ds.t_c, dtype=f64)
+    TCn = (TC - norm.tc_mean) / norm.tc_std
+    pairs = knn_pairs(X[train_idx].numpy(), C[train_idx].numpy(), cfg.n_neighbors)
+    pairs = train_idx[pairs] if len(pairs) else pairs
+    l3 = cfg.l_geo if use_geo else 0.0
+    l4 = cfg.l_tan if use_geo else 0.0
+    opt = torch.optim.Adam(net.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+    n_batches = max(1, int(np.ceil(len(train_idx) / cfg.batch_size)))
+    sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=cfg.epochs * n_batches)
+    qd_scale = lim.qd_max
+
+    def terms(idx: np.ndarray, pair_idx: np.ndarray | None) -> dict[str, torch.Tensor]:
+        xi, c, tcn = X[idx], C[idx], TCn[idx]
+        z = net.encode(xi, c)
+        xi_hat, tc_hat = net.decode(z, c)
+        zm = net.condition_map(c)
+        xi_gen, tc_gen = net.decode(zm, c)
+        out = {
+            "rec": loss_rec(xi, xi_hat, w) + cfg.w_tc * (tc_hat - tcn).pow(2).mean(),
+            "gen": loss_rec(xi, xi_gen, w) + cfg.w_tc * (tc_gen - tcn).pow(2).mean(),
+            "map": (zm - z.detach()).pow(2).mean(),
+            "latent": z.pow(2).mean(),
+        }
+        q_r, qd_r = model.split(model.denorm_xi(torch.cat([xi_hat, xi_gen])))
+        dt = time_steps(
+            torch.cat([TC[idx], TC[idx]]), ds.horizon_pre, ds.horizon_post, ds.post_window_s
+        )
+        out["smooth"] = loss_smooth(model.split(torch.cat([xi_hat, xi_gen]))[0])
+        out["dyn"] = loss_dyn(q_r, qd_r, dt, lim, qd_scale)
+        if pair_idx is not None and len(pair_idx) and (l3 > 0 or l4 > 0):
+            a, b = pair_idx[:, 0], pair_idx[:, 1]
+            if l3 > 0:
+                out["geo"] = loss_geo(net, X[a], C[a], X[b], C[b], w, cfg.geo_segments)
+            if l4 > 0:
+                out["tan"] = loss_tan(net, X[a], C[a], X[b], C[b], w)
+        return out
+
+    def total(t: dict[str, torch.Tensor]) -> torch.Tensor:
+        return (
+            t["rec"]
+            + cfg.w_gen * t["gen"]
+            + cfg.w_map * t["map"]
+            + cfg.w_latent * t["latent"]
+            + cfg.l_smooth * t["smooth"]
+            + cfg.l_dyn * t["dyn"]
+            + l3 * t.get("geo", torch.zeros((), dtype=f64))
+            + l4 * t.get("tan", torch.zeros((), dtype=f64))
+        )
+
+    history: list[dict] = []
+    best, best_state = np.inf, None
+    bar = tqdm(
+        range(cfg.epochs),
+        desc=f"fit manifold ({'ours' if use_geo else 'no_geo'})",
+        disable=not progress,
+    )
+    for epoch in bar:
+        net.train()
+        perm = rng.permutation(train_idx)
+        sums: dict[str, float] = {}
+        for b in range(n_batches):
+            idx = perm[b * cfg.batch_size : (b + 1) * cfg.batch_size]
+            pi = pairs[rng.integers(len(pairs), size=cfg.pairs_per_batch)] if len(pairs) else None
+            t = terms(idx, pi)
+            loss = total(t)
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+            sched.step()
+            for k, v in t.items():
+                sums[k] = sums.get(k, 0.0) + float(v.detach()) / n_batches
+        net.eval()
+        with torch.no_grad():
+            vt = terms(val_idx if len(val_idx) else train_idx, None)
+        row = {"epoch": epoch, **{f"train_{k}": v for k, v in sums.items()}}
+        row.update({f"val_{k}": float(v) for k, v in vt.items()})
+        history.append(row)
+        score = row["val_gen"] + row["val_rec"]
+        if score < best:
+            best = score
+            best_state = {k: v.clone() for k, v in net.state_dict().items()}
+        bar.set_postfix(rec=f"{row['val_rec']:.4f}", gen=f"{row['val_gen']:.4f}")
+    if best_state is not None:
+        net.load_state_dict(best_state)
+    net.eval()
+    return model, history
+
+
+def heldout_metrics(model: ManifoldModel, ds: Dataset, idx: np.ndarray) -> dict:
+    """Reconstruction and generation RMSE per channel, t_c error and limit-violation rates."""
+    xi, cond = ds.xi[idx].astype(np.float64), ds.cond[idx]
+    q, qd = model.split(torch.as_tensor(xi))
+    q, qd = q.numpy(), qd.numpy()
+    grid_cfg = model.grid
+    out: dict = {"n": int(len(idx))}
+    for name, (xh, tch) in (
+        ("rec", model.reconstruct(xi, cond)),
+        ("gen", model.generate(cond)),
+    ):
+        qh, qdh = (a.numpy() for a in model.split(torch.as_tensor(xh)))
+        out[f"{name}_rmse_q_rad"] = float(np.sqrt(np.mean((qh - q) ** 2)))
+        out[f"{name}_rmse_qdot_rad_s"] = float(np.sqrt(np.mean((qdh - qd) ** 2)))
+        out[f"{name}_rmse_q_rad_per_joint"] = np.sqrt(np.mean((qh - q) ** 2, axis=(0, 1))).tolist()
+        out[f"{name}_rmse_qdot_rad_s_per_joint"] = np.sqrt(
+            np.mean((qdh - qd) ** 2, axis=(0, 1))
+        ).tolist()
+        out[f"{name}_tc_mae_s"] = float(np.mean(np.abs(tch - ds.t_c[idx])))
+        times = np.stack([time_grid(max(t, 0.05), grid_cfg) for t in tch])
+        v = limit_violations(qh, qdh, times, model.lim)
+        out[f"{name}_raw_limit_violation_rate"] = float(v["any"].mean()) if len(idx) else 0.0
+        out[f"{name}_raw_violations_by_kind"] = {
+            k: float(a.mean()) for k, a in v.items() if len(idx)
+        }
+        # what the synthesis API returns: projected onto the position/velocity/acceleration limits
+        qp, qdp = project_limits(qh.copy(), qdh.copy(), times, model.lim)
+        vp = limit_violations(qp, qdp, times, model.lim)
+        out[f"{name}_limit_violation_rate"] = float(vp["any"].mean()) if len(idx) else 0.0
+        out[f"{name}_violations_by_kind"] = {k: float(a.mean()) for k, a in vp.items() if len(idx)}
+    times = np.stack([time_grid(t, grid_cfg) for t in ds.t_c[idx]])
+    v = limit_violations(q, qd, times, model.lim)
+    out["data_limit_violation_rate"] = float(v["any"].mean()) if len(idx) else 0.0
+    return out

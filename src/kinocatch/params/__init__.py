@@ -1,0 +1,198 @@
+"""Typed parameters: ``params.yaml`` (the ``paper`` profile) plus optional profile overrides.
+
+Every number the experiments use lives in ``params.yaml``.  :func:`load_params` reads it,
+deep-merges a profile file from ``profiles/<name>.yaml`` over it (``ci`` is the tiny smoke-test
+profile) and validates the result against the pydantic schema (:mod:`kinocatch.params.world`,
+:mod:`kinocatch.params.stages`).  An unknown key, a wrong type or an out-of-range value stops
+with an error that names the dotted key.
+
+The profile is chosen by the ``profile`` argument, else the ``KINOCATCH_PROFILE`` environment
+variable, else ``paper`` (no overrides).  Every section class is importable from here.
+"""
+
+from __future__ import annotations
+
+import copy
+import os
+from pathlib import Path
+from typing import Any
+
+import yaml
+from pydantic import ValidationError
+
+from kinocatch.params.stages import (
+    PLANNING_METHODS,
+    ControlParams,
+    DatasetFilterParams,
+    DatasetParams,
+    EvaluateParams,
+    ManifoldParams,
+    OnlineOptParams,
+    SensitivityParams,
+    TrainParams,
+)
+from kinocatch.params.types import NonNegInt, _Strict
+from kinocatch.params.world import (
+    ArmParams,
+    Box3,
+    ContactParams,
+    ControlRandomization,
+    DynamicsRandomization,
+    EnvCheckParams,
+    EnvParams,
+    HandParams,
+    ObjectParams,
+    ObservationRandomization,
+    RandomizationParams,
+    RewardParams,
+    RewardWeights,
+    ScriptedParams,
+    ShapeParams,
+    SuccessParams,
+    ThrowParams,
+)
+
+REPO_ROOT = Path(__file__).resolve().parents[3]
+PROFILE_ENV = "KINOCATCH_PROFILE"
+
+__all__ = [
+    "PLANNING_METHODS",
+    "PROFILE_ENV",
+    "REPO_ROOT",
+    "ArmParams",
+    "Box3",
+    "ContactParams",
+    "ControlParams",
+    "ControlRandomization",
+    "DatasetFilterParams",
+    "DatasetParams",
+    "DynamicsRandomization",
+    "EnvCheckParams",
+    "EnvParams",
+    "EvaluateParams",
+    "HandParams",
+    "ManifoldParams",
+    "ObjectParams",
+    "ObservationRandomization",
+    "OnlineOptParams",
+    "Params",
+    "ParamsError",
+    "RandomizationParams",
+    "RewardParams",
+    "RewardWeights",
+    "ScriptedParams",
+    "SensitivityParams",
+    "ShapeParams",
+    "SuccessParams",
+    "ThrowParams",
+    "TrainParams",
+    "deep_merge",
+    "load_params",
+    "load_raw",
+    "validate_params",
+]
+
+
+class Params(_Strict):
+    profile: str
+    seed: NonNegInt
+    env: EnvParams
+    objects: ObjectParams
+    throws: ThrowParams
+    randomization: RandomizationParams
+    reward: RewardParams
+    success: SuccessParams
+    scripted: ScriptedParams
+    env_check: EnvCheckParams
+    train: TrainParams
+    dataset: DatasetParams
+    manifold: ManifoldParams
+    control: ControlParams
+    online_opt: OnlineOptParams
+    evaluate: EvaluateParams
+    sensitivity: SensitivityParams
+
+
+# --------------------------------------------------------------------------------------------
+# loading
+# --------------------------------------------------------------------------------------------
+class ParamsError(ValueError):
+    """params.yaml (or a profile / override) is malformed; the message names the key."""
+
+
+def deep_merge(base: dict, override: dict, _path: str = "") -> dict:
+    """Return ``base`` with ``override`` merged in; overriding an unknown key is an error."""
+    out = copy.deepcopy(base)
+    for key, val in override.items():
+        path = f"{_path}{key}"
+        if key not in out:
+            raise ParamsError(f"override of unknown key '{path}'")
+        if isinstance(val, dict) and isinstance(out[key], dict):
+            out[key] = deep_merge(out[key], val, path + ".")
+        else:
+            out[key] = val
+    return out
+
+
+def _set_dotted(d: dict, dotted: str, value: Any) -> None:
+    keys = dotted.split(".")
+    cur = d
+    for k in keys[:-1]:
+        if not isinstance(cur, dict) or k not in cur:
+            raise ParamsError(f"override of unknown key '{dotted}'")
+        cur = cur[k]
+    if keys[-1] not in cur:
+        raise ParamsError(f"override of unknown key '{dotted}'")
+    cur[keys[-1]] = value
+
+
+def _format_validation_error(err: ValidationError) -> str:
+    lines = []
+    for e in err.errors():
+        key = ".".join(str(p) for p in e["loc"]) or "<root>"
+        lines.append(f"  {key}: {e['msg']} (got {e.get('input')!r})")
+    return "invalid parameters:\n" + "\n".join(lines)
+
+
+def validate_params(raw: dict) -> Params:
+    """Validate a raw dict (already merged) into :class:`Params`, or raise :class:`ParamsError`."""
+    try:
+        return Params.model_validate(raw)
+    except ValidationError as err:
+        raise ParamsError(_format_validation_error(err)) from None
+
+
+def load_raw(
+    path: str | Path | None = None,
+    profile: str | None = None,
+    overrides: dict[str, Any] | None = None,
+) -> dict:
+    """Read params.yaml, merge the profile and dotted ``overrides``; no validation."""
+    path = Path(path) if path is not None else REPO_ROOT / "params.yaml"
+    if not path.exists():
+        raise ParamsError(f"parameter file not found: {path}")
+    with open(path) as fh:
+        raw = yaml.safe_load(fh)
+    if not isinstance(raw, dict):
+        raise ParamsError(f"{path}: top level must be a mapping")
+    profile = profile or os.environ.get(PROFILE_ENV) or raw.get("profile", "paper")
+    if profile != raw.get("profile", "paper"):
+        prof_path = path.parent / "profiles" / f"{profile}.yaml"
+        if not prof_path.exists():
+            raise ParamsError(f"unknown profile '{profile}': {prof_path} does not exist")
+        with open(prof_path) as fh:
+            prof = yaml.safe_load(fh) or {}
+        raw = deep_merge(raw, prof)
+        raw["profile"] = profile
+    for key, val in (overrides or {}).items():
+        _set_dotted(raw, key, val)
+    return raw
+
+
+def load_params(
+    path: str | Path | None = None,
+    profile: str | None = None,
+    overrides: dict[str, Any] | None = None,
+) -> Params:
+    """Load and validate parameters (see module docstring)."""
+    return validate_params(load_raw(path, profile, overrides))

@@ -1,0 +1,216 @@
+"""Parameter sections of the later stages: training, dataset, manifold, control, the
+online-optimization baseline, evaluation and sensitivity (SPEC 4-9)."""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from pydantic import Field, model_validator
+
+from kinocatch.params.types import (
+    NonNegFloat,
+    NonNegInt,
+    PosFloat,
+    PosInt,
+    _Strict,
+)
+
+
+# --------------------------------------------------------------------------------------------
+# train_rl and build_dataset stages (SPEC 4, 5)
+# --------------------------------------------------------------------------------------------
+class TrainParams(_Strict):
+    action_mode: Literal["joint", "cartesian", "residual"]
+    total_timesteps: PosInt
+    n_envs: PosInt
+    vec_env: Literal["dummy", "subproc"]
+    learning_rate: PosFloat
+    lr_final_fraction: Annotated[float, Field(gt=0, le=1)]
+    n_steps: PosInt
+    batch_size: PosInt
+    n_epochs: PosInt
+    gamma: Annotated[float, Field(gt=0, le=1)]
+    gae_lambda: Annotated[float, Field(gt=0, le=1)]
+    clip_range: PosFloat
+    ent_coef: NonNegFloat
+    vf_coef: PosFloat
+    max_grad_norm: PosFloat
+    net_arch: list[PosInt]
+    log_std_init: float
+    norm_reward: bool
+    clip_obs: PosFloat
+    checkpoint_every: PosInt
+    eval_every: PosInt
+    n_val_throws: PosInt
+    val_seed: NonNegInt
+    n_test_throws: PosInt
+    test_seed: NonNegInt
+    cartesian_lin_m_s: PosFloat
+    cartesian_ang_rad_s: PosFloat
+    dls_damping: PosFloat
+    residual_scale_rad: PosFloat
+    residual_synergy: NonNegFloat
+    replan_steps: list[NonNegInt]
+
+    @model_validator(mode="after")
+    def _check(self):
+        if self.batch_size > self.n_steps * self.n_envs:
+            raise ValueError(
+                f"batch_size {self.batch_size} exceeds the rollout size n_steps*n_envs "
+                f"= {self.n_steps * self.n_envs}"
+            )
+        if len({self.val_seed, self.test_seed}) < 2:
+            raise ValueError("val_seed and test_seed must differ (validation != test throws)")
+        return self
+
+
+class DatasetFilterParams(_Strict):
+    max_rel_contact_ratio: PosFloat  # relative contact speed / incoming speed
+    max_peak_force_n: PosFloat
+    min_trajectories: NonNegInt  # fewer left: the stage stops
+
+
+class DatasetParams(_Strict):
+    n_throws: PosInt
+    seed: NonNegInt
+    horizon_pre: Annotated[int, Field(ge=2)]
+    horizon_post: Annotated[int, Field(ge=2)]
+    post_window_s: PosFloat
+    retime_tol_rad: PosFloat
+    interpolation: Literal["hermite", "linear"] = "hermite"
+    filter: DatasetFilterParams
+
+
+# --------------------------------------------------------------------------------------------
+# fit_manifold stage and synthesis (SPEC 6)
+# --------------------------------------------------------------------------------------------
+class ManifoldParams(_Strict):
+    latent_dim: Annotated[int, Field(ge=1, le=16)]
+    enc_hidden: list[PosInt]
+    dec_hidden: list[PosInt]
+    map_hidden: list[PosInt]
+    out_rank: NonNegInt = 0
+    epochs: PosInt
+    batch_size: PosInt
+    lr: PosFloat
+    weight_decay: NonNegFloat
+    w_q: PosFloat
+    w_qd: PosFloat
+    w_tc: NonNegFloat
+    w_gen: NonNegFloat
+    w_map: NonNegFloat
+    w_latent: NonNegFloat
+    l_smooth: NonNegFloat
+    l_dyn: NonNegFloat
+    l_geo: NonNegFloat
+    l_tan: NonNegFloat
+    n_neighbors: PosInt
+    pairs_per_batch: PosInt
+    geo_segments: Annotated[int, Field(ge=1, le=64)]
+    acc_limit_rad_s2: PosFloat
+    val_fraction: Annotated[float, Field(gt=0, lt=0.5)]
+    test_fraction: Annotated[float, Field(gt=0, lt=0.5)]
+    split_seed: NonNegInt
+    torch_threads: PosInt
+    geodesic_points: Annotated[int, Field(ge=4)]
+    geodesic_iters: PosInt
+    n_geodesic_pairs: PosInt
+    ood_threshold: PosFloat
+    refine_steps: NonNegInt
+    refine_rho: PosFloat
+    refine_lambda: PosFloat
+    refine_beta: NonNegFloat
+    refine_fd_eps: PosFloat
+    correct_ik_iters: PosInt
+    correct_ik_damping: PosFloat
+    correct_rest_weight: NonNegFloat
+
+
+# --------------------------------------------------------------------------------------------
+# compliant controller (SPEC 7)
+# --------------------------------------------------------------------------------------------
+class ControlParams(_Strict):
+    soft_outer_m: PosFloat
+    soft_inner_m: PosFloat
+    soft_scale: Annotated[float, Field(gt=0, le=1)]
+    contact_scale: Annotated[float, Field(gt=0, le=1)]
+    recover_s: NonNegFloat
+    recover_ramp_s: PosFloat
+    close_distance_m: PosFloat
+    close_lead_s: float
+    preshape_synergy: NonNegFloat
+
+    @model_validator(mode="after")
+    def _check(self):
+        if self.soft_inner_m >= self.soft_outer_m:
+            raise ValueError("control.soft_inner_m must be below control.soft_outer_m")
+        return self
+
+
+# --------------------------------------------------------------------------------------------
+# evaluate stage (SPEC 8) and the online-optimization baseline
+# --------------------------------------------------------------------------------------------
+# the methods that plan from a launch-state estimate (kinocatch.methods.registry.ReferenceMethod)
+PLANNING_METHODS = (
+    "ours",
+    "ours_refined",
+    "ours_stiff",
+    "ours_no_geo",
+    "ours_replan",
+    "ours_corrected",
+    "ours_replan_corrected",
+    "nearest",
+    "promp",
+    "online_opt",
+)
+
+
+class OnlineOptParams(_Strict):
+    n_nodes: Annotated[int, Field(ge=2)]
+    n_post: PosInt
+    post_time_s: PosFloat
+    w_acc: NonNegFloat
+    w_pos: PosFloat
+    w_normal: NonNegFloat
+    w_vel: NonNegFloat
+    velocity_match: float
+    standoff_m: float
+    max_iter: PosInt
+    tol: PosFloat
+
+
+class EvaluateParams(_Strict):
+    methods: list[str]
+    estimate_steps: NonNegInt
+    estimate_steps_per_method: dict[str, NonNegInt]
+    n_test_throws: PosInt
+    test_seed: NonNegInt
+    n_bootstrap: PosInt
+    bootstrap_seed: NonNegInt
+    promp_basis: Annotated[int, Field(ge=2)]
+    promp_ridge: PosFloat
+    n_profile_episodes: PosInt
+    filmstrip_throws: PosInt
+    filmstrip_frames: PosInt
+    render_width: PosInt
+    render_height: PosInt
+
+    @model_validator(mode="after")
+    def _check(self):
+        unknown = sorted(set(self.estimate_steps_per_method) - set(PLANNING_METHODS))
+        if unknown:
+            raise ValueError(
+                f"evaluate.estimate_steps_per_method: {unknown} are not planning methods "
+                f"(known: {list(PLANNING_METHODS)})"
+            )
+        return self
+
+
+class SensitivityParams(_Strict):
+    methods: list[str]
+    n_levels: Annotated[int, Field(ge=2)]
+    n_eval_seeds: PosInt
+    n_throws: PosInt
+    seed: NonNegInt
+    pos_max_m: NonNegFloat
+    vel_max_m_s: NonNegFloat

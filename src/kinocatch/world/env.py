@@ -1,0 +1,448 @@
+"""The catching environment: one readable Gymnasium env (id ``kinocatch/Catch-v0``).
+
+An episode starts at launch: a throw (SPEC 3.5) and an object variant are drawn from the episode
+seed, dynamics / observation / control randomization are drawn from it too, and the arm starts at
+the home pose with the hand open.  At 50 Hz the policy commands
+
+* ``action[:7]`` in [-1, 1]: joint-target increments, scaled by the velocity limit times the
+  control period and acceleration-limited, tracked by per-joint impedance servos with gravity
+  compensation (torque-limited);
+* ``action[7]`` in [-1, 1]: the grasp synergy, from open (-1) to closed (+1), tracked by the
+  low-stiffness finger servos.
+
+Actions outside [-1, 1] are clipped (documented); NaN/inf raise ``ValueError``.
+
+Each control step runs 10 physics substeps (+-1 with timing jitter); after each, the object's
+contacts are read with ``mj_contactForce`` so the impact metrics see millisecond-scale peaks.
+The episode ends when the object touches the floor or flies past the robot (terminated) or at
+``max_episode_s`` (truncated); ``info["metrics"]`` then holds the SPEC 3.7 episode metrics and
+``info["is_success"]`` the strict success flag.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import gymnasium as gym
+import mujoco
+import numpy as np
+from gymnasium import spaces
+
+from kinocatch.params import Params, load_params
+from kinocatch.world.metrics import NO_CONTACT, EpisodeRecorder, contact_approach, episode_metrics
+from kinocatch.world.objects import get_variant, make_variants, sample_mass
+from kinocatch.world.perception import OBS_DIM, Perception
+from kinocatch.world.randomization import ControlRandomizer, ObservationRandomizer
+from kinocatch.world.reward import RewardInput, compute_reward, vector_norm
+from kinocatch.world.scene import Scene, random_quat
+from kinocatch.world.throws import ClosestApproach, Throw, sample_throw, validate_throw
+
+ACT_DIM = 8
+
+
+class CatchEnv(gym.Env):
+    """xArm7 + compliant hand catching a thrown object (see module docstring)."""
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 50}
+
+    def __init__(
+        self,
+        params: Params | None = None,
+        variants: list[str] | None = None,
+        randomize: bool = True,
+        render_mode: str | None = None,
+        render_size: tuple[int, int] = (320, 320),
+        camera: str = "side",
+    ):
+        self.params = params if params is not None else load_params()
+        p = self.params
+        self.all_variants = make_variants(p.objects)
+        names = list(self.all_variants) if variants is None else list(variants)
+        self.scenes = {n: Scene(p, get_variant(self.all_variants, n)) for n in names}
+        self.variant_names = names
+        self.randomize = randomize
+        self.render_mode = render_mode
+        self.render_size = render_size
+        self.camera = camera
+        self._renderer = None
+
+        e = p.env
+        self.dt = e.timestep_s * e.frame_skip
+        self.max_steps = int(round(e.max_episode_s / self.dt))
+        self.g = np.asarray(e.gravity, dtype=float)
+        self.home_q = np.asarray(e.arm.home_q, dtype=float)
+        self.dq_max = e.arm.vel_limit_rad_s * self.dt
+        self.dqd_max = e.arm.acc_limit_rad_s2 * self.dt
+        rnd = p.randomization
+        self.obs_rand = ObservationRandomizer(
+            rnd.observation if randomize else rnd.observation.model_copy(update={"enabled": False}),
+            self.g,
+            self.dt,
+        )
+        self.ctrl_rand = ControlRandomizer(
+            rnd.control if randomize else rnd.control.model_copy(update={"enabled": False}),
+            e.frame_skip,
+        )
+        self._dyn_enabled = randomize and rnd.dynamics.enabled
+
+        self.action_space = spaces.Box(-1.0, 1.0, shape=(ACT_DIM,), dtype=np.float32)
+        self.observation_space = spaces.Box(-np.inf, np.inf, shape=(OBS_DIM,), dtype=np.float32)
+        self.scene = self.scenes[names[0]]
+        self._res6 = np.zeros(6)
+        self._approach = ClosestApproach(self.g)
+        self.perception = Perception(self.obs_rand, self._approach)
+
+    # ------------------------------------------------------------------------------------
+    # accessors
+    # ------------------------------------------------------------------------------------
+    @property
+    def command_time(self) -> float:
+        """Seconds since launch on the control clock (control steps x control period).
+
+        The joint-target limiter advances by one control period per step, while the physics
+        time of a step varies with the timing jitter; timed references are indexed by this clock.
+        """
+        return self.steps * self.dt
+
+    def set_estimate_bias(self, delta, steps: int | None = None) -> None:
+        """Bias object estimates as if the object had been launched from ``x_o0 + delta``.
+
+        Used by the sensitivity analysis (SPEC 9); see :meth:`Perception.set_bias`.
+        ``steps=None``: every estimate of every episode carries it (until zeros remove it);
+        ``steps=k``: in each episode only the first ``k`` + 1 estimates do (the one returned by
+        ``reset`` and those of the first ``k`` steps).  Persists across resets.
+        """
+        self.perception.set_bias(delta, steps)
+
+    @property
+    def estimate_bias(self) -> np.ndarray:
+        """The launch-state error of the perception set by :meth:`set_estimate_bias` (6,)."""
+        b = self.perception.bias
+        return np.zeros(6) if b is None else b.copy()
+
+    @property
+    def estimate_bias_steps(self) -> int | None:
+        return self.perception.bias_steps
+
+    @property
+    def model(self) -> mujoco.MjModel:
+        return self.scene.model
+
+    @property
+    def data(self) -> mujoco.MjData:
+        return self.scene.data
+
+    def palm_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """Palm site position and outward normal (site z axis), world frame."""
+        d, s = self.data, self.scene.ix.palm_site
+        return d.site_xpos[s].copy(), d.site_xmat[s].reshape(3, 3)[:, 2].copy()
+
+    def palm_velocity(self) -> np.ndarray:
+        """Palm site linear velocity, world frame."""
+        mujoco.mj_objectVelocity(
+            self.model, self.data, mujoco.mjtObj.mjOBJ_SITE, self.scene.ix.palm_site, self._res6, 0
+        )
+        return self._res6[3:].copy()
+
+    def object_state(self) -> np.ndarray:
+        """True object state ``[p, v]`` (world frame, linear velocity)."""
+        ix, d = self.scene.ix, self.data
+        return np.concatenate(
+            [d.qpos[ix.object_qpos : ix.object_qpos + 3], d.qvel[ix.object_dof : ix.object_dof + 3]]
+        )
+
+    def synergy(self) -> tuple[np.ndarray, np.ndarray]:
+        d, t = self.data, self.scene.ix.tendons
+        return d.ten_length[t].copy(), d.ten_velocity[t].copy()
+
+    def _proprio(self) -> np.ndarray:
+        sc, d = self.scene, self.data
+        return np.concatenate(
+            [d.qpos[sc.arm_q], d.qvel[sc.arm_v], d.ten_length[sc.ten], d.ten_velocity[sc.ten]]
+        )
+
+    # ------------------------------------------------------------------------------------
+    # reset
+    # ------------------------------------------------------------------------------------
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        """Start an episode at launch.
+
+        ``options`` may fix ``variant`` (name), ``throw`` (a :class:`~kinocatch.world.throws.Throw`)
+        or ``x0`` (initial object state, 6 numbers), and ``mass`` (kg); anything not given is
+        drawn from the episode generator.  A given throw that never crosses the catch zone raises
+        ``ValueError`` (pass ``validate_throw=False`` to allow it).
+        """
+        super().reset(seed=seed)
+        rng = self.np_random
+        options = options or {}
+        p = self.params
+        name = options.get("variant")
+        if name is None:
+            name = self.variant_names[int(rng.integers(len(self.variant_names)))]
+        elif name not in self.scenes:
+            raise KeyError(
+                f"unknown or unloaded object variant '{name}'; loaded: {self.variant_names}"
+            )
+        self.scene = self.scenes[name]
+        m, d, ix = self.model, self.data, self.scene.ix
+
+        throw = options.get("throw")
+        if throw is None and options.get("x0") is not None:
+            throw = Throw.from_state(options["x0"])
+        if throw is None:
+            throw = sample_throw(rng, p.throws, self.g)
+        elif options.get("validate_throw", True):
+            validate_throw(throw, p.throws, self.g)  # user-given: must cross the catch zone
+        self.throw = throw
+        mass = float(options.get("mass", sample_mass(rng, p.objects)))
+        if not p.objects.mass_range_kg[0] * 0.5 <= mass <= p.objects.mass_range_kg[1] * 2:
+            raise ValueError(f"object mass {mass} kg is far outside objects.mass_range_kg")
+        self.mass = mass
+
+        # dynamics randomization on top of the exact nominal model, and the object's mass; the
+        # randomizer recomputes the model's derived constants (without that the object flew
+        # with gravity scaled by mass / nominal mass: see README)
+        dyn = self.scene.dyn
+        if self._dyn_enabled:
+            self.dyn_factors = dyn.apply(rng, object_mass=mass)
+        else:
+            dyn.restore(object_mass=mass)
+            self.dyn_factors = {}
+
+        mujoco.mj_resetData(m, d)
+        d.qpos[ix.arm_qpos] = self.home_q
+        qa = ix.object_qpos
+        d.qpos[qa : qa + 3] = throw.p0
+        d.qpos[qa + 3 : qa + 7] = random_quat(rng)
+        va = ix.object_dof
+        d.qvel[va : va + 3] = throw.v0
+        d.qvel[va + 3 : va + 6] = throw.spin
+        self.q_target = self.home_q.copy()
+        self.qd_ref = np.zeros(7)
+        self.grasp = 0.0
+        h = p.env.hand
+        cmd = np.concatenate([self.q_target, self.qd_ref, np.full(5, h.open_synergy)])
+        self.ctrl_draw = self.ctrl_rand.reset(rng, cmd)
+        m.opt.gravity[:] = self.ctrl_rand.tilted_gravity(self.g)
+        self._write_ctrl(cmd)
+        mujoco.mj_forward(m, d)
+
+        self.obs_draw = self.obs_rand.reset(rng, self._proprio(), self.object_state())
+        self.steps = 0
+        self.rec = EpisodeRecorder()
+        self.incoming_vel = throw.v0.copy()
+        self.prev_force = 0.0
+        palm, _ = self.palm_pose()
+        self.intercept, _ = self._approach(self.object_state(), palm)
+        self.prev_intercept_dist = float(np.linalg.norm(self.intercept - palm))
+        self.reward_sums: dict[str, float] = {}
+        self._last_contact = (False, False, False)
+        self._near = False
+        self._contact_rewarded = False
+        self.unstable = False
+        obs = self._perceive(self.object_state())
+        return obs, {"variant": name, "x0": throw.x0, "mass": mass}
+
+    def _write_ctrl(self, cmd: np.ndarray) -> None:
+        """Joint targets, target velocities and finger synergies (19) into the actuators."""
+        self.data.ctrl[self.scene.ctrl] = cmd
+
+    # ------------------------------------------------------------------------------------
+    # step
+    # ------------------------------------------------------------------------------------
+    def step(self, action):
+        a = np.asarray(action, dtype=float).reshape(-1)
+        if a.shape != (ACT_DIM,):
+            raise ValueError(f"action must have shape ({ACT_DIM},), got {a.shape}")
+        if not np.isfinite(a).all():
+            raise ValueError(f"action contains NaN/inf: {a}")
+        a = np.minimum(np.maximum(a, -1.0), 1.0)  # == np.clip, without its Python wrapper
+        h = self.params.env.hand
+        syn = h.open_synergy + 0.5 * (a[7] + 1.0) * (h.closed_synergy - h.open_synergy)
+        qd = a[:7] * self.dq_max / self.dt
+        qd = np.minimum(np.maximum(qd, self.qd_ref - self.dqd_max), self.qd_ref + self.dqd_max)
+        return self._advance(qd, syn)
+
+    def step_command(self, q_target: np.ndarray, synergy: float | np.ndarray, qd_ref=None):
+        """Advance one control step towards an absolute joint target (used by scripted methods).
+
+        The commanded joint target moves towards ``q_target`` at the fastest rate that respects
+        the velocity and acceleration limits and can still brake at the target; ``qd_ref`` adds
+        the feed-forward velocity of a moving reference.  :meth:`step` (the policy interface)
+        goes through the same limiter with ``q_target = current target + increment``.
+        """
+        vmax, amax = self.dq_max / self.dt, self.dqd_max / self.dt
+        err = np.asarray(q_target, dtype=float) - self.q_target
+        # fastest velocity that can still brake to a stop at the target, then the limits
+        v_brake = np.sqrt(2.0 * amax * np.abs(err))
+        qd_new = np.sign(err) * np.minimum.reduce(
+            [np.full(7, vmax), v_brake, np.abs(err) / self.dt]
+        )
+        if qd_ref is not None:  # feed-forward velocity of a moving reference
+            qd_new = np.clip(qd_new + np.asarray(qd_ref, dtype=float), -vmax, vmax)
+        qd_new = np.clip(qd_new, self.qd_ref - self.dqd_max, self.qd_ref + self.dqd_max)
+        return self._advance(qd_new, synergy)
+
+    def _advance(self, qd_new: np.ndarray, synergy):
+        """Move the joint target with velocity ``qd_new`` for one control period and simulate."""
+        sc, m, d = self.scene, self.model, self.data
+        ix = sc.ix
+        syn = np.asarray(synergy, dtype=float)
+        if syn.shape not in ((), (5,)):
+            raise ValueError(f"synergy must be a number or 5 numbers, got shape {syn.shape}")
+        self.q_target = np.minimum(np.maximum(self.q_target + qd_new * self.dt, sc.q_lo), sc.q_hi)
+        self.qd_ref = qd_new
+        cmd = np.empty(19)
+        cmd[:7], cmd[7:14], cmd[14:] = self.q_target, qd_new, syn
+        self._write_ctrl(self.ctrl_rand.command(cmd, n_backlash=7))
+
+        peak = 0.0
+        hand = arm = floor = False
+        cfg_s = self.params.success
+        oq, od = ix.object_qpos, ix.object_dof
+        monitor = self.scene.monitor
+        # while the object is far from the palm and touches nothing, substeps are only simulated;
+        # near the palm (soft zone) or once in contact every substep is recorded
+        near = self.rec.first_contact_t is not None or self._near
+        for _ in range(self.ctrl_rand.n_substeps()):
+            mujoco.mj_step(m, d)
+            if d.ncon == 0 and not near:
+                continue
+            s = monitor.sample(d) if d.ncon else NO_CONTACT
+            palm = d.site_xpos[ix.palm_site]
+            o = d.qpos[oq : oq + 3]
+            dist = math.dist(o, palm)
+            pv = self.palm_velocity()
+            ov = d.qvel[od : od + 3]
+            nrm = d.site_xmat[ix.palm_site][2::3]  # the palm normal (site z axis)
+            rel_n = -float((ov - pv).dot(nrm))  # speed into the palm
+            self.rec.add(d.time, s, float(ov[2]), math.dist(ov, pv), dist, rel_n, math.hypot(*ov))
+            peak = max(peak, self.rec.force_n[-1])
+            hand |= s.hand
+            arm |= s.arm
+            floor |= s.floor
+        self.rec.max_torque_nm = max(
+            self.rec.max_torque_nm, float(np.abs(d.qfrc_actuator[sc.arm_v]).max())
+        )
+        self.steps += 1
+        # a NaN/inf anywhere makes the sum non-finite (MuJoCo resets states beyond 1e10 itself)
+        if not math.isfinite(d.qpos.sum() + d.qvel.sum()) or d.warning.number.any():
+            self.unstable = True
+
+        # ---- reward -----------------------------------------------------------------------
+        obj = self.object_state()
+        palm, normal = self.palm_pose()
+        palm_vel = self.palm_velocity()
+        t_contact = self.rec.first_contact_t
+        if t_contact is None:
+            self.incoming_vel = obj[3:].copy()
+            self.intercept, _ = self._approach(obj, palm)
+        dist = vector_norm(obj[:3] - palm)
+        rel_speed = vector_norm(obj[3:] - palm_vel)
+        self._near = dist < self.params.env.soft_zone_m
+        if not self.rec.t or self.rec.t[-1] < d.time:  # keep one sample per control step
+            rel_n = -float((obj[3:] - palm_vel).dot(normal))
+            self.rec.add(
+                d.time, NO_CONTACT, float(obj[5]), rel_speed, dist, rel_n, vector_norm(obj[3:])
+            )
+        intercept_dist = vector_norm(self.intercept - palm)
+        in_buffer = t_contact is not None and d.time - t_contact <= self.params.env.drag_buffer_s
+        if t_contact is None:
+            stage = 1 if dist > self.params.env.soft_zone_m else 2
+        else:
+            stage = 2 if in_buffer else 3
+        tips = d.site_xpos[sc.tips]
+        q = d.qpos[sc.arm_q]
+        terminated = bool(floor or self.unstable or obj[0] < -self.params.env.far_terminate_m)
+        truncated = bool(self.steps >= self.max_steps and not terminated)
+        metrics = None
+        if terminated or truncated:  # computed once, used by the reward and the info
+            metrics = episode_metrics(self.rec.arrays(), t_contact, cfg_s)
+        success = bool(truncated and metrics["success"])
+        # relative contact speed, once: in the step whose substeps saw the first contact
+        contact_speed = 0.0
+        if t_contact is not None and not self._contact_rewarded:
+            self._contact_rewarded = True
+            app = contact_approach(self.rec.arrays(), t_contact)
+            contact_speed = app["rel_contact_speed_m_s"]
+            if not math.isfinite(contact_speed):
+                contact_speed = rel_speed
+        rin = RewardInput(
+            stage=stage,
+            palm_to_intercept_m=intercept_dist,
+            prev_palm_to_intercept_m=self.prev_intercept_dist,
+            palm_normal=normal,
+            palm_vel=palm_vel,
+            obj_vel=obj[3:],
+            incoming_vel=self.incoming_vel,
+            in_contact_buffer=in_buffer,
+            peak_force_n=peak,
+            force_change_n=peak - self.prev_force,
+            tip_dists_m=np.linalg.norm(tips - obj[:3], axis=1),
+            rel_speed_m_s=rel_speed,
+            arm_contact=arm,
+            floor_contact=floor,
+            q=q,
+            q_lo=sc.q_lo,
+            q_hi=sc.q_hi,
+            success=success,
+            contact_speed_m_s=contact_speed,
+            episode_peak_force_n=max(self.rec.force_n, default=0.0),
+        )
+        reward, terms = compute_reward(rin, self.params.reward)
+        self.prev_force = peak
+        self.prev_intercept_dist = intercept_dist
+        for k, v in terms.items():
+            self.reward_sums[k] = self.reward_sums.get(k, 0.0) + v
+        self._last_contact = (hand, arm, floor)
+
+        obs = self._perceive(obj, palm, normal, palm_vel)
+        info: dict[str, Any] = {"stage": stage, "peak_force_n": peak}
+        if metrics is not None:
+            metrics["max_joint_torque_nm"] = self.rec.max_torque_nm
+            metrics["unstable"] = self.unstable
+            metrics["variant"] = self.scene.variant.name
+            info["metrics"] = metrics
+            info["is_success"] = bool(metrics["success"]) and truncated
+            info["reward_terms"] = dict(self.reward_sums)
+        return obs, reward, terminated, truncated, info
+
+    # ------------------------------------------------------------------------------------
+    # observation
+    # ------------------------------------------------------------------------------------
+    def _perceive(self, obj: np.ndarray, palm=None, normal=None, palm_vel=None) -> np.ndarray:
+        """The observation after one more control step: noisy/delayed perception, then features.
+
+        ``palm``, ``normal``, ``palm_vel``: the palm's state now, if the caller has read it.
+        """
+        proprio, est = self.perception.read(self._proprio(), obj, self.data.time, self.steps)
+        if palm is None:
+            palm, normal = self.palm_pose()
+            palm_vel = self.palm_velocity()
+        touching = 1.0 if (self._last_contact[0] or self._last_contact[1]) else 0.0
+        q_err = self.q_target - self.data.qpos[self.scene.arm_q]
+        progress = self.steps / self.max_steps
+        return self.perception.features(
+            proprio, est, palm, normal, palm_vel, progress, touching, q_err
+        )
+
+    # ------------------------------------------------------------------------------------
+    # rendering
+    # ------------------------------------------------------------------------------------
+    def render(self):
+        if self.render_mode != "rgb_array":
+            return None
+        if self._renderer is None or self._renderer_model is not self.model:
+            if self._renderer is not None:
+                self._renderer.close()
+            w, h = self.render_size
+            self._renderer = mujoco.Renderer(self.model, height=h, width=w)
+            self._renderer_model = self.model
+        self._renderer.update_scene(self.data, camera=self.camera)
+        return self._renderer.render()
+
+    def close(self):
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None

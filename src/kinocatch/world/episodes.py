@@ -1,0 +1,169 @@
+"""Running methods on seeded throws, and their statistics (shared by the stages)."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+
+import numpy as np
+import pandas as pd
+from tqdm.auto import tqdm
+
+from kinocatch.params import Params
+from kinocatch.world.env import CatchEnv
+from kinocatch.world.scripted import ScriptedCatcher, run_scripted_episode
+from kinocatch.world.throws import sample_throws
+
+
+def episode_seeds(n: int, seed: int) -> np.ndarray:
+    """``n`` episode seeds derived from one seed (the same seed gives the same list)."""
+    return np.random.default_rng(seed).integers(0, 2**31 - 1, size=n)
+
+
+class ScriptedMethod:
+    """The scripted catcher (perfect launch state) behind the common method interface."""
+
+    name = "scripted"
+
+    def __init__(self, params: Params):
+        self.catcher = ScriptedCatcher(params.scripted)
+
+    def make_env(self, params: Params, randomize: bool = True, render_mode: str | None = None):
+        return CatchEnv(params, randomize=randomize, render_mode=render_mode)
+
+    def reset(self, env, obs: np.ndarray, info: dict) -> None:
+        self.catcher.reset(env.unwrapped, info["x0"])
+
+    def step(self, env, obs: np.ndarray):
+        q, syn, qd = self.catcher.command(env.unwrapped)
+        return env.unwrapped.step_command(q, syn, qd)
+
+
+def run_episodes(
+    params: Params,
+    method,
+    seeds,
+    x0s: np.ndarray | None = None,
+    variants: list[str] | None = None,
+    randomize: bool = True,
+    record: bool = False,
+    progress: bool = True,
+    env=None,
+    desc: str | None = None,
+    on_step: Callable[[int, object], None] | None = None,
+):
+    """Run ``method`` on seeded episodes; one row of SPEC 3.7 metrics per episode.
+
+    ``seeds`` fix each episode's throw, variant, mass and randomization draws; ``x0s`` (n, 6)
+    and ``variants`` (n names), when given, override the throw and variant of each episode (the
+    randomization draws still come from the seed).  ``method`` implements ``make_env(params,
+    randomize)``, ``reset(env, obs, info)`` and ``step(env, obs) -> gymnasium step tuple``
+    (see :class:`ScriptedMethod`, :class:`kinocatch.learn.policy.PolicyMethod`).  Planning latency
+    per episode: a method that keeps a ``plan_ms`` list reports its own planning query there
+    (NaN for an episode that added none, e.g. the policy); otherwise ``reset`` is timed.
+    With ``record`` the arm's measured ``q``/``qdot`` per control step are returned too, as a
+    list of dicts.  ``on_step(k, env)``, when given, is called after episode k's reset and after
+    each of its steps (rendering frames, logging); an env passed as ``env`` is left open, so
+    ``env.unwrapped.rec`` still holds the last episode's substep record afterwards.
+    """
+    seeds = np.asarray(seeds, dtype=np.int64).reshape(-1)
+    n = seeds.size
+    if x0s is not None:
+        x0s = np.asarray(x0s, dtype=float)
+        if x0s.shape != (n, 6) or not np.all(np.isfinite(x0s)):
+            raise ValueError(f"x0s must be finite with shape ({n}, 6), got {x0s.shape}")
+    if variants is not None and len(variants) != n:
+        raise ValueError(f"variants must have {n} entries, got {len(variants)}")
+    own_env = env is None
+    env = env if env is not None else method.make_env(params, randomize=randomize)
+    base = env.unwrapped
+    rows, trajs = [], []
+    name = getattr(method, "name", type(method).__name__)
+    for k in tqdm(range(n), desc=desc or name, disable=not progress):
+        options = {}
+        if variants is not None:
+            options["variant"] = variants[k]
+        if x0s is not None:
+            options["x0"] = x0s[k]
+        obs, info0 = env.reset(seed=int(seeds[k]), options=options)
+        plans = getattr(method, "plan_ms", None)
+        n_plans = len(plans) if plans is not None else 0
+        t0 = time.perf_counter()
+        method.reset(env, obs, info0)
+        plan_ms = (time.perf_counter() - t0) * 1e3
+        ix = base.scene.ix
+        ts, qs, qds = [], [], []
+        done, info = False, {}
+        while True:  # observe the state after the reset and after every step
+            if record:
+                ts.append(base.data.time)
+                qs.append(base.data.qpos[ix.arm_qpos].copy())
+                qds.append(base.data.qvel[ix.arm_dof].copy())
+            if on_step is not None:
+                on_step(k, env)
+            if done:
+                break
+            obs, _, term, trunc, info = method.step(env, obs)
+            done = term or trunc
+        if plans is not None:  # the method timed its own planning query (if any this episode)
+            plan_ms = plans[-1] if len(plans) > n_plans else float("nan")
+        row = dict(info["metrics"])
+        row["success"] = bool(info["is_success"])
+        row.update(
+            method=name,
+            seed=int(seeds[k]),
+            mass_kg=base.mass,
+            plan_latency_ms=plan_ms,
+            throw_speed_m_s=float(np.linalg.norm(info0["x0"][3:])),
+            **{f"x0_{i}": float(v) for i, v in enumerate(info0["x0"])},
+        )
+        rows.append(row)
+        if record:
+            trajs.append({"t": np.asarray(ts), "q": np.asarray(qs), "qd": np.asarray(qds)})
+    if own_env:
+        env.close()
+    df = pd.DataFrame(rows)
+    return (df, trajs) if record else df
+
+
+def evaluate_scripted(
+    params: Params, n: int, seed: int, randomize: bool = True, progress: bool = True
+) -> pd.DataFrame:
+    """Scripted catcher on ``n`` seeded episodes across all variants; one row per episode."""
+    env = CatchEnv(params, randomize=randomize)
+    rows = []
+    for s in tqdm(episode_seeds(n, seed), desc="scripted catcher", disable=not progress):
+        info = run_scripted_episode(env, params.scripted, seed=int(s))
+        row = dict(info["metrics"])
+        row["seed"] = int(s)
+        row["throw_speed_m_s"] = float(np.linalg.norm(env.throw.v0))
+        rows.append(row)
+    env.close()
+    return pd.DataFrame(rows)
+
+
+def throw_statistics(params: Params, n: int, seed: int) -> pd.DataFrame:
+    """Speed, flight time, launch and target points of ``n`` sampled throws."""
+    throws = sample_throws(n, seed, params.throws, params.env.gravity)
+    return pd.DataFrame(
+        {
+            "speed_m_s": [t.speed for t in throws],
+            "flight_time_s": [t.flight_time for t in throws],
+            **{f"p0_{a}": [t.p0[i] for t in throws] for i, a in enumerate("xyz")},
+            **{f"target_{a}": [t.target[i] for t in throws] for i, a in enumerate("xyz")},
+            **{f"v0_{a}": [t.v0[i] for t in throws] for i, a in enumerate("xyz")},
+        }
+    )
+
+
+def per_variant_table(df: pd.DataFrame) -> pd.DataFrame:
+    """Success rate, peak contact force (mean, median) and episode count per object variant."""
+    g = df.groupby("variant")
+    return pd.DataFrame(
+        {
+            "n": g["success"].size(),
+            "success_rate": g["success"].mean(),
+            "peak_contact_force_n": g["peak_contact_force_n"].mean(),
+            "peak_contact_force_n_median": g["peak_contact_force_n"].median(),
+        }
+    )

@@ -1,0 +1,200 @@
+"""Throws: sampling initial object states and ballistic prediction (SPEC 3.5).
+
+A throw is sampled as a launch point, a target interception point in the catch zone and a
+flight time T; the launch velocity then follows in closed form,
+``v0 = (p_target - p0 - g T^2 / 2) / T``, so the drag-free object passes through the target
+exactly at time T.  All positions are in the robot base (= world) frame.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from kinocatch.params import ThrowParams
+
+
+@dataclass(frozen=True)
+class Throw:
+    """One sampled throw: the initial object state plus how it was generated."""
+
+    p0: np.ndarray  # launch position (3,)
+    v0: np.ndarray  # launch velocity (3,)
+    target: np.ndarray  # intended interception point (3,)
+    flight_time: float  # time to reach ``target`` (s)
+    spin: np.ndarray  # initial angular velocity (3,)
+
+    @property
+    def x0(self) -> np.ndarray:
+        """Initial object state ``[p, v]`` (6,)."""
+        return np.concatenate([self.p0, self.v0])
+
+    @property
+    def speed(self) -> float:
+        return float(np.linalg.norm(self.v0))
+
+    @classmethod
+    def from_state(cls, x0) -> Throw:
+        """A throw given only by its initial state ``[p, v]`` (no target, flight time, spin)."""
+        x = np.asarray(x0, dtype=float)
+        if x.shape != (6,) or not np.all(np.isfinite(x)):
+            raise ValueError(f"options['x0'] must be 6 finite numbers, got {x0!r}")
+        return cls(
+            p0=x[:3], v0=x[3:], target=np.full(3, np.nan), flight_time=np.nan, spin=np.zeros(3)
+        )
+
+
+def launch_velocity(p0: np.ndarray, target: np.ndarray, T: float, g: np.ndarray) -> np.ndarray:
+    """Velocity that carries a point from ``p0`` to ``target`` in time ``T`` under gravity ``g``."""
+    if not T > 0:
+        raise ValueError(f"flight time must be positive, got {T}")
+    return (np.asarray(target) - np.asarray(p0) - 0.5 * np.asarray(g) * T**2) / T
+
+
+def in_box(p: np.ndarray, box) -> bool:
+    return all(lo <= v <= hi for v, (lo, hi) in zip(p, (box.x, box.y, box.z), strict=True))
+
+
+def sample_throw(rng: np.random.Generator, cfg: ThrowParams, g: np.ndarray) -> Throw:
+    """Sample one throw (see module docstring)."""
+    box = lambda b: np.array([rng.uniform(*b.x), rng.uniform(*b.y), rng.uniform(*b.z)])  # noqa: E731
+    p0 = box(cfg.launch)
+    target = box(cfg.target)
+    T = float(rng.uniform(*cfg.flight_time_s))
+    v0 = launch_velocity(p0, target, T, g)
+    spin = (
+        rng.uniform(-cfg.spin_rad_s, cfg.spin_rad_s, size=3) if cfg.spin_rad_s > 0 else np.zeros(3)
+    )
+    return Throw(p0=p0, v0=v0, target=target, flight_time=T, spin=spin)
+
+
+def sample_throws(n: int, seed: int, cfg: ThrowParams, g) -> list[Throw]:
+    """``n`` throws from one seeded generator (the same seed gives the same throws)."""
+    rng = np.random.default_rng(seed)
+    g = np.asarray(g, dtype=float)
+    return [sample_throw(rng, cfg, g) for _ in range(n)]
+
+
+def validate_throw(throw: Throw, cfg: ThrowParams, g, tol: float = 0.02) -> None:
+    """Raise ``ValueError`` if a (user-given) throw never enters the catch zone.
+
+    The check is on the drag-free ballistic path over the flight-time window extended by 50 %.
+    """
+    x0 = np.asarray(throw.x0, dtype=float)
+    if x0.shape != (6,) or not np.all(np.isfinite(x0)):
+        raise ValueError(f"initial object state must be 6 finite numbers, got {x0!r}")
+    t = np.linspace(0.0, 1.5 * cfg.flight_time_s[1], 400)
+    p = ballistic_positions(x0, t, g)
+    tb = cfg.target
+    inside = (
+        (p[:, 0] >= tb.x[0] - tol)
+        & (p[:, 0] <= tb.x[1] + tol)
+        & (p[:, 1] >= tb.y[0] - tol)
+        & (p[:, 1] <= tb.y[1] + tol)
+        & (p[:, 2] >= tb.z[0] - tol)
+        & (p[:, 2] <= tb.z[1] + tol)
+    )
+    if not inside.any():
+        raise ValueError(
+            "throw never passes through the catch zone "
+            f"x{tb.x} y{tb.y} z{tb.z} (initial state {np.round(x0, 3).tolist()})"
+        )
+
+
+def ballistic_positions(x0: np.ndarray, t: np.ndarray, g) -> np.ndarray:
+    """Positions (len(t), 3) of a drag-free point with state ``x0`` after times ``t``."""
+    x0 = np.asarray(x0, dtype=float)
+    t = np.asarray(t, dtype=float)[:, None]
+    return x0[:3] + x0[3:] * t + 0.5 * np.asarray(g) * t**2
+
+
+def ballistic_state(x0: np.ndarray, t: float, g) -> np.ndarray:
+    """State ``[p, v]`` of a drag-free point after time ``t``."""
+    x0 = np.asarray(x0, dtype=float)
+    g = np.asarray(g, dtype=float)
+    return np.concatenate([x0[:3] + x0[3:] * t + 0.5 * g * t * t, x0[3:] + g * t])
+
+
+def closest_approach(
+    x: np.ndarray, point: np.ndarray, g, horizon: float = 1.2, n: int = 61
+) -> tuple[np.ndarray, float]:
+    """Predicted object position closest to ``point`` and the time to go until then.
+
+    Uses the ballistic prediction from the current state ``x`` on a grid over ``[0, horizon]``.
+    One-off calls; a caller that asks every step keeps a :class:`ClosestApproach`.
+    """
+    x, point = np.asarray(x, dtype=float), np.asarray(point, dtype=float)
+    if x.shape != (6,) or point.shape != (3,):
+        raise ValueError(f"need a state (6,) and a point (3,), got {x.shape} and {point.shape}")
+    return ClosestApproach(g, horizon, n)(x, point)
+
+
+class ClosestApproach:
+    """Closest approach of the ballistic path to a point, for a fixed gravity and time grid.
+
+    The grid terms are precomputed and the work arrays reused: the env asks twice per control
+    step, where a function's temporaries were a visible cost.
+    """
+
+    def __init__(self, g, horizon: float = 1.2, n: int = 61):
+        t, half_t2 = _grid(horizon, n)
+        self._t, self._tt = t, t[:, 0]
+        self._g_term = np.asarray(g, dtype=float) * half_t2
+        self._p = np.empty((n, 3))
+        self._d = np.empty((n, 3))
+
+    def __call__(self, x: np.ndarray, point: np.ndarray) -> tuple[np.ndarray, float]:
+        p = np.multiply(x[3:], self._t, out=self._p)
+        p += x[:3]
+        p += self._g_term
+        d = np.subtract(p, point, out=self._d)
+        d *= d
+        k = int(d.sum(axis=1).argmin())
+        return p[k].copy(), float(self._tt[k])
+
+
+@lru_cache(maxsize=8)
+def _grid(horizon: float, n: int) -> tuple[np.ndarray, np.ndarray]:
+    t = np.linspace(0.0, horizon, n)[:, None]
+    t.flags.writeable = False
+    half_t2 = 0.5 * t**2
+    half_t2.flags.writeable = False
+    return t, half_t2
+
+
+def fit_launch_state(
+    times: np.ndarray,
+    states: np.ndarray,
+    g,
+    pos_sigma: float = 0.015,
+    vel_sigma: float = 0.1,
+) -> np.ndarray:
+    """Least-squares ballistic fit of the launch state ``[p0, v0]`` (at ``t = 0``).
+
+    ``states`` (n, 6) are noisy observations ``[p, v]`` at ``times`` (n,); each row is weighted
+    by the inverse of its noise level.  With one observation this is that observation carried
+    back to ``t = 0``.  Raises ``ValueError`` on empty or non-finite input.
+    """
+    t = np.asarray(times, dtype=float).reshape(-1)
+    x = np.asarray(states, dtype=float).reshape(-1, 6)
+    if t.size == 0 or t.size != x.shape[0]:
+        raise ValueError(f"need matching non-empty times and states, got {t.shape}, {x.shape}")
+    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(x))):
+        raise ValueError("fit_launch_state: non-finite observation")
+    g = np.asarray(g, dtype=float)
+    # per axis: p(t) - g t^2/2 = p0 + v0 t ; v(t) - g t = v0
+    n = t.size
+    A = np.zeros((2 * n, 2))
+    A[:n, 0] = 1.0 / pos_sigma
+    A[:n, 1] = t / pos_sigma
+    A[n:, 1] = 1.0 / vel_sigma
+    b = np.concatenate(
+        [
+            (x[:, :3] - 0.5 * g * t[:, None] ** 2) / pos_sigma,
+            (x[:, 3:] - g * t[:, None]) / vel_sigma,
+        ]
+    )
+    sol, *_ = np.linalg.lstsq(A, b, rcond=None)
+    return np.concatenate([sol[0], sol[1]])

@@ -1,0 +1,58 @@
+"""The package's layout holds: imports go down the layers, no cycles, small modules, and
+dvc.yaml lists exactly the source files each stage runs."""
+
+import yaml
+from architecture import LAYERS, ROOT, graph, layer, modules, stage_deps
+
+MAX_LINES = 450
+
+
+def test_every_module_is_in_a_layer_and_imports_only_downward():
+    g = graph()
+    bad = [
+        f"{m} (layer {layer(m)}) imports {d} (layer {layer(d)})"
+        for m, deps in g.items()
+        for d in deps
+        if layer(d) > layer(m)
+    ]
+    assert not bad, "\n".join(bad)
+    assert len(LAYERS) == len({layer(m) for m in g})  # every layer holds a module
+
+
+def test_no_import_cycles():
+    g = graph()
+    state: dict[str, int] = {}
+    cycles = []
+
+    def visit(m, path):
+        state[m] = 1
+        for d in sorted(g[m]):
+            if state.get(d) == 1:
+                cycles.append(" -> ".join(path[path.index(d) :] + [d]) if d in path else d)
+            elif d not in state:
+                visit(d, path + [d])
+        state[m] = 2
+
+    for m in sorted(g):
+        if m not in state:
+            visit(m, [m])
+    assert not cycles, "\n".join(cycles)
+
+
+def test_modules_are_small():
+    long = {
+        m: n for m, p in modules().items() if (n := len(p.read_text().splitlines())) > MAX_LINES
+    }
+    assert not long, long
+
+
+def test_dvc_deps_are_the_files_each_stage_runs():
+    stages = yaml.safe_load((ROOT / "dvc.yaml").read_text())["stages"]
+    for name, st in stages.items():
+        listed = sorted(d for d in st.get("deps", []) if d.startswith("src/kinocatch/"))
+        want = stage_deps(st["cmd"])
+        assert listed == want, (
+            f"{name}: dvc.yaml deps differ from the imports it runs; "
+            "run python tests/architecture.py --write-dvc-deps\n"
+            f"missing {sorted(set(want) - set(listed))}, extra {sorted(set(listed) - set(want))}"
+        )
