@@ -38,6 +38,7 @@ bench: setup
 	$(RUN) $(PY) benchmarks/stability.py
 	$(RUN) $(PY) benchmarks/synthesis.py
 	$(RUN) $(PY) benchmarks/ppo_throughput.py
+	$(RUN) $(PY) -m kinocatch.report --diagnostics
 
 clean-venv:
 	rm -rf $(VENV)

@@ -353,6 +353,10 @@ stages:
           cache: false
       - figures/impact_profiles.png:
           cache: false
+      - figures/catch_baseline.gif:
+          cache: false
+      - figures/catch_ours.gif:
+          cache: false
       - figures/impact_profiles.pdf:
           cache: false
       - figures/catch_sequences.png:
@@ -451,6 +455,8 @@ stages:
       - src/kinocatch/params/world.py
       - src/kinocatch/report/__init__.py
       - src/kinocatch/report/__main__.py
+      - src/kinocatch/report/diagnostics.py
+      - src/kinocatch/report/docsync.py
       - src/kinocatch/report/document.py
       - metrics/env_check.json
       - metrics/train.json

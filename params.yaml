@@ -165,7 +165,7 @@ train:                       # train_rl stage (SPEC 4): PPO, MlpPolicy, VecNorma
   vf_coef: 0.5
   max_grad_norm: 0.5
   net_arch: [256, 256]
-  log_std_init: -1.0
+  log_std_init: -2.0         # exploration noise: at -1 the noise dropped most training catches
   norm_reward: true
   clip_obs: 10.0
   checkpoint_every: 50000
@@ -179,6 +179,7 @@ train:                       # train_rl stage (SPEC 4): PPO, MlpPolicy, VecNorma
   dls_damping: 0.05
   residual_scale_rad: 0.1
   residual_synergy: 1.0
+  residual_give_m_s: 1.0     # 9th action: palm speed of the give, +-1 m/s around the base's
   replan_steps: [3, 6, 10, 15, 20, 25]
 
 dataset:                     # build_dataset stage (SPEC 5)
@@ -239,7 +240,7 @@ manifold:                    # fit_manifold stage (SPEC 6): conditional autoenco
 control:                     # compliant tracking controller (SPEC 7)
   soft_outer_m: 0.3          # stiffness starts dropping at this perceived palm-object distance
   soft_inner_m: 0.1          # ... and reaches soft_scale here
-  soft_scale: 0.35
+  soft_scale: 1.0            # 1: no softening before contact, which would delay the give (docs/design.md)
   contact_scale: 0.2         # after first contact
   recover_s: 0.25            # then back to stiff over recover_ramp_s
   recover_ramp_s: 0.3
@@ -282,6 +283,10 @@ evaluate:                    # evaluate stage (SPEC 8): Table I on the test thro
   filmstrip_frames: 5
   render_width: 240
   render_height: 240
+  closeup_window_s: [-0.06, 0.2]   # close-up row of the filmstrips, around first contact
+  gif_window_s: [-0.2, 0.4]         # the two catch GIFs (figures/catch_<method>.gif)
+  gif_fps: 10                       # one frame per 20 ms control step: 5x slow motion
+  gif_max_tries: 20
 
 sensitivity:                 # sensitivity stage (SPEC 9)
   methods: [baseline, ours, ours_stiff, ours_no_geo, ours_replan]

@@ -1,4 +1,4 @@
-"""Short-budget comparison of the three action interfaces (README, design decisions).
+"""Short-budget comparison of the three action interfaces (docs/design.md).
 
 Trains PPO with each action mode for the same number of env steps (paper-profile settings
 otherwise, randomization on) and evaluates the best-by-validation policy on the validation

@@ -46,6 +46,8 @@ evaluate:
   filmstrip_frames: 2
   render_width: 64
   render_height: 64
+  gif_window_s: [-0.04, 0.04]
+  gif_max_tries: 1
 sensitivity:
   methods: [baseline, ours]
   n_levels: 2

@@ -202,3 +202,17 @@ def test_build_keeps_only_the_filtered_successes():
     assert ds.seed.tolist() == df.loc[keep, "seed"].tolist()
     with pytest.raises(ValueError, match="not successes"):
         kd.build(df, trajs, CFG, ["sphere_larger", "box_smaller"], keep=np.ones(len(df), bool))
+
+
+def test_filter_thresholds_are_the_ones_chosen_on_validation_throws():
+    """params.yaml's dataset.filter equals benchmarks/dataset_filter.py's choice."""
+    import json
+
+    from kinocatch.params import REPO_ROOT, load_params
+
+    chosen = json.loads((REPO_ROOT / "benchmarks/results/dataset_filter.json").read_text())[
+        "chosen"
+    ]
+    f = load_params(profile="paper").dataset.filter
+    assert f.max_rel_contact_ratio == chosen["max_rel_contact_ratio"]
+    assert f.max_peak_force_n == chosen["max_peak_force_n"]

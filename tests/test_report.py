@@ -38,3 +38,31 @@ def test_a_reference_number_far_off_either_way_is_not_reproduced():
     assert report._matches(r, "success_rate", 0.547).startswith("**not reproduced**")
     assert "higher" in report._matches(r, "success_rate", 0.547)
     assert "lower" in report._matches(r, "success_rate", 0.95)
+
+
+def test_diagnostics_page_is_generated_from_the_results():
+    from kinocatch.report.diagnostics import build_diagnostics
+
+    page = (REPO_ROOT / "docs" / "diagnostics.md").read_text()
+    assert page == build_diagnostics(REPO_ROOT), (
+        "docs/diagnostics.md is out of date; run python -m kinocatch.report --diagnostics"
+    )
+
+
+def test_readme_and_docs_numbers_are_the_committed_ones():
+    """Every generated block and marked number of README.md and docs/ matches its source."""
+    for page, text in report.synced_docs(REPO_ROOT).items():
+        assert page.read_text() == text, (
+            f"{page.name} differs from its sources; run python -m kinocatch.report --sync-readme"
+        )
+
+
+def test_marked_values_format_and_fail_loudly(tmp_path):
+    from kinocatch.report.docsync import sync_values
+
+    (tmp_path / "m.json").write_text('{"a": {"b": [0.5, 0.8512]}}')
+    text = "x <!--v m.json:a.b.1:.1%-->?<!--/v--> y <!--v m.json:a.b.0:x1000:.0f-->?<!--/v-->"
+    out = sync_values(text, tmp_path)
+    assert "-->85.1 %<!--/v-->" in out and "-->500<!--/v-->" in out
+    with pytest.raises(KeyError, match="a.c"):
+        sync_values("<!--v m.json:a.c:.1f-->1<!--/v-->", tmp_path)

@@ -24,26 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-VIDEO_SUFFIXES = (".gif", ".mp4")
-
-
-def write_video(path, frames: list[np.ndarray], fps: int = 25) -> Path:
-    """Write frames as .gif or .mp4 (imageio) atomically."""
-    import imageio.v3 as iio
-
-    path = Path(path)
-    if path.suffix not in VIDEO_SUFFIXES:
-        raise ValueError(f"video must be .gif or .mp4, got {path.suffix!r}")
-    tmp = path.with_name(f".{path.name}.tmp{path.suffix}")
-    try:
-        if path.suffix == ".gif":
-            iio.imwrite(tmp, np.stack(frames), extension=".gif", duration=1000 / fps, loop=0)
-        else:
-            iio.imwrite(tmp, np.stack(frames), extension=".mp4", fps=fps)
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
-    return path
+from kinocatch.io import VIDEO_SUFFIXES, write_video
 
 
 def _plain(v):

@@ -1,7 +1,7 @@
 """Action interfaces for the learned policy (SPEC 4), as Gymnasium wrappers over ``CatchEnv``.
 
 ``CatchEnv`` itself takes joint-target increments plus a grasp synergy (``joint`` mode).  Two
-alternatives are compared on a short training budget (README, design decisions):
+alternatives are compared on a short training budget (docs/design.md):
 
 * ``cartesian``: ``action[:6]`` is a palm twist (linear m/s, angular rad/s, scaled from
   [-1, 1]) mapped to joint velocities by damped least squares on MuJoCo's site Jacobian;
@@ -10,8 +10,11 @@ alternatives are compared on a short training budget (README, design decisions):
   least-squares ballistic fit of the *observed* object states so far gives a base joint target
   and synergy;
   the policy adds a bounded correction ``action[:7] * residual_scale_rad`` and
-  ``action[7] * residual_synergy``.  The base sees only what the policy sees (noisy, delayed
-  object estimates), never the true state.
+  ``action[7] * residual_synergy``; with ``residual_give_m_s`` > 0 a ninth action changes
+  the palm speed of the base's give by ``action[8] * residual_give_m_s`` around its default
+  (``scripted.contact_palm_speed_m_s``), so the policy decides how much to give per throw.
+  The base sees only what the policy sees (noisy, delayed object estimates), never the true
+  state.
 
 Whatever the mode, the environment records joint-space ``q`` and ``qdot``.
 """
@@ -59,7 +62,7 @@ class CartesianAction(gym.ActionWrapper):
 
 
 class ResidualScripted(gym.Wrapper):
-    """Scripted interceptor from observed states + a bounded learned correction (8-D)."""
+    """Scripted interceptor from observed states + a bounded learned correction (8-D or 9-D)."""
 
     def __init__(
         self,
@@ -68,6 +71,7 @@ class ResidualScripted(gym.Wrapper):
         residual_scale_rad: float,
         residual_synergy: float,
         replan_steps: tuple[int, ...],
+        residual_give_m_s: float = 0.0,
     ):
         super().__init__(env)
         from kinocatch.world.scripted import ScriptedCatcher  # noqa: PLC0415 (scripted imports env)
@@ -76,7 +80,10 @@ class ResidualScripted(gym.Wrapper):
         self.scale = residual_scale_rad
         self.syn_scale = residual_synergy
         self.replan_steps = set(replan_steps)
-        self.action_space = spaces.Box(-1.0, 1.0, shape=(8,), dtype=np.float32)
+        self.give_scale = residual_give_m_s
+        # a 9th action changes the palm speed of the give when residual_give_m_s > 0
+        n = 9 if residual_give_m_s > 0 else 8
+        self.action_space = spaces.Box(-1.0, 1.0, shape=(n,), dtype=np.float32)
 
     def _replan(self, warm: dict | None = None) -> None:
         base: CatchEnv = self.env.unwrapped
@@ -94,6 +101,9 @@ class ResidualScripted(gym.Wrapper):
     def step(self, action):
         a = np.clip(np.asarray(action, dtype=float).reshape(-1), -1.0, 1.0)
         base: CatchEnv = self.env.unwrapped
+        if self.give_scale > 0:
+            default = self.catcher.cfg.contact_palm_speed_m_s
+            self.catcher.speed = max(0.0, default + a[8] * self.give_scale)
         q, syn, qd = self.catcher.command(base, obj=self._obs[-1])
         h = base.params.env.hand
         syn = float(np.clip(syn + a[7] * self.syn_scale, h.open_synergy, h.closed_synergy))
@@ -102,12 +112,12 @@ class ResidualScripted(gym.Wrapper):
         self._t.append(base.data.time)
         self._obs.append(obs[:6].astype(float))
         if self._k in self.replan_steps and base.rec.first_contact_t is None:
-            cushion = self.catcher.t_start_cushion
+            cushion, speed = self.catcher.t_start_cushion, self.catcher.speed
             # cold-started IK: the same target always gives the same joint solution (no path
             # dependence through the redundant 7th DoF), so the recorded catches form one
             # consistent family for the manifold
             self._replan()
-            self.catcher.t_start_cushion = cushion
+            self.catcher.t_start_cushion, self.catcher.speed = cushion, speed
         return obs, r, term, trunc, info
 
 
@@ -124,5 +134,6 @@ def wrap_action_mode(env: CatchEnv, mode: str, cfg) -> gym.Env:
             cfg.residual_scale_rad,
             cfg.residual_synergy,
             tuple(cfg.replan_steps),
+            cfg.residual_give_m_s,
         )
     raise ValueError(f"unknown action mode '{mode}', expected one of {ACTION_MODES}")

@@ -14,7 +14,7 @@
 
 Resume is not bit-identical to an uninterrupted run: SB3 checkpoints hold the policy, optimizer,
 normalization statistics and step counter, not the mid-episode simulator states or the worker
-RNG streams, so the resumed run re-starts its episodes (see README, design decisions).
+RNG streams, so the resumed run re-starts its episodes (see docs/design.md).
 """
 
 from __future__ import annotations

@@ -12,6 +12,7 @@ from kinocatch.params.types import (
     NonNegInt,
     PosFloat,
     PosInt,
+    Range,
     _Strict,
 )
 
@@ -50,6 +51,7 @@ class TrainParams(_Strict):
     dls_damping: PosFloat
     residual_scale_rad: PosFloat
     residual_synergy: NonNegFloat
+    residual_give_m_s: NonNegFloat  # 0: no give action (8-D residual)
     replan_steps: list[NonNegInt]
 
     @model_validator(mode="after")
@@ -194,6 +196,10 @@ class EvaluateParams(_Strict):
     filmstrip_frames: PosInt
     render_width: PosInt
     render_height: PosInt
+    closeup_window_s: Range  # close-up filmstrip frames, relative to first contact
+    gif_window_s: Range  # the catch GIFs, relative to first contact
+    gif_fps: PosInt  # one frame per control step, so below 50 fps is slow motion
+    gif_max_tries: PosInt  # test throws tried to find a caught one per GIF
 
     @model_validator(mode="after")
     def _check(self):

@@ -13,6 +13,8 @@ from pathlib import Path
 
 from kinocatch.io import write_text
 from kinocatch.params import REPO_ROOT
+from kinocatch.report.diagnostics import build_diagnostics
+from kinocatch.report.docsync import sync_block, sync_values
 
 STAGES = [
     ("env_check", "00_env_check"),
@@ -235,8 +237,7 @@ def build_report(root: Path = REPO_ROOT) -> str:
         lines.append("- Every claim above is reproduced.")
     lines += [
         "",
-        "See the README (sections *Results* and *Design decisions*) for why, and for what "
-        "was tried.",
+        "See docs/design.md for why, and for what was tried.",
         "",
         "## What this artifact adds beyond the paper",
         "",
@@ -316,9 +317,14 @@ def build_report(root: Path = REPO_ROOT) -> str:
         lines += [f"| {k} | {v / 60:.1f} |" for k, v in dur.items()]
         lines.append(f"| total | {sum(dur.values()) / 60:.1f} |")
     lines += ["", "## Figures", ""]
+    gifs = [m for m in ("baseline", "ours") if (root / "figures" / f"catch_{m}.gif").is_file()]
+    if gifs:
+        lines += ["**A caught test throw, close up (slow motion)**", ""]
+        lines += ["| " + " | ".join(f"`{m}`" for m in gifs) + " |", "|" + "---|" * len(gifs)]
+        lines += ["| " + " | ".join(f"![{m}](figures/catch_{m}.gif)" for m in gifs) + " |", ""]
     for fig, cap in (
         ("catch_sequences", "Catch sequences, ours and baseline"),
-        ("impact_profiles", "Impact profiles (force peak-aligned, object vertical velocity)"),
+        ("impact_profiles", "Impact profiles (force peak-aligned, speed relative to the palm)"),
         ("sensitivity", "Sensitivity to the initial-state estimate"),
         ("manifold_interpolation", "Geodesic vs linear latent interpolation"),
         ("manifold_latent", "Latent space"),
@@ -343,20 +349,58 @@ def sync_readme_table(readme: str, table: str) -> str:
     return f"{head}{TABLE1_START}\n{table.strip()}\n{TABLE1_END}{tail}"
 
 
+def claims_table(report: str) -> str:
+    """The claims table of a REPORT.md text (for the README)."""
+    block = report.split("## The paper's claims", 1)[1].split("\n## ", 1)[0]
+    return "\n".join(line for line in block.strip().splitlines() if line.startswith("|"))
+
+
+def synced_docs(root: Path) -> dict[Path, str]:
+    """README.md and docs/*.md as they should read: generated blocks and marked values filled.
+
+    The README takes Table I and the claims table of REPORT.md; every page takes the values of
+    its ``<!--v ...-->`` markers (:mod:`kinocatch.report.docsync`).
+    """
+    readme = root / "README.md"
+    text = readme.read_text()
+    text = sync_readme_table(text, (root / "tables" / "table1.md").read_text())
+    text = sync_block(text, "claims", claims_table((root / "REPORT.md").read_text()))
+    out = {readme: sync_values(text, root)}
+    for page in sorted((root / "docs").glob("*.md")):
+        out[page] = sync_values(page.read_text(), root)
+    return out
+
+
+def sync_docs(root: Path) -> list[Path]:
+    """Rewrite the pages of :func:`synced_docs` that differ; returns them."""
+    changed = []
+    for page, text in synced_docs(root).items():
+        if page.read_text() != text:
+            write_text(page, text)
+            changed.append(page)
+    return changed
+
+
 def main(argv: list[str] | None = None) -> int:
     """``python -m kinocatch.report [ROOT]`` writes REPORT.md (the report stage);
-    ``--sync-readme`` also copies tables/table1.md into the README's Table I block."""
+    ``--sync-readme`` also refreshes the README's Table I and claims blocks and every marked
+    number in README.md and docs/ (:mod:`kinocatch.report.docsync`), and ``--diagnostics``
+    rewrites docs/diagnostics.md from benchmarks/results/*.json."""
     args = list(argv or [])
     sync = "--sync-readme" in args
-    args = [a for a in args if a != "--sync-readme"]
+    diag = "--diagnostics" in args
+    args = [a for a in args if a not in ("--sync-readme", "--diagnostics")]
     root = Path(args[0]) if args else REPO_ROOT
+    if diag:
+        write_text(root / "docs" / "diagnostics.md", build_diagnostics(root))
+        print(f"wrote {root / 'docs' / 'diagnostics.md'}")
+        if not sync:
+            return 0
     write_text(root / "REPORT.md", build_report(root))
     print(f"wrote {root / 'REPORT.md'}")
     if sync:
-        readme = root / "README.md"
-        table = (root / "tables" / "table1.md").read_text()
-        write_text(readme, sync_readme_table(readme.read_text(), table))
-        print(f"updated Table I in {readme}")
+        for page in sync_docs(root):
+            print(f"synced {page}")
     return 0
 
 

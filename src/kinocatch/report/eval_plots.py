@@ -15,29 +15,56 @@ from kinocatch.world.metrics import contact_approach, pulse_width
 METHOD_COLORS = {"baseline": "tab:red", "ours": "tab:blue"}
 
 
-def record_episode(method, env, seed: int, render: bool = False, n_frames: int = 0):
-    """Run one episode through ``run_episodes``.
+def record_episode(
+    method,
+    env,
+    seed: int,
+    cameras: tuple[str, ...] = (),
+    n_frames: int = 0,
+    window: tuple[float, float] = (-0.25, 0.45),
+):
+    """Run one episode through ``run_episodes``, optionally filming it with ``cameras``.
 
-    Returns (its metrics row, the substep record arrays, frames at evenly spaced times).
+    Returns (its metrics row, the substep record arrays, frames): ``frames`` maps each camera
+    to ``(image, time)`` pairs inside ``window`` around first contact (around mid-episode
+    without contact), ``n_frames`` evenly spaced ones, or every control step when 0.
     """
     base = env.unwrapped
-    frames, times = [], []
+    shots: dict[str, list] = {c: [] for c in cameras}
+    times: list[float] = []
 
     def grab(_k, e) -> None:
-        frames.append(e.render())
-        times.append(base.data.time)
+        u = e.unwrapped
+        for c in cameras:
+            u.camera = c
+            shots[c].append(e.render())
+        times.append(u.data.time)
 
     df = run_episodes(
-        base.params, method, [seed], env=env, progress=False, on_step=grab if render else None
+        base.params, method, [seed], env=env, progress=False, on_step=grab if cameras else None
     )
     rec = base.rec.arrays()
     rec["first_contact_t"] = base.rec.first_contact_t
-    if render and n_frames:
-        t_c = base.rec.first_contact_t or times[len(times) // 2]
-        want = np.linspace(t_c - 0.25, t_c + 0.45, n_frames)
-        pick = [int(np.argmin(np.abs(np.asarray(times) - w))) for w in want]
-        frames = [(frames[k], times[k]) for k in pick]
+    frames: dict[str, list] = {}
+    if cameras:
+        t = np.asarray(times)
+        t_c = base.rec.first_contact_t or t[len(t) // 2]
+        if n_frames:
+            want = np.linspace(t_c + window[0], t_c + window[1], n_frames)
+            pick = [int(np.argmin(np.abs(t - w))) for w in want]
+        else:
+            pick = np.nonzero((t >= t_c + window[0]) & (t <= t_c + window[1]))[0].tolist()
+        frames = {c: [(shots[c][k], float(t[k])) for k in pick] for c in cameras}
     return df.iloc[0].to_dict(), rec, frames
+
+
+def first_catch(method, env, seeds, max_tries: int) -> int | None:
+    """The first of ``seeds`` (at most ``max_tries``) that ``method`` catches, or None."""
+    for s in list(seeds)[:max_tries]:
+        df = run_episodes(env.unwrapped.params, method, [int(s)], env=env, progress=False)
+        if bool(df["success"].iloc[0]):
+            return int(s)
+    return None
 
 
 def _aligned(records: list[dict], key: str, anchor: str, window: tuple[float, float], n=200):
@@ -109,7 +136,11 @@ def impact_profiles_figure(records: dict[str, list[dict]]):
 
 
 def catch_sequences_figure(sequences: list[tuple[str, int, list, bool]]):
-    """Rows of filmstrips: (method, seed, [(frame, t), ...], success) per row."""
+    """Rows of filmstrips: (label, seed, [(frame, t), ...], success) per row.
+
+    The evaluate stage gives two rows per method and throw: the scene camera and a close-up
+    of the hand around first contact.
+    """
     n_rows = len(sequences)
     n_cols = max((len(s[2]) for s in sequences), default=1)
     fig, ax = plt.subplots(n_rows, n_cols, figsize=(2.2 * n_cols, 2.3 * n_rows), squeeze=False)

@@ -136,6 +136,14 @@ def build_spec(params: Params, variant: ObjectVariant | None) -> mujoco.MjSpec:
     wb.add_light(pos=[2.0, 1.5, 2.5], dir=[-0.6, -0.4, -1.0], diffuse=[0.4, 0.4, 0.4])
     wb.add_camera(name="side", pos=[0.9, -1.9, 0.9], xyaxes=[1, 0.35, 0, -0.1, 0.3, 0.95])
     wb.add_camera(name="front", pos=[2.2, -0.9, 1.2], xyaxes=[0.4, 0.92, 0, -0.35, 0.15, 0.92])
+    # a narrow camera beside the catch zone that keeps the hand in view: the catch itself
+    wb.add_camera(
+        name="closeup",
+        pos=[0.75, -0.75, 0.75],
+        mode=mujoco.mjtCamLight.mjCAMLIGHT_TARGETBODY,
+        targetbody="hand",
+        fovy=28.0,
+    )
 
     if variant is not None:
         body = wb.add_body(name=OBJECT_BODY, pos=[2.5, 0.0, 1.0])

@@ -202,7 +202,7 @@ class CatchEnv(gym.Env):
 
         # dynamics randomization on top of the exact nominal model, and the object's mass; the
         # randomizer recomputes the model's derived constants (without that the object flew
-        # with gravity scaled by mass / nominal mass: see README)
+        # with gravity scaled by mass / nominal mass: see docs/design.md)
         dyn = self.scene.dyn
         if self._dyn_enabled:
             self.dyn_factors = dyn.apply(rng, object_mass=mass)

@@ -110,7 +110,7 @@ class DynamicsRandomizer:
         m.geom_friction[:, 0] *= f["geom_friction"]
         m.geom_solref[:, 0] *= f["contact_solver"]
         # one stiffness factor per actuator, applied to gain and bias alike (a servo whose gain
-        # and bias disagree would also get a steady-state offset; see README design decisions)
+        # and bias disagree would also get a steady-state offset; see docs/design.md)
         m.actuator_gainprm[:, 0] *= f["actuator_gain"]
         m.actuator_biasprm[:, 1:3] *= f["actuator_gain"][:, None]
         self._finish(object_mass)

@@ -17,7 +17,8 @@ learned methods.  It sees the initial object state it is given, plans once and r
    wherever the joint target is when it starts to (q_c, qdot_c) at t_c;
 5. from first contact (or t_c) a second Hermite segment brings the arm to rest over
    ``cushion_time_s``, the cushion: the palm decelerates the object over about
-   ``contact_palm_speed_m_s * cushion_time_s / 2``;
+   ``contact_palm_speed_m_s * cushion_time_s / 2``.  :attr:`ScriptedCatcher.speed` (default
+   ``contact_palm_speed_m_s``) scales the give; the residual policy sets it step by step;
 6. pre-shape the fingers, and close them once the object is within ``close_distance_m``.
 
 The joint targets go through the env's velocity/acceleration limiter
@@ -122,14 +123,16 @@ def plan_catch(
     jacp = np.zeros((3, m.nv))
     mujoco.mj_jacSite(m, scratch, jacp, None, ix.palm_site)
     vmax = cfg.joint_speed_fraction * env.params.env.arm.vel_limit_rad_s
-    qd_c = saturated_dls(
-        jacp[:, ix.arm_dof], cfg.contact_palm_speed_m_s * v_hat, vmax, cfg.give_damping
-    )
+    speed = cfg.contact_palm_speed_m_s
+    qd_c = saturated_dls(jacp[:, ix.arm_dof], speed * v_hat, vmax, cfg.give_damping)
     lo, hi = ix.arm_range[:, 0], ix.arm_range[:, 1]
     return {
         "t_c": t_c,
         "q_c": q_c,
         "qd_c": qd_c,
+        # per m/s of palm speed (the direction that speed's saturation gives), to scale the give
+        "qd_unit": qd_c / speed if speed > 0 else np.zeros(7),
+        "qd_max": vmax,
         # where the approach starts and the cushion ends, to first order (mean speed x time)
         "q_pre": np.clip(q_c - 0.5 * cfg.approach_time_s * qd_c, lo, hi),
         "q_cushion": np.clip(q_c + 0.5 * cfg.cushion_time_s * qd_c, lo, hi),
@@ -149,6 +152,8 @@ class ScriptedCatcher:
 
     def reset(self, env: CatchEnv, x0: np.ndarray, warm: dict | None = None) -> dict:
         self.plan = plan_catch(env, np.asarray(x0, dtype=float), self.cfg, warm)
+        # palm speed of the give (m/s); a residual policy may change it step by step
+        self.speed = self.cfg.contact_palm_speed_m_s
         self.t_start_cushion = None
         # (t0, q0, qd0) where the approach / cushion segment starts, fixed when it starts
         self._approach_start = None
@@ -167,15 +172,29 @@ class ScriptedCatcher:
                 t0 = min(t, t_c - 2 * env.dt)
                 self._approach_start = (t0, env.q_target.copy(), env.qd_ref.copy())
             t0, q0, v0 = self._approach_start
-            end = (t_c, plan["q_c"], plan["qd_c"])
+            end = (t_c, plan["q_c"], self.give_velocity())
         else:
             if self._cushion_start is None:
-                self._cushion_start = (t, env.q_target.copy(), env.qd_ref.copy())
-            t0, q0, v0 = self._cushion_start
-            end = (t0 + c.cushion_time_s, plan["q_cushion"], np.zeros(7))
+                q_rest = plan["q_c"] + 0.5 * c.cushion_time_s * self.give_velocity()
+                lo, hi = env.scene.ix.arm_range[:, 0], env.scene.ix.arm_range[:, 1]
+                self._cushion_start = (
+                    t,
+                    env.q_target.copy(),
+                    env.qd_ref.copy(),
+                    q_rest.clip(lo, hi),
+                )
+            t0, q0, v0, q_rest = self._cushion_start
+            end = (t0 + c.cushion_time_s, q_rest, np.zeros(7))
         q = hermite(t, t0, end[0], q0, v0, end[1], end[2])
         q_next = hermite(t + env.dt, t0, end[0], q0, v0, end[1], end[2])
         return q, (q_next - q) / env.dt
+
+    def give_velocity(self) -> np.ndarray:
+        """Joint velocity at t_c for the current palm speed of the give (within the limits)."""
+        if self.speed == self.cfg.contact_palm_speed_m_s:
+            return self.plan["qd_c"]
+        vmax = self.plan["qd_max"]
+        return np.clip(self.plan["qd_unit"] * self.speed, -vmax, vmax)
 
     def command(self, env: CatchEnv, obj: np.ndarray | None = None):
         """Joint target, finger synergy and feed-forward joint velocity for this control step.

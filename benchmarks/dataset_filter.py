@@ -1,0 +1,65 @@
+"""Choosing the dataset filter's thresholds on validation throws (never the test throws).
+
+Rolls the trained policy (``models/policy``) out on validation throws, as the build_dataset
+stage does on its own throws, and takes the impact measures of the successful episodes: the
+relative contact speed over the incoming speed, and the peak contact force.  The rule: keep the
+gentler three quarters by contact-speed ratio (its 75th percentile, rounded up to 0.01) and cut
+the hardest tenth by force (its 90th percentile, rounded up to 1 N).  ``params.yaml``'s
+``dataset.filter`` holds these values (a test checks it).  Usage:
+``python benchmarks/dataset_filter.py [n_throws]``; writes
+``benchmarks/results/dataset_filter.json``.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+
+import numpy as np
+import torch
+from validation import VALIDATION_SEED
+
+from kinocatch.io import write_json
+from kinocatch.learn.policy import PolicyMethod
+from kinocatch.manifold.impact_filter import contact_ratio, impact_filter
+from kinocatch.params import REPO_ROOT, load_params
+from kinocatch.world.episodes import episode_seeds, run_episodes
+
+RATIO_QUANTILE, FORCE_QUANTILE = 0.75, 0.90
+
+
+def main(n: int = 300) -> dict:
+    torch.set_num_threads(1)
+    params = load_params(profile="paper")
+    policy = PolicyMethod.load(REPO_ROOT / "models" / "policy", params)
+    df = run_episodes(params, policy, episode_seeds(n, VALIDATION_SEED), desc="validation")
+    ok = df["success"].to_numpy(dtype=bool)
+    ratio = contact_ratio(df)[ok]
+    force = df["peak_contact_force_n"].to_numpy(dtype=float)[ok]
+    chosen = {
+        "max_rel_contact_ratio": math.ceil(np.nanquantile(ratio, RATIO_QUANTILE) * 100) / 100,
+        "max_peak_force_n": float(math.ceil(np.nanquantile(force, FORCE_QUANTILE))),
+    }
+    cfg = params.dataset.filter.model_copy(update=chosen)
+    res = impact_filter(df, cfg)
+    out = {
+        "n_throws": n,
+        "seed": VALIDATION_SEED,
+        "policy_success_rate": float(ok.mean()),
+        "ratio_quantile": RATIO_QUANTILE,
+        "force_quantile": FORCE_QUANTILE,
+        "chosen": chosen,
+        "kept_fraction_of_successes": res.n_kept / max(res.n_success, 1),
+        "removed_by_criterion": res.removed,
+        "successes": {
+            "rel_over_incoming_quantiles_10_50_90": np.nanquantile(ratio, [0.1, 0.5, 0.9]).tolist(),
+            "peak_force_n_quantiles_10_50_90": np.nanquantile(force, [0.1, 0.5, 0.9]).tolist(),
+        },
+    }
+    print(out)
+    write_json(REPO_ROOT / "benchmarks" / "results" / "dataset_filter.json", out)
+    return out
+
+
+if __name__ == "__main__":
+    main(int(sys.argv[1]) if len(sys.argv) > 1 else 300)
