@@ -55,7 +55,8 @@ def test_tracks_a_feasible_reference(env, params):
 
 
 def test_stiffness_drops_in_soft_zone_and_on_contact(env, params):
-    c = params.control
+    # the schedule's mechanics with a pre-contact softening (the paper profile has none: 1.0)
+    c = params.control.model_copy(update={"soft_scale": 0.35})
     ctrl = CompliantController(c)
     assert ctrl.stiffness_scale(1.0, 0.5, None) == 1.0
     mid = ctrl.stiffness_scale(0.5 * (c.soft_outer_m + c.soft_inner_m), 0.5, None)

@@ -147,11 +147,34 @@ def test_action_modes_step(params):
     from kinocatch.learn.actions import wrap_action_mode
     from kinocatch.world.env import CatchEnv
 
-    for mode, dim in (("joint", 8), ("cartesian", 7), ("residual", 8)):
-        env = wrap_action_mode(CatchEnv(params, variants=["sphere_larger"]), mode, params.train)
+    no_give = params.train.model_copy(update={"residual_give_m_s": 0.0})
+    for mode, dim, cfg in (
+        ("joint", 8, params.train),
+        ("cartesian", 7, params.train),
+        ("residual", 9, params.train),  # with the give action
+        ("residual", 8, no_give),
+    ):
+        env = wrap_action_mode(CatchEnv(params, variants=["sphere_larger"]), mode, cfg)
         obs, _ = env.reset(seed=1)
         assert env.action_space.shape == (dim,)
         obs, r, *_ = env.step(np.zeros(dim, dtype=np.float32))
         assert np.all(np.isfinite(obs)) and np.isfinite(r)
+
+
+def test_give_action_sets_the_base_palm_speed(params):
+    from kinocatch.learn.actions import wrap_action_mode
+    from kinocatch.world.env import CatchEnv
+
+    env = wrap_action_mode(CatchEnv(params, variants=["sphere_larger"]), "residual", params.train)
+    env.reset(seed=1)
+    default, scale = params.scripted.contact_palm_speed_m_s, params.train.residual_give_m_s
+    a = np.zeros(9, dtype=np.float32)
+    a[8] = -0.5
+    env.step(a)
+    assert env.catcher.speed == pytest.approx(default - 0.5 * scale)
+    a[8] = -1.0
+    env.step(a)
+    assert env.catcher.speed == pytest.approx(max(0.0, default - scale))
+    assert np.allclose(env.catcher.give_velocity(), env.catcher.plan["qd_unit"] * env.catcher.speed)
     with pytest.raises(ValueError, match="unknown action mode"):
         wrap_action_mode(CatchEnv(params, variants=["sphere_larger"]), "torque", params.train)
