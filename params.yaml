@@ -191,8 +191,8 @@ dataset:                     # build_dataset stage (SPEC 5)
   retime_tol_rad: 0.01
   interpolation: linear      # keeps the recorded reference inside the velocity/acceleration limits
   filter:                    # impact-aware filter of the successes (benchmarks/dataset_filter.py)
-    max_rel_contact_ratio: 0.75  # relative contact speed / incoming speed
-    max_peak_force_n: 40.0
+    max_rel_contact_ratio: 0.79  # relative contact speed / incoming speed
+    max_peak_force_n: 45.0
     min_trajectories: 2000       # fewer left: build_dataset stops
 
 manifold:                    # fit_manifold stage (SPEC 6): conditional autoencoder + geometry
@@ -262,12 +262,12 @@ online_opt:                  # the CasADi + IPOPT direct-transcription baseline 
   tol: 1.0e-4
 
 evaluate:                    # evaluate stage (SPEC 8): Table I on the test throws
-  estimate_steps: 12         # launch-state estimate: LS fit of the first 12+1 observations (0.24 s);
+  estimate_steps: 5          # launch-state estimate: LS fit of the first 5+1 observations;
                              # chosen on validation throws (benchmarks/validation_sweep.py)
   estimate_steps_per_method:  # the best window per method in the same sweep; others: estimate_steps
     ours_replan: 0
     ours_replan_corrected: 0
-    nearest: 5
+    nearest: 12
     promp: 12
     online_opt: 8
   methods: [baseline, ours, ours_refined, ours_stiff, ours_no_geo, ours_replan, ours_corrected,

@@ -73,14 +73,15 @@ def main() -> None:
         return call
 
     base.step, base.step_command = timed(step), timed(step_command)
-    t_wrapped = _time_env(wrapped, args.env_steps, lambda: np.zeros(8, dtype=np.float32))
+    zero = lambda: np.zeros(wrapped.action_space.shape, dtype=np.float32)  # noqa: E731
+    t_wrapped = _time_env(wrapped, args.env_steps, zero)
     t_base = inner["s"] / args.env_steps
     base.step, base.step_command = step, step_command
 
     # where the training env step spends its time (profiled separately: cProfile inflates)
     prof = cProfile.Profile()
     prof.enable()
-    _time_env(wrapped, min(args.env_steps, 1500), lambda: np.zeros(8, dtype=np.float32))
+    _time_env(wrapped, min(args.env_steps, 1500), zero)
     prof.disable()
     stats = pstats.Stats(prof)
     rows = sorted(

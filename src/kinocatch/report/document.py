@@ -172,7 +172,8 @@ def build_report(root: Path = REPO_ROOT) -> str:
                 "(>= 6 points success or >= 10 % less mean peak force)",
                 "(issue target)",
                 f"policy {pol:.1%} / {fpol:.1f} N vs its zero-action base {zero:.1%} / "
-                f"{fzero:.1f} N ({d_sr * 100:+.1f} points, {d_f:+.1%} less force)",
+                f"{fzero:.1f} N ({d_sr * 100:+.1f} points of success, "
+                f"{abs(d_f):.1%} {'less' if d_f >= 0 else 'more'} force)",
                 _verdict(bool(d_sr >= 0.06 or d_f >= 0.10)),
             )
         )
