@@ -202,7 +202,7 @@ manifold:                    # fit_manifold stage (SPEC 6): conditional autoenco
   map_hidden: [128, 128]
   out_rank: 0                # >0: factor the decoder output layer through a linear rank-k bottleneck
                              # (3x cheaper decoder; rank 64 measured rec 0.140 / gen 0.164 rad vs 0.070 / 0.139)
-  epochs: 150
+  epochs: 300                # 150 left the giving catches too coarse (validation throws; docs/design.md)
   batch_size: 256
   lr: 1.0e-3
   weight_decay: 0.0
@@ -262,7 +262,7 @@ online_opt:                  # the CasADi + IPOPT direct-transcription baseline 
   tol: 1.0e-4
 
 evaluate:                    # evaluate stage (SPEC 8): Table I on the test throws
-  estimate_steps: 5          # launch-state estimate: LS fit of the first 5+1 observations;
+  estimate_steps: 8          # launch-state estimate: LS fit of the first 8+1 observations;
                              # chosen on validation throws (benchmarks/validation_sweep.py)
   estimate_steps_per_method:  # the best window per method in the same sweep; others: estimate_steps
     ours_replan: 0
