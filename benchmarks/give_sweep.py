@@ -14,9 +14,11 @@ from __future__ import annotations
 import sys
 
 import numpy as np
+import pandas as pd
 from validation import VALIDATION_SEED
 
 from kinocatch.io import write_json
+from kinocatch.manifold.impact_filter import contact_ratio
 from kinocatch.params import REPO_ROOT, load_params
 from kinocatch.world.control import CompliantController
 from kinocatch.world.env import CatchEnv
@@ -28,17 +30,13 @@ SOFT_SCALES = [0.35, 0.7, 1.0]
 
 
 def summarize(rows: list[dict]) -> dict:
-    f = np.array([r["peak_contact_force_n"] for r in rows])
-    rel = np.array([r["rel_contact_speed_m_s"] for r in rows])
-    inc = np.array([r["incoming_speed_m_s"] for r in rows])
-    with np.errstate(invalid="ignore"):
-        ratio = rel / inc
+    df = pd.DataFrame(rows)
     return {
-        "success_rate": float(np.mean([r["success"] for r in rows])),
-        "peak_contact_force_n_mean": float(np.nanmean(f)),
-        "rel_contact_speed_m_s_median": float(np.nanmedian(rel)),
-        "rel_over_incoming_median": float(np.nanmedian(ratio)),
-        "floor_rate": float(np.mean([r["floor_contact"] for r in rows])),
+        "success_rate": float(df["success"].mean()),
+        "peak_contact_force_n_mean": float(np.nanmean(df["peak_contact_force_n"])),
+        "rel_contact_speed_m_s_median": float(np.nanmedian(df["rel_contact_speed_m_s"])),
+        "rel_over_incoming_median": float(np.nanmedian(contact_ratio(df))),
+        "floor_rate": float(df["floor_contact"].mean()),
     }
 
 

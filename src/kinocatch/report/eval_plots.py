@@ -40,9 +40,11 @@ def record_episode(
             shots[c].append(e.render())
         times.append(u.data.time)
 
+    camera = base.camera
     df = run_episodes(
         base.params, method, [seed], env=env, progress=False, on_step=grab if cameras else None
     )
+    base.camera = camera
     rec = base.rec.arrays()
     rec["first_contact_t"] = base.rec.first_contact_t
     frames: dict[str, list] = {}

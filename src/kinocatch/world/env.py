@@ -233,6 +233,7 @@ class CatchEnv(gym.Env):
         self.rec = EpisodeRecorder()
         self.incoming_vel = throw.v0.copy()
         self.prev_force = 0.0
+        self.episode_peak = 0.0  # max over every recorded substep so far
         palm, _ = self.palm_pose()
         self.intercept, _ = self._approach(self.object_state(), palm)
         self.prev_intercept_dist = float(np.linalg.norm(self.intercept - palm))
@@ -322,6 +323,7 @@ class CatchEnv(gym.Env):
             hand |= s.hand
             arm |= s.arm
             floor |= s.floor
+        self.episode_peak = max(self.episode_peak, peak)
         self.rec.max_torque_nm = max(
             self.rec.max_torque_nm, float(np.abs(d.qfrc_actuator[sc.arm_v]).max())
         )
@@ -388,7 +390,7 @@ class CatchEnv(gym.Env):
             q_hi=sc.q_hi,
             success=success,
             contact_speed_m_s=contact_speed,
-            episode_peak_force_n=max(self.rec.force_n, default=0.0),
+            episode_peak_force_n=self.episode_peak,
         )
         reward, terms = compute_reward(rin, self.params.reward)
         self.prev_force = peak

@@ -133,9 +133,9 @@ def plan_catch(
         # per m/s of palm speed (the direction that speed's saturation gives), to scale the give
         "qd_unit": qd_c / speed if speed > 0 else np.zeros(7),
         "qd_max": vmax,
-        # where the approach starts and the cushion ends, to first order (mean speed x time)
+        # where the approach starts, to first order (mean speed x time); the cushion's end
+        # follows the give speed (ScriptedCatcher._reference)
         "q_pre": np.clip(q_c - 0.5 * cfg.approach_time_s * qd_c, lo, hi),
-        "q_cushion": np.clip(q_c + 0.5 * cfg.cushion_time_s * qd_c, lo, hi),
         "ik_pos_err": e_p,
         "ik_rot_err": e_r,
         "palm_c": palm_c,
