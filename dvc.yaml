@@ -38,6 +38,7 @@ stages:
       - src/kinocatch/world/assets.py
       - src/kinocatch/world/env.py
       - src/kinocatch/world/episodes.py
+      - src/kinocatch/world/fanout.py
       - src/kinocatch/world/kinematics.py
       - src/kinocatch/world/metrics.py
       - src/kinocatch/world/objects.py
@@ -101,6 +102,7 @@ stages:
       - src/kinocatch/world/assets.py
       - src/kinocatch/world/env.py
       - src/kinocatch/world/episodes.py
+      - src/kinocatch/world/fanout.py
       - src/kinocatch/world/kinematics.py
       - src/kinocatch/world/metrics.py
       - src/kinocatch/world/objects.py
@@ -164,6 +166,7 @@ stages:
       - src/kinocatch/world/assets.py
       - src/kinocatch/world/env.py
       - src/kinocatch/world/episodes.py
+      - src/kinocatch/world/fanout.py
       - src/kinocatch/world/kinematics.py
       - src/kinocatch/world/metrics.py
       - src/kinocatch/world/objects.py
@@ -227,6 +230,7 @@ stages:
       - src/kinocatch/world/__init__.py
       - src/kinocatch/world/assets.py
       - src/kinocatch/world/env.py
+      - src/kinocatch/world/fanout.py
       - src/kinocatch/world/metrics.py
       - src/kinocatch/world/objects.py
       - src/kinocatch/world/perception.py
@@ -308,6 +312,7 @@ stages:
       - src/kinocatch/world/control.py
       - src/kinocatch/world/env.py
       - src/kinocatch/world/episodes.py
+      - src/kinocatch/world/fanout.py
       - src/kinocatch/world/kinematics.py
       - src/kinocatch/world/metrics.py
       - src/kinocatch/world/objects.py
@@ -400,6 +405,7 @@ stages:
       - src/kinocatch/world/control.py
       - src/kinocatch/world/env.py
       - src/kinocatch/world/episodes.py
+      - src/kinocatch/world/fanout.py
       - src/kinocatch/world/kinematics.py
       - src/kinocatch/world/metrics.py
       - src/kinocatch/world/objects.py

@@ -296,3 +296,8 @@ sensitivity:                 # sensitivity stage (SPEC 9)
   seed: 9000                 # evaluation seeds 9000..9004: throws never used in training
   pos_max_m: 0.05
   vel_max_m_s: 0.3
+
+compute:                     # where episodes run (results are the same for any worker count)
+  workers: null              # Ray workers; null: this machine's cores (a cluster's CPUs with
+                             # RAY_ADDRESS set); 1: in process, Ray never started
+  min_episodes: 4            # a call with fewer episodes runs in process

@@ -53,3 +53,5 @@ sensitivity:
   n_levels: 2
   n_eval_seeds: 2
   n_throws: 1
+compute:
+  min_episodes: 2            # the tiny calls fan out too, so CI runs the Ray path

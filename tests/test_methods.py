@@ -227,3 +227,85 @@ def test_method_registry_matches_the_planning_method_names():
     from kinocatch.methods.registry import METHOD_BUILDERS
 
     assert list(METHOD_BUILDERS) == ["baseline", *PLANNING_METHODS]
+
+
+# --------------------------------------------------------------------------------------------
+# episodes fanned out over Ray workers (world.fanout): the same rows for any worker count
+# --------------------------------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def from_disk(artifacts):
+    """The artifacts with the dataset read back from disk, so every method has a recipe."""
+    p, root, ds = artifacts
+    kd.save(ds, root / "data" / "dataset.npz")
+    return p, root, kd.load(root / "data" / "dataset.npz")
+
+
+def test_episode_rows_and_logs_are_the_same_for_one_and_two_workers(from_disk):
+    p, root, ds = from_disk
+    names = ["baseline", "ours_replan", "promp", "online_opt"]
+    seeds = episode_seeds(4, 21)
+    runs = {}
+    for w in (1, 2):
+        methods = build_methods(p, root, ds, names)
+        assert all(m.recipe is not None for m in methods.values())
+        runs[w] = {
+            n: run_episodes(p, m, seeds, progress=False, workers=w) for n, m in methods.items()
+        }
+        runs[w]["logs"] = (
+            len(methods["ours_replan"].replan_ms),
+            methods["ours_replan"].ood_flags,
+            len(methods["online_opt"].planner.solve_times_ms),
+        )
+    for n in names:
+        pd.testing.assert_frame_equal(
+            runs[1][n].drop(columns="plan_latency_ms"), runs[2][n].drop(columns="plan_latency_ms")
+        )
+        assert runs[2][n]["seed"].tolist() == [int(s) for s in seeds]
+    assert runs[1]["logs"] == runs[2]["logs"]
+    assert runs[2]["logs"][2] == len(seeds)  # one IPOPT solve per episode came back
+
+
+def test_sensitivity_rows_are_the_same_for_one_and_two_workers(from_disk):
+    from kinocatch.evaluation.sensitivity import run_sensitivity
+    from kinocatch.params import ComputeParams
+
+    p, root, ds = from_disk
+    methods = build_methods(p, root, ds, ["ours"])
+    out = [
+        run_sensitivity(p.model_copy(update={"compute": ComputeParams(workers=w)}), methods, False)
+        for w in (1, 2)
+    ]
+    pd.testing.assert_frame_equal(out[0], out[1])
+
+
+def test_recorded_commands_come_back_from_the_workers(params):
+    from kinocatch.world.episodes import ScriptedMethod
+
+    seeds = episode_seeds(5, 8)
+    recs = [kd.CommandRecorder(ScriptedMethod(params)) for _ in range(2)]
+    dfs = [
+        run_episodes(params, r, seeds, progress=False, workers=w)
+        for r, w in zip(recs, (1, 2), strict=True)
+    ]
+    pd.testing.assert_frame_equal(
+        dfs[0].drop(columns="plan_latency_ms"), dfs[1].drop(columns="plan_latency_ms")
+    )
+    a, b = recs[0].arrays(), recs[1].arrays()
+    assert len(a) == len(b) == len(seeds)
+    for x, y in zip(a, b, strict=True):
+        for k in x:
+            np.testing.assert_array_equal(x[k], y[k])
+
+
+def test_a_failing_worker_stops_the_call_with_its_error(params):
+    from kinocatch.world.episodes import ScriptedMethod
+
+    seeds = episode_seeds(4, 8)
+    with pytest.raises(KeyError, match="unknown or unloaded object variant 'nope'"):
+        run_episodes(params, ScriptedMethod(params), seeds, variants=["nope"] * 4, workers=2,
+                     progress=False)  # fmt: skip
+
+
+def test_an_in_memory_dataset_keeps_the_methods_in_process(artifacts):
+    p, root, ds = artifacts  # built in memory: no file a worker could read
+    assert build_methods(p, root, ds, ["ours"])["ours"].recipe is None

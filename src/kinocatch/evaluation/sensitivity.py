@@ -22,12 +22,14 @@ Two ways the error can last (both are run by the sensitivity stage):
 
 from __future__ import annotations
 
+import functools
+
 import gymnasium as gym
 import numpy as np
 import pandas as pd
 
 from kinocatch.params import Params
-from kinocatch.world.episodes import episode_seeds, run_episodes
+from kinocatch.world.episodes import EpisodeJob, episode_seeds, run_episode_jobs
 
 
 class PerturbedPerception(gym.Wrapper):
@@ -74,40 +76,36 @@ def run_sensitivity(
     c = params.sensitivity
     levels = np.linspace(0.0, 1.0, c.n_levels)
     mode = "persistent" if bias_steps is None else "transient"
+    keys = [(li, k) for li in range(len(levels)) for k in range(c.n_eval_seeds)]
+    jobs = [
+        EpisodeJob(
+            episode_seeds(c.n_throws, c.seed + k),
+            wrap=functools.partial(
+                PerturbedPerception,
+                level=float(levels[li]),
+                pos_max_m=c.pos_max_m,
+                vel_max_m_s=c.vel_max_m_s,
+                salt=1000 + li,
+                bias_steps=bias_steps,
+            ),
+        )
+        for li, k in keys
+    ]
     rows = []
     for name, meth in methods.items():
-        env = PerturbedPerception(
-            meth.make_env(params, randomize=True),
-            0.0,
-            c.pos_max_m,
-            c.vel_max_m_s,
-            salt=0,
-            bias_steps=bias_steps,
-        )
-        for li, level in enumerate(levels):
-            env.level, env.salt = float(level), 1000 + li
-            for k in range(c.n_eval_seeds):
-                seeds = episode_seeds(c.n_throws, c.seed + k)
-                df = run_episodes(
-                    params,
-                    meth,
-                    seeds,
-                    env=env,
-                    progress=progress,
-                    desc=f"{name} {mode} s={level:.2f} seed {k}",
-                )
-                rows.append(
-                    {
-                        "mode": mode,
-                        "method": name,
-                        "level": float(level),
-                        "eval_seed": k,
-                        "success_rate": float(df["success"].mean()),
-                        "peak_contact_force_n": float(df["peak_contact_force_n"].mean()),
-                        "n": int(len(df)),
-                    }
-                )
-        env.close()
+        tables = run_episode_jobs(params, meth, jobs, progress=progress, desc=f"{name} {mode}")
+        for (li, k), df in zip(keys, tables, strict=True):
+            rows.append(
+                {
+                    "mode": mode,
+                    "method": name,
+                    "level": float(levels[li]),
+                    "eval_seed": k,
+                    "success_rate": float(df["success"].mean()),
+                    "peak_contact_force_n": float(df["peak_contact_force_n"].mean()),
+                    "n": int(len(df)),
+                }
+            )
     return pd.DataFrame(rows)
 
 

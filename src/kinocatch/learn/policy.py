@@ -19,6 +19,7 @@ from stable_baselines3.common.vec_env import VecNormalize
 from kinocatch.io import write_json
 from kinocatch.learn.envs import CONFIG_FILE, POLICY_FILE, VECNORM_FILE, make_env, train_config_hash
 from kinocatch.params import Params
+from kinocatch.world.fanout import Recipe
 
 
 def save_policy(model: PPO, venv: VecNormalize, out_dir: Path, params: Params) -> None:
@@ -54,10 +55,12 @@ class PolicyMethod:
     """
 
     name = "baseline"
+    log_attrs = ("plan_ms",)  # per-episode logs (world.fanout)
 
     def __init__(self, model: PPO, vecnorm: VecNormalize, params: Params):
         self.model, self.vecnorm, self.params = model, vecnorm, params
         self.plan_ms: list[float] = []  # the policy plans nothing (latency reported as NaN)
+        self.recipe: Recipe | None = None  # set by load: a worker loads the same folder
 
     @classmethod
     def load(cls, policy_dir: str | Path, params: Params) -> PolicyMethod:
@@ -77,7 +80,9 @@ class PolicyMethod:
                 vecnorm = pickle.load(fh)
         except Exception as err:  # truncated/corrupted files
             raise ValueError(f"cannot load the policy in {d}: {err}") from err
-        return cls(model, vecnorm, params)
+        out = cls(model, vecnorm, params)
+        out.recipe = Recipe(cls.load, (str(d.resolve()), params))
+        return out
 
     def make_env(self, params: Params, randomize: bool = True, render_mode: str | None = None):
         return make_env(params, randomize=randomize, render_mode=render_mode)
@@ -99,8 +104,11 @@ class ZeroActionMethod(PolicyMethod):
 
     name = "residual_base"
 
+    log_attrs = ()
+
     def __init__(self, params: Params):
         self.params = params
+        self.recipe = Recipe(ZeroActionMethod, (params,))
 
     def step(self, env, obs: np.ndarray):
         return env.step(np.zeros(env.action_space.shape, dtype=np.float32))

@@ -30,6 +30,7 @@ import pandas as pd
 from scipy.interpolate import CubicHermiteSpline
 
 from kinocatch.params import DatasetFilterParams, DatasetParams
+from kinocatch.world.fanout import Recipe
 
 N_JOINTS = 7
 DATASET_VERSION = 2  # 2: times on the control clock (1: physics time)
@@ -134,6 +135,7 @@ class Dataset:
     horizon_post: int
     post_window_s: float
     interpolation: str = "hermite"  # how the samples were resampled / are re-timed
+    source: str | None = None  # the file it was loaded from (None: built in memory)
 
     @property
     def horizon(self) -> int:
@@ -284,6 +286,7 @@ def load(path: str | Path) -> Dataset:
                 horizon_post=hq,
                 post_window_s=float(z["post_window_s"]),
                 interpolation=str(z["interpolation"]) if "interpolation" in z else "hermite",
+                source=str(path.resolve()),
             )
     except (OSError, KeyError, ValueError, EOFError, zipfile.BadZipFile) as err:
         raise ValueError(f"cannot read dataset {path}: {err}") from err
@@ -380,6 +383,9 @@ class CommandRecorder:
         self.method = method
         self.name = getattr(method, "name", type(method).__name__)
         self.trajs: list[dict] = []
+        inner = getattr(method, "recipe", None)
+        self.recipe = None if inner is None else Recipe(_recorder, (inner,))
+        self.log_attrs = ("trajs", *(f"method.{a}" for a in getattr(method, "log_attrs", ())))
 
     def make_env(self, params, randomize: bool = True, render_mode: str | None = None):
         return self.method.make_env(params, randomize=randomize, render_mode=render_mode)
@@ -403,3 +409,8 @@ class CommandRecorder:
 
     def arrays(self) -> list[dict]:
         return [{k: np.asarray(v) for k, v in tr.items()} for tr in self.trajs]
+
+
+def _recorder(inner: Recipe) -> CommandRecorder:
+    """A :class:`CommandRecorder` around a rebuilt method (its recipe on a worker)."""
+    return CommandRecorder(inner.build())

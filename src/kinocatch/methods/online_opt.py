@@ -9,7 +9,9 @@ direction), palm normal against the incoming velocity, and palm velocity matched
 of the object's.  After ``t_c`` the reference keeps moving with the object and decelerates to
 rest (cushioning).  The forward kinematics is the same MuJoCo-derived chain as
 :class:`kinocatch.manifold.fk_torch.ArmFK`, written symbolically.  The previous solution
-warm-starts the next solve, and the solve time is recorded per plan.
+warm-starts the next solve of the same episode; :meth:`OnlineOptPlanner.reset` (called at every
+episode start) makes the first solve start from rest at the current joint state, so an episode
+never depends on the ones before it.  The solve time is recorded per plan.
 """
 
 from __future__ import annotations
@@ -107,6 +109,10 @@ class OnlineOptPlanner:
         self.opti, self.Q, self.V = opti, Q, V
         self._warm: tuple[np.ndarray, np.ndarray] | None = None
         self.solve_times_ms: list[float] = []
+
+    def reset(self) -> None:
+        """Forget the previous solution: the next solve starts from rest at ``q0``."""
+        self._warm = None
 
     def interception(self, x0: np.ndarray) -> float:
         t = np.linspace(*self.t_window, 200)

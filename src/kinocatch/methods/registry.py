@@ -25,6 +25,7 @@ import torch
 
 from kinocatch.manifold.correction import InterceptionCorrection
 from kinocatch.manifold.dataset import Dataset
+from kinocatch.manifold.dataset import load as load_dataset
 from kinocatch.manifold.fit import split_indices
 from kinocatch.manifold.fk_torch import ArmFK
 from kinocatch.manifold.model import ManifoldModel
@@ -35,6 +36,7 @@ from kinocatch.params import Params
 from kinocatch.world.assets import SceneIndex
 from kinocatch.world.control import CompliantController
 from kinocatch.world.env import CatchEnv
+from kinocatch.world.fanout import Recipe, single_threaded
 from kinocatch.world.throws import ballistic_state, fit_launch_state
 
 
@@ -68,6 +70,9 @@ class ReferenceMethod:
         self.replan_ms: list[float] = []
         self.plan_ms: list[float] = []  # one per episode: the planning query
         self.ood_flags: list[bool] = []
+        self.recipe: Recipe | None = None  # set by build_methods (rebuilds it on a worker)
+
+    log_attrs = ("plan_ms", "replan_ms", "ood_flags")  # per-episode logs (world.fanout)
 
     def make_env(self, params: Params, randomize: bool = True, render_mode: str | None = None):
         return CatchEnv(params, randomize=randomize, render_mode=render_mode)
@@ -146,8 +151,14 @@ class CorrectedPlanner:
 class OnlineOptMethod(ReferenceMethod):
     """``online_opt``: plan with IPOPT from the estimated launch state, then track compliantly."""
 
+    log_attrs = (*ReferenceMethod.log_attrs, "planner.solve_times_ms")
+
     def __init__(self, params: Params, planner: OnlineOptPlanner):
         super().__init__("online_opt", params, planner)
+
+    def reset(self, env, obs: np.ndarray, info: dict) -> None:
+        self.planner.reset()  # every episode plans from scratch (independent of the last)
+        super().reset(env, obs, info)
 
     def _plan(self, base, x0: np.ndarray):
         q0 = base.data.qpos[base.scene.ix.arm_qpos].copy()
@@ -270,7 +281,15 @@ METHOD_BUILDERS: dict[str, Callable[[_BuildContext], object]] = {
 
 
 def build_methods(params: Params, root: Path, ds: Dataset, names: list[str]) -> dict:
-    """Construct the named methods (:data:`METHOD_BUILDERS`) from the committed artifacts."""
+    """Construct the named methods (:data:`METHOD_BUILDERS`) from the committed artifacts.
+
+    Built single-threaded (:func:`~kinocatch.world.fanout.single_threaded`), as on a worker.
+    """
+    with single_threaded():
+        return _build_methods(params, root, ds, names)
+
+
+def _build_methods(params: Params, root: Path, ds: Dataset, names: list[str]) -> dict:
     unknown = [n for n in names if n not in METHOD_BUILDERS]
     if unknown:
         raise ValueError(f"unknown method(s) {unknown}; known: {list(METHOD_BUILDERS)}")
@@ -286,10 +305,24 @@ def build_methods(params: Params, root: Path, ds: Dataset, names: list[str]) -> 
         train_idx,
         ix,
     )
+    source = getattr(ds, "source", None)
     out: dict = {}
     for name in names:
         meth = METHOD_BUILDERS[name](ctx)
         meth.name = name
+        if source is not None:  # a dataset read from disk: a worker can rebuild the method
+            meth.recipe = Recipe(build_method, (params, str(root), source, ds.content_hash(), name))
         out[name] = meth
     env.close()
     return out
+
+
+def build_method(params: Params, root: str, dataset_path: str, content_hash: str, name: str):
+    """One method from the artifacts on disk (what a Ray worker runs to rebuild it)."""
+    ds = load_dataset(dataset_path)
+    if ds.content_hash() != content_hash:
+        raise ValueError(
+            f"dataset {dataset_path} changed on disk (hash {ds.content_hash()}, "
+            f"expected {content_hash}); rerun the stage"
+        )
+    return build_methods(params, Path(root), ds, [name])[name]

@@ -22,6 +22,7 @@ from pydantic import ValidationError
 
 from kinocatch.params.stages import (
     PLANNING_METHODS,
+    ComputeParams,
     ControlParams,
     DatasetFilterParams,
     DatasetParams,
@@ -61,6 +62,7 @@ __all__ = [
     "REPO_ROOT",
     "ArmParams",
     "Box3",
+    "ComputeParams",
     "ContactParams",
     "ControlParams",
     "ControlRandomization",
@@ -111,6 +113,7 @@ class Params(_Strict):
     online_opt: OnlineOptParams
     evaluate: EvaluateParams
     sensitivity: SensitivityParams
+    compute: ComputeParams = ComputeParams()
 
 
 # --------------------------------------------------------------------------------------------

@@ -220,3 +220,14 @@ class SensitivityParams(_Strict):
     seed: NonNegInt
     pos_max_m: NonNegFloat
     vel_max_m_s: NonNegFloat
+
+
+# --------------------------------------------------------------------------------------------
+# where episodes run (evaluate, sensitivity, dataset rollouts, the trained policy's test)
+# --------------------------------------------------------------------------------------------
+class ComputeParams(_Strict):
+    """Episode fan-out over Ray workers; results do not depend on these (same rows for any
+    worker count), so no stage lists them as a DVC param."""
+
+    workers: PosInt | None = None  # None: this machine's cores (on a cluster: its CPUs)
+    min_episodes: PosInt = 4  # fewer episodes in one call run in process (no Ray start)

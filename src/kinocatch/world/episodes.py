@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
@@ -11,6 +12,13 @@ from tqdm.auto import tqdm
 
 from kinocatch.params import Params
 from kinocatch.world.env import CatchEnv
+from kinocatch.world.fanout import (
+    Recipe,
+    chunk_sizes,
+    map_chunks,
+    resolve_workers,
+    single_threaded,
+)
 from kinocatch.world.scripted import ScriptedCatcher, run_scripted_episode
 from kinocatch.world.throws import sample_throws
 
@@ -27,6 +35,7 @@ class ScriptedMethod:
 
     def __init__(self, params: Params):
         self.catcher = ScriptedCatcher(params.scripted)
+        self.recipe = Recipe(ScriptedMethod, (params,))
 
     def make_env(self, params: Params, randomize: bool = True, render_mode: str | None = None):
         return CatchEnv(params, randomize=randomize, render_mode=render_mode)
@@ -37,6 +46,39 @@ class ScriptedMethod:
     def step(self, env, obs: np.ndarray):
         q, syn, qd = self.catcher.command(env.unwrapped)
         return env.unwrapped.step_command(q, syn, qd)
+
+
+@dataclass
+class EpisodeJob:
+    """Episodes that share an env wrapper, for :func:`run_episode_jobs`.
+
+    ``seeds`` (n,), optional ``x0s`` (n, 6) and ``variants`` (n names) as in
+    :func:`run_episodes`; ``wrap(env) -> env`` (picklable, e.g. a ``functools.partial`` of a
+    ``gymnasium.Wrapper``) is applied to the method's env before the episodes.
+    """
+
+    seeds: np.ndarray
+    x0s: np.ndarray | None = None
+    variants: list[str] | None = None
+    wrap: Callable | None = None
+
+    def __post_init__(self):
+        self.seeds = np.asarray(self.seeds, dtype=np.int64).reshape(-1)
+        n = self.seeds.size
+        if self.x0s is not None:
+            self.x0s = np.asarray(self.x0s, dtype=float)
+            if self.x0s.shape != (n, 6) or not np.all(np.isfinite(self.x0s)):
+                raise ValueError(f"x0s must be finite with shape ({n}, 6), got {self.x0s.shape}")
+        if self.variants is not None and len(self.variants) != n:
+            raise ValueError(f"variants must have {n} entries, got {len(self.variants)}")
+
+    def part(self, a: int, b: int) -> EpisodeJob:
+        return EpisodeJob(
+            self.seeds[a:b],
+            None if self.x0s is None else self.x0s[a:b],
+            None if self.variants is None else self.variants[a:b],
+            self.wrap,
+        )
 
 
 def run_episodes(
@@ -51,6 +93,7 @@ def run_episodes(
     env=None,
     desc: str | None = None,
     on_step: Callable[[int, object], None] | None = None,
+    workers: int | None = None,
 ):
     """Run ``method`` on seeded episodes; one row of SPEC 3.7 metrics per episode.
 
@@ -65,21 +108,125 @@ def run_episodes(
     list of dicts.  ``on_step(k, env)``, when given, is called after episode k's reset and after
     each of its steps (rendering frames, logging); an env passed as ``env`` is left open, so
     ``env.unwrapped.rec`` still holds the last episode's substep record afterwards.
+
+    The episodes fan out over Ray workers (:mod:`kinocatch.world.fanout`) when the method has a
+    ``recipe``, neither ``env`` nor ``on_step`` is given, there are ``compute.min_episodes``
+    or more and ``workers`` (default ``compute.workers``) is above 1; the rows are the same
+    either way.
     """
-    seeds = np.asarray(seeds, dtype=np.int64).reshape(-1)
+    job = EpisodeJob(seeds, x0s, variants)
+    name = getattr(method, "name", type(method).__name__)
+    if env is not None or on_step is not None:
+        rows, trajs = episode_rows(
+            method, params, job, randomize, record, progress, desc or name, env, on_step
+        )
+    else:
+        ((rows, trajs),) = _run_jobs(
+            params, method, [job], randomize, record, progress, desc, workers
+        )
+    df = pd.DataFrame(rows)
+    return (df, trajs) if record else df
+
+
+def run_episode_jobs(
+    params: Params,
+    method,
+    jobs: list[EpisodeJob],
+    randomize: bool = True,
+    progress: bool = True,
+    desc: str | None = None,
+    workers: int | None = None,
+) -> list[pd.DataFrame]:
+    """:func:`run_episodes` of several jobs at once (one table each), fanned out together."""
+    out = _run_jobs(params, method, jobs, randomize, False, progress, desc, workers)
+    return [pd.DataFrame(rows) for rows, _ in out]
+
+
+def _run_jobs(params, method, jobs, randomize, record, progress, desc, workers):
+    """(rows, trajs) per job: in process, or chunked over the Ray workers."""
+    name = getattr(method, "name", type(method).__name__)
+    desc = desc or name
+    total = sum(j.seeds.size for j in jobs)
+    n = resolve_workers(params.compute) if workers is None else int(workers)
+    recipe = getattr(method, "recipe", None)
+    if n <= 1 or recipe is None or total < params.compute.min_episodes:
+        out = []
+        for j in jobs:
+            env = None if j.wrap is None else j.wrap(method.make_env(params, randomize=randomize))
+            out.append(episode_rows(method, params, j, randomize, record, progress, desc, env))
+            if env is not None:
+                env.close()
+        return out
+    size = chunk_sizes(total, n)
+    chunks, owner = [], []
+    for ji, j in enumerate(jobs):
+        for a in range(0, j.seeds.size, size):
+            chunks.append(
+                {
+                    "params": params,
+                    "job": j.part(a, a + size),
+                    "randomize": randomize,
+                    "record": record,
+                }
+            )
+            owner.append(ji)
+    sizes = [c["job"].seeds.size for c in chunks]
+    results = map_chunks(method, recipe, _chunk_rows, chunks, sizes, n, progress, desc)
+    out = [([], []) for _ in jobs]
+    for ji, (rows, trajs) in zip(owner, results, strict=True):
+        out[ji][0].extend(rows)
+        out[ji][1].extend(trajs)
+    return out
+
+
+def _chunk_rows(method, params, job, randomize, record):
+    """What a worker runs: one chunk's rows (and trajectories), no progress bar."""
+    env = None if job.wrap is None else job.wrap(method.make_env(params, randomize=randomize))
+    try:
+        return episode_rows(method, params, job, randomize, record, False, "", env)
+    finally:
+        if env is not None:
+            env.close()
+
+
+def episode_rows(
+    method,
+    params: Params,
+    job: EpisodeJob,
+    randomize: bool,
+    record: bool,
+    progress: bool,
+    desc: str,
+    env=None,
+    on_step: Callable[[int, object], None] | None = None,
+) -> tuple[list[dict], list[dict]]:
+    """The episode loop in this process: rows (and recorded trajectories) of ``job``.
+
+    Runs :func:`~kinocatch.world.fanout.single_threaded`, as the Ray workers do.
+    """
+    with single_threaded():
+        return _episode_rows(method, params, job, randomize, record, progress, desc, env, on_step)
+
+
+def _episode_rows(
+    method,
+    params: Params,
+    job: EpisodeJob,
+    randomize: bool,
+    record: bool,
+    progress: bool,
+    desc: str,
+    env=None,
+    on_step: Callable[[int, object], None] | None = None,
+) -> tuple[list[dict], list[dict]]:
+    seeds, x0s, variants = job.seeds, job.x0s, job.variants
     n = seeds.size
-    if x0s is not None:
-        x0s = np.asarray(x0s, dtype=float)
-        if x0s.shape != (n, 6) or not np.all(np.isfinite(x0s)):
-            raise ValueError(f"x0s must be finite with shape ({n}, 6), got {x0s.shape}")
-    if variants is not None and len(variants) != n:
-        raise ValueError(f"variants must have {n} entries, got {len(variants)}")
     own_env = env is None
     env = env if env is not None else method.make_env(params, randomize=randomize)
     base = env.unwrapped
     rows, trajs = [], []
     name = getattr(method, "name", type(method).__name__)
-    for k in tqdm(range(n), desc=desc or name, disable=not progress):
+    for k in tqdm(range(n), desc=desc, disable=not progress):
         options = {}
         if variants is not None:
             options["variant"] = variants[k]
@@ -122,8 +269,7 @@ def run_episodes(
             trajs.append({"t": np.asarray(ts), "q": np.asarray(qs), "qd": np.asarray(qds)})
     if own_env:
         env.close()
-    df = pd.DataFrame(rows)
-    return (df, trajs) if record else df
+    return rows, trajs
 
 
 def evaluate_scripted(
