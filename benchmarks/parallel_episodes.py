@@ -6,7 +6,9 @@ no Ray) and 2, each in a fresh process, so a 2-worker time includes starting Ray
 the methods on the workers, as a stage run does.  The episode rows of the two runs are
 compared (every column but the planning latency).  Usage:
 ``python benchmarks/parallel_episodes.py [n_test_throws [sensitivity_n_throws]]`` (default: the
-paper profile's sizes); writes ``benchmarks/results/parallel_episodes.json``.
+paper profile's sizes); writes ``benchmarks/results/parallel_episodes.json``.  This machine's
+timings drift by up to a half between runs of the same code, so the 1- and 2-worker runs
+alternate ``REPEATS`` times and the medians are reported (every run is kept in ``runs_s``).
 """
 
 from __future__ import annotations
@@ -20,12 +22,14 @@ import tempfile
 import time
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 from kinocatch.io import write_json
 from kinocatch.params import REPO_ROOT
 
 GOAL_RATIO = 0.6
+REPEATS = 2
 
 
 def _part(part: str, workers: int, n_test: int, n_sens: int, out: Path) -> None:
@@ -70,27 +74,24 @@ def main(n_test: int | None = None, n_sens: int | None = None) -> dict:
     P = load_params(profile="paper")
     n_test = n_test or P.evaluate.n_test_throws
     n_sens = n_sens or P.sensitivity.n_throws
-    times, rows = {}, {}
+    runs: dict[str, list[float]] = {}
+    same = {"evaluate": True, "sensitivity": True}
+    env = dict(os.environ, MUJOCO_GL="egl")
     with tempfile.TemporaryDirectory() as tmp:
         for part in ("evaluate", "sensitivity"):
-            for w in (1, 2):
-                out = Path(tmp) / f"{part}_{w}.csv"
-                args = [
-                    sys.executable,
-                    __file__,
-                    "--part",
-                    part,
-                    str(w),
-                    str(n_test),
-                    str(n_sens),
-                    str(out),
-                ]
-                env = dict(os.environ, MUJOCO_GL="egl")
-                res = subprocess.run(args, check=True, capture_output=True, text=True, env=env)
-                times[f"{part}_s_{w}"] = json.loads(res.stdout.strip().splitlines()[-1])["wall_s"]
-                rows[(part, w)] = pd.read_csv(out)
-                print(f"{part} with {w} worker(s): {times[f'{part}_s_{w}']:.1f} s", flush=True)
-    same = {p: rows[(p, 1)].equals(rows[(p, 2)]) for p in ("evaluate", "sensitivity")}
+            for rep in range(REPEATS):
+                rows = {}
+                for w in (1, 2):
+                    out = Path(tmp) / f"{part}_{w}.csv"
+                    args = [sys.executable, __file__, "--part", part]
+                    args += [str(w), str(n_test), str(n_sens), str(out)]
+                    res = subprocess.run(args, check=True, capture_output=True, text=True, env=env)
+                    wall = json.loads(res.stdout.strip().splitlines()[-1])["wall_s"]
+                    runs.setdefault(f"{part}_s_{w}", []).append(round(wall, 2))
+                    rows[w] = pd.read_csv(out)
+                    print(f"{part}, run {rep + 1}, {w} worker(s): {wall:.1f} s", flush=True)
+                same[part] &= bool(rows[1].equals(rows[2]))
+    times = {k: float(np.median(v)) for k, v in runs.items()}
     n_methods_e, n_methods_s = len(P.evaluate.methods), len(P.sensitivity.methods)
     s = P.sensitivity
     result = {
@@ -98,6 +99,8 @@ def main(n_test: int | None = None, n_sens: int | None = None) -> dict:
         "evaluate_ratio_2_over_1": times["evaluate_s_2"] / times["evaluate_s_1"],
         "sensitivity_ratio_2_over_1": times["sensitivity_s_2"] / times["sensitivity_s_1"],
         "goal_ratio": GOAL_RATIO,
+        "repeats": REPEATS,
+        "runs_s": runs,
         "rows_identical": bool(all(same.values())),
         "rows_identical_by_part": same,
         "n_episodes": {

@@ -133,7 +133,7 @@ def _init_ray(n_cpus: int | None) -> None:
     address = os.environ.get(ADDRESS_ENV) or None
     ray.init(
         address=address,
-        num_cpus=None if address else n_cpus,
+        num_cpus=None if address else max(n_cpus or 1, os.cpu_count() or 1),
         include_dashboard=False,
         logging_level=logging.ERROR,
         log_to_driver=True,
@@ -141,9 +141,11 @@ def _init_ray(n_cpus: int | None) -> None:
 
 
 def _actors(n: int) -> list:
+    """``n`` actors (at most one per CPU Ray has: more would wait for a CPU forever)."""
     import ray  # noqa: PLC0415
 
     _init_ray(n)
+    n = max(1, min(n, int(ray.cluster_resources().get("CPU", 1))))
     actors = _POOL["actors"]
     if len(actors) != n:
         for a in actors:
