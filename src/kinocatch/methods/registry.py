@@ -280,16 +280,9 @@ METHOD_BUILDERS: dict[str, Callable[[_BuildContext], object]] = {
 }
 
 
+@single_threaded()  # as on a Ray worker
 def build_methods(params: Params, root: Path, ds: Dataset, names: list[str]) -> dict:
-    """Construct the named methods (:data:`METHOD_BUILDERS`) from the committed artifacts.
-
-    Built single-threaded (:func:`~kinocatch.world.fanout.single_threaded`), as on a worker.
-    """
-    with single_threaded():
-        return _build_methods(params, root, ds, names)
-
-
-def _build_methods(params: Params, root: Path, ds: Dataset, names: list[str]) -> dict:
+    """Construct the named methods (:data:`METHOD_BUILDERS`) from the committed artifacts."""
     unknown = [n for n in names if n not in METHOD_BUILDERS]
     if unknown:
         raise ValueError(f"unknown method(s) {unknown}; known: {list(METHOD_BUILDERS)}")

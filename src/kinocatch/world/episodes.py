@@ -14,7 +14,7 @@ from kinocatch.params import Params
 from kinocatch.world.env import CatchEnv
 from kinocatch.world.fanout import (
     Recipe,
-    chunk_sizes,
+    chunk_size,
     map_chunks,
     resolve_workers,
     single_threaded,
@@ -147,17 +147,13 @@ def _run_jobs(params, method, jobs, randomize, record, progress, desc, workers):
     name = getattr(method, "name", type(method).__name__)
     desc = desc or name
     total = sum(j.seeds.size for j in jobs)
-    n = resolve_workers(params.compute) if workers is None else int(workers)
     recipe = getattr(method, "recipe", None)
-    if n <= 1 or recipe is None or total < params.compute.min_episodes:
-        out = []
-        for j in jobs:
-            env = None if j.wrap is None else j.wrap(method.make_env(params, randomize=randomize))
-            out.append(episode_rows(method, params, j, randomize, record, progress, desc, env))
-            if env is not None:
-                env.close()
-        return out
-    size = chunk_sizes(total, n)
+    n = 1
+    if recipe is not None and total >= params.compute.min_episodes:
+        n = resolve_workers(params.compute) if workers is None else int(workers)
+    if n <= 1:
+        return [_chunk_rows(method, params, j, randomize, record, progress, desc) for j in jobs]
+    size = chunk_size(total, n)
     chunks, owner = [], []
     for ji, j in enumerate(jobs):
         for a in range(0, j.seeds.size, size):
@@ -179,16 +175,17 @@ def _run_jobs(params, method, jobs, randomize, record, progress, desc, workers):
     return out
 
 
-def _chunk_rows(method, params, job, randomize, record):
-    """What a worker runs: one chunk's rows (and trajectories), no progress bar."""
+def _chunk_rows(method, params, job, randomize, record, progress=False, desc=""):
+    """One job's (or chunk's) rows and trajectories, in its own env (what a worker runs)."""
     env = None if job.wrap is None else job.wrap(method.make_env(params, randomize=randomize))
     try:
-        return episode_rows(method, params, job, randomize, record, False, "", env)
+        return episode_rows(method, params, job, randomize, record, progress, desc, env)
     finally:
         if env is not None:
             env.close()
 
 
+@single_threaded()  # as on the Ray workers
 def episode_rows(
     method,
     params: Params,
@@ -200,25 +197,7 @@ def episode_rows(
     env=None,
     on_step: Callable[[int, object], None] | None = None,
 ) -> tuple[list[dict], list[dict]]:
-    """The episode loop in this process: rows (and recorded trajectories) of ``job``.
-
-    Runs :func:`~kinocatch.world.fanout.single_threaded`, as the Ray workers do.
-    """
-    with single_threaded():
-        return _episode_rows(method, params, job, randomize, record, progress, desc, env, on_step)
-
-
-def _episode_rows(
-    method,
-    params: Params,
-    job: EpisodeJob,
-    randomize: bool,
-    record: bool,
-    progress: bool,
-    desc: str,
-    env=None,
-    on_step: Callable[[int, object], None] | None = None,
-) -> tuple[list[dict], list[dict]]:
+    """The episode loop in this process: rows (and recorded trajectories) of ``job``."""
     seeds, x0s, variants = job.seeds, job.x0s, job.variants
     n = seeds.size
     own_env = env is None

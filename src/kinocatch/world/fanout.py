@@ -81,9 +81,9 @@ def resolve_workers(cfg: ComputeParams) -> int:
 def single_threaded():
     """One BLAS and one torch thread inside the block (restored after).
 
-    Methods are built and episodes run like this in process and on every worker alike: a
-    matrix product split over a different number of threads rounds differently, and the rows
-    must not depend on where they were computed.
+    Also a decorator.  Methods are built and episodes run like this in process and on every
+    worker alike: a matrix product split over a different number of threads rounds
+    differently, and the rows must not depend on where they were computed.
     """
     import torch  # noqa: PLC0415
 
@@ -96,7 +96,7 @@ def single_threaded():
         torch.set_num_threads(n)
 
 
-def chunk_sizes(total: int, workers: int, per_worker: int = 8) -> int:
+def chunk_size(total: int, workers: int, per_worker: int = 8) -> int:
     """Largest chunk of episodes: about ``per_worker`` chunks for each worker."""
     return max(1, math.ceil(total / (workers * per_worker)))
 
