@@ -91,6 +91,7 @@ stages:
       - src/kinocatch/learn/envs.py
       - src/kinocatch/learn/policy.py
       - src/kinocatch/learn/training.py
+      - src/kinocatch/learn/vec.py
       - src/kinocatch/notebook.py
       - src/kinocatch/params/__init__.py
       - src/kinocatch/params/stages.py
@@ -152,6 +153,7 @@ stages:
       - src/kinocatch/learn/actions.py
       - src/kinocatch/learn/envs.py
       - src/kinocatch/learn/policy.py
+      - src/kinocatch/learn/vec.py
       - src/kinocatch/manifold/__init__.py
       - src/kinocatch/manifold/dataset.py
       - src/kinocatch/manifold/impact_filter.py
@@ -286,6 +288,7 @@ stages:
       - src/kinocatch/learn/actions.py
       - src/kinocatch/learn/envs.py
       - src/kinocatch/learn/policy.py
+      - src/kinocatch/learn/vec.py
       - src/kinocatch/manifold/__init__.py
       - src/kinocatch/manifold/correction.py
       - src/kinocatch/manifold/dataset.py
@@ -382,6 +385,7 @@ stages:
       - src/kinocatch/learn/actions.py
       - src/kinocatch/learn/envs.py
       - src/kinocatch/learn/policy.py
+      - src/kinocatch/learn/vec.py
       - src/kinocatch/manifold/__init__.py
       - src/kinocatch/manifold/correction.py
       - src/kinocatch/manifold/dataset.py

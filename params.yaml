@@ -152,7 +152,7 @@ train:                       # train_rl stage (SPEC 4): PPO, MlpPolicy, VecNorma
   action_mode: residual      # joint | cartesian | residual (see README design decisions)
   total_timesteps: 600000
   n_envs: 8
-  vec_env: dummy              # subproc measured slower on 2 cores (IPC > a 0.5 ms env step)
+  vec_env: block              # one process per core, each stepping a block of the envs (docs/design.md)
   learning_rate: 1.0e-4
   lr_final_fraction: 0.1     # linear annealing to lr * this
   n_steps: 256

@@ -99,7 +99,12 @@ class ResidualScripted(gym.Wrapper):
         return obs, info
 
     def step(self, action):
-        a = np.clip(np.asarray(action, dtype=float).reshape(-1), -1.0, 1.0)
+        a = np.asarray(action, dtype=float).reshape(-1)
+        if a.shape != self.action_space.shape:
+            raise ValueError(f"action must have shape {self.action_space.shape}, got {a.shape}")
+        if not np.isfinite(a).all():
+            raise ValueError(f"action contains NaN/inf: {a}")
+        a = np.clip(a, -1.0, 1.0)
         base: CatchEnv = self.env.unwrapped
         if self.give_scale > 0:
             default = self.catcher.cfg.contact_palm_speed_m_s

@@ -15,6 +15,7 @@ from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecEnv
 
 from kinocatch.learn.actions import wrap_action_mode
+from kinocatch.learn.vec import BlockVecEnv, local_cores
 from kinocatch.params import Params
 from kinocatch.world.env import CatchEnv
 
@@ -30,7 +31,10 @@ CONFIG_FILE = "config.json"
 def train_config_hash(params: Params) -> str:
     """Hash of everything that shapes training (a checkpoint is resumed only on a match)."""
     keys = ("seed", "env", "objects", "throws", "randomization", "reward", "success", "train")
-    blob = json.dumps({k: params.model_dump()[k] for k in keys}, sort_keys=True, default=str)
+    dump = {k: params.model_dump()[k] for k in keys}
+    # how the envs are spread over processes changes no number (tests/test_vec.py)
+    dump["train"].pop("vec_env")
+    blob = json.dumps(dump, sort_keys=True, default=str)
     if params.train.action_mode == "residual":
         blob += json.dumps(params.scripted.model_dump(), sort_keys=True)
     # the code of the action interface and of the scripted base shapes training too
@@ -86,10 +90,11 @@ def make_vec_env(params: Params, seed: int, n_envs: int | None = None) -> VecEnv
     cfg = params.train
     n = n_envs or cfg.n_envs
     fns = [_env_factory(params, i) for i in range(n)]
-    venv = (
-        SubprocVecEnv(fns, start_method="fork")
-        if cfg.vec_env == "subproc" and n > 1
-        else (DummyVecEnv(fns))
-    )
+    if cfg.vec_env == "subproc" and n > 1:
+        venv = SubprocVecEnv(fns, start_method="fork")
+    elif cfg.vec_env == "block" and n > 1 and local_cores() > 1:
+        venv = BlockVecEnv(fns, n_workers=local_cores())
+    else:
+        venv = DummyVecEnv(fns)
     venv.seed(seed)
     return venv

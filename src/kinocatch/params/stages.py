@@ -24,7 +24,7 @@ class TrainParams(_Strict):
     action_mode: Literal["joint", "cartesian", "residual"]
     total_timesteps: PosInt
     n_envs: PosInt
-    vec_env: Literal["dummy", "subproc"]
+    vec_env: Literal["dummy", "subproc", "block"]
     learning_rate: PosFloat
     lr_final_fraction: Annotated[float, Field(gt=0, le=1)]
     n_steps: PosInt

@@ -1,0 +1,265 @@
+"""Benchmark: the training envs spread over both cores, against one process and raw physics.
+
+    python benchmarks/batched_env.py [--steps N] [--env-steps K] [--repeats R]
+
+In one run, on the training settings of the ``paper`` profile (``train.n_envs`` envs, residual
+action interface, randomization on, random actions, so the throws are caught and contact-rich):
+
+* **env stepping**: vec-env steps/s of ``train.vec_env`` (``block``: one process per core,
+  each stepping a block of the envs) against the same envs in one process (``DummyVecEnv``),
+  for ``--env-steps`` vec steps of identical seeded actions;
+* **raw physics**: the states those envs visited (full physics state and controls of every
+  world before every control step, recorded in a separate untimed pass) rolled forward one
+  control period (``env.frame_skip`` substeps) by ``mujoco.rollout`` over all worlds at once,
+  on as many threads as cores: the cost of the physics alone, with no Python per world;
+* **PPO**: ``model.learn`` steps/s with the training settings, the block env and the
+  one-process env alternating ``--repeats`` times (medians), and the process-plus-workers CPU
+  time over wall time of the block runs;
+* the split of one training step into physics, the rest of the env (Python), the policy's
+  forward pass and the PPO update.
+
+Prints a table, writes benchmarks/results/batched_env.json and a figure of the split
+(benchmarks/results/batched_env.png / .pdf).
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import os
+import platform
+import time
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import mujoco
+import numpy as np
+import psutil
+import torch
+from mujoco import rollout
+from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+from kinocatch.io import save_figure, write_json
+from kinocatch.learn.envs import make_vec_env
+from kinocatch.learn.training import build_model
+from kinocatch.learn.vec import local_cores
+from kinocatch.params import REPO_ROOT, load_params
+
+SPEC = mujoco.mjtState.mjSTATE_FULLPHYSICS
+TODAY_PPO = 913.0  # the issue's reference: PPO env steps/s of the one-process path
+
+
+def _with_vec(params, kind: str):
+    return params.model_copy(update={"train": params.train.model_copy(update={"vec_env": kind})})
+
+
+def _actions(venv, n_steps: int) -> np.ndarray:
+    rng = np.random.default_rng(0)
+    shape = (n_steps, venv.num_envs, *venv.action_space.shape)
+    return rng.uniform(-1.0, 1.0, shape).astype(np.float32)
+
+
+def time_vec_env(params, kind: str, n_steps: int) -> float:
+    """Env steps/s of the ``kind`` vec env over ``n_steps`` seeded random-action steps."""
+    venv = make_vec_env(_with_vec(params, kind), seed=params.seed)
+    acts = _actions(venv, n_steps)
+    venv.reset()
+    t0 = time.perf_counter()
+    for a in acts:
+        venv.step(a)
+    wall = time.perf_counter() - t0
+    venv.close()
+    return n_steps * venv.num_envs / wall
+
+
+def record_states(params, n_steps: int) -> list[tuple[list, np.ndarray, np.ndarray]]:
+    """(models, states, controls) of every world before every control step (untimed pass)."""
+    venv = make_vec_env(_with_vec(params, "dummy"), seed=params.seed)
+    assert isinstance(venv, DummyVecEnv)
+    acts = _actions(venv, n_steps)
+    venv.reset()
+    worlds = [e.unwrapped for e in venv.envs]
+    nstate = mujoco.mj_stateSize(worlds[0].model, SPEC)
+    out = []
+    for a in acts:
+        states = np.empty((len(worlds), nstate))
+        ctrls = np.empty((len(worlds), 1, worlds[0].model.nu))
+        models = []
+        for i, w in enumerate(worlds):
+            mujoco.mj_getState(w.model, w.data, states[i], SPEC)
+            ctrls[i, 0] = w.data.ctrl
+            # a copy: dynamics randomization changes the scene's model at the next reset
+            models.append(copy.copy(w.model))
+        out.append((models, states, ctrls))
+        venv.step(a)
+    venv.close()
+    return out
+
+
+def time_raw_physics(recorded, n_substeps: int, nthread: int) -> float:
+    """World control steps/s of ``mujoco.rollout`` over the recorded worlds and states."""
+    m0 = recorded[0][0][0]
+    datas = [mujoco.MjData(m0) for _ in range(nthread)]
+    n = 0
+    with rollout.Rollout(nthread=nthread) as r:
+        t0 = time.perf_counter()
+        for models, states, ctrls in recorded:
+            r.rollout(models, datas, states, ctrls, nstep=n_substeps)
+            n += len(models)
+        wall = time.perf_counter() - t0
+    return n / wall
+
+
+def _cpu_seconds(proc: psutil.Process) -> float:
+    total = 0.0
+    for p in [proc, *proc.children(recursive=True)]:
+        try:
+            t = p.cpu_times()
+            total += t.user + t.system
+        except psutil.NoSuchProcess:
+            pass
+    return total
+
+
+def time_ppo(params, kind: str, n_steps: int) -> tuple[float, float]:
+    """PPO ``learn`` env steps/s and CPU time over wall time (this process and its workers)."""
+    cfg = params.train
+    p = _with_vec(params, kind)
+    venv = VecNormalize(
+        make_vec_env(p, seed=params.seed),
+        norm_obs=True,
+        norm_reward=cfg.norm_reward,
+        clip_obs=cfg.clip_obs,
+        gamma=cfg.gamma,
+    )
+    model = build_model(p, venv, params.seed)
+    me = psutil.Process()
+    c0, t0 = _cpu_seconds(me), time.perf_counter()
+    model.learn(total_timesteps=n_steps, progress_bar=False)
+    wall = time.perf_counter() - t0
+    cpu = _cpu_seconds(me) - c0
+    n = model.num_timesteps
+    venv.close()
+    return n / wall, cpu / wall
+
+
+def policy_forward_ms(params) -> float:
+    venv = VecNormalize(make_vec_env(_with_vec(params, "dummy"), seed=params.seed))
+    model = build_model(params, venv, params.seed)
+    obs = venv.reset()
+    t0 = time.perf_counter()
+    for _ in range(200):
+        model.predict(obs, deterministic=False)
+    ms = 1e3 * (time.perf_counter() - t0) / 200 / venv.num_envs
+    venv.close()
+    return ms
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--steps", type=int, default=16384, help="PPO learn steps per run")
+    ap.add_argument("--env-steps", type=int, default=400, help="vec-env steps per env run")
+    ap.add_argument("--repeats", type=int, default=2)
+    args = ap.parse_args()
+    torch.set_num_threads(1)
+    params = load_params(profile="paper")
+    cfg = params.train
+    kind = cfg.vec_env
+    cores = local_cores()
+
+    env_sps: dict[str, list[float]] = {kind: [], "dummy": []}
+    ppo_sps: dict[str, list[float]] = {kind: [], "dummy": []}
+    cpu_wall: dict[str, list[float]] = {kind: [], "dummy": []}
+    for rep in range(args.repeats):
+        for k in (kind, "dummy"):
+            env_sps[k].append(time_vec_env(params, k, args.env_steps))
+            print(f"env stepping, run {rep + 1}, {k}: {env_sps[k][-1]:.0f} env steps/s", flush=True)
+    recorded = record_states(params, args.env_steps)
+    raw = [time_raw_physics(recorded, params.env.frame_skip, cores) for _ in range(args.repeats)]
+    raw_1 = time_raw_physics(recorded, params.env.frame_skip, 1)
+    print(f"raw rollout physics: {np.median(raw):.0f} world steps/s ({cores} threads)", flush=True)
+    for rep in range(args.repeats):
+        for k in (kind, "dummy"):
+            sps, cw = time_ppo(params, k, args.steps)
+            ppo_sps[k].append(sps)
+            cpu_wall[k].append(cw)
+            print(f"PPO, run {rep + 1}, {k}: {sps:.0f} env steps/s, cpu/wall {cw:.2f}", flush=True)
+    med = {
+        name: {k: float(np.median(v)) for k, v in d.items()}
+        for name, d in (("env", env_sps), ("ppo", ppo_sps), ("cpu", cpu_wall))
+    }
+    t_pol = policy_forward_ms(params)
+
+    # one training step of the block path, split (ms per env step)
+    env_ms = 1e3 / med["env"][kind]
+    physics_ms = 1e3 / float(np.median(raw))
+    learn_ms = 1e3 / med["ppo"][kind]
+    split = {
+        "physics": physics_ms,
+        "env_rest_python": max(env_ms - physics_ms, 0.0),
+        "policy_forward": t_pol,
+        "ppo_update_and_rest": max(learn_ms - env_ms - t_pol, 0.0),
+    }
+    result = {
+        "vec_env": kind,
+        "n_envs": cfg.n_envs,
+        "n_workers": min(cores, cfg.n_envs),
+        "ppo_env_steps_per_s": med["ppo"][kind],
+        "ppo_env_steps_per_s_single": med["ppo"]["dummy"],
+        "ppo_speedup": med["ppo"][kind] / med["ppo"]["dummy"],
+        "cpu_over_wall": med["cpu"][kind],
+        "cpu_over_wall_single": med["cpu"]["dummy"],
+        "env_steps_per_s": med["env"][kind],
+        "env_steps_per_s_single": med["env"]["dummy"],
+        "raw_physics_steps_per_s": float(np.median(raw)),
+        "raw_physics_steps_per_s_1_thread": raw_1,
+        "env_over_raw": med["env"][kind] / float(np.median(raw)),
+        "env_over_raw_single": med["env"]["dummy"] / float(np.median(raw)),
+        "ms_per_env_step": split,
+        "targets": {
+            "ppo_env_steps_per_s": 3 * TODAY_PPO,
+            "train_env_steps_per_s": 2000,
+            "env_over_raw": 0.70,
+            "cpu_over_wall": 1.6,
+        },
+        "runs": {"env": env_sps, "ppo": ppo_sps, "cpu_over_wall": cpu_wall, "raw": raw},
+        "settings": {"ppo_steps": args.steps, "env_steps": args.env_steps, "repeats": args.repeats},
+        "machine": {
+            "cpus": cores,
+            "platform": platform.platform(),
+            "python": platform.python_version(),
+        },
+    }
+    for key in (
+        "ppo_env_steps_per_s",
+        "ppo_env_steps_per_s_single",
+        "cpu_over_wall",
+        "env_steps_per_s",
+        "env_steps_per_s_single",
+        "raw_physics_steps_per_s",
+        "env_over_raw",
+    ):
+        print(f"{key:>28}: {result[key]:.2f}")
+    for key, v in split.items():
+        print(f"{'ms/step ' + key:>28}: {v:.3f}")
+    out = REPO_ROOT / "benchmarks" / "results"
+    write_json(out / "batched_env.json", result)
+
+    fig, ax = plt.subplots(figsize=(6.0, 2.4))
+    left = 0.0
+    for (name, v), c in zip(split.items(), ("C0", "C1", "C2", "C3"), strict=True):
+        ax.barh([0], [v], left=left, color=c, label=name.replace("_", " "))
+        left += v
+    ax.set_yticks([])
+    ax.set_xlabel("ms per env step (PPO training, block vec env)")
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.35), ncol=2, frameon=False)
+    fig.tight_layout()
+    save_figure(fig, out / "batched_env")
+    plt.close(fig)
+
+
+if __name__ == "__main__":
+    os.environ.setdefault("MUJOCO_GL", "egl")
+    main()
