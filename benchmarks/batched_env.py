@@ -15,7 +15,7 @@ action interface, randomization on, random actions, so the throws are caught and
 * **PPO**: ``model.learn`` steps/s with the training settings, the block env and the
   one-process env alternating ``--repeats`` times (medians), and the process-plus-workers CPU
   time over wall time of the block runs;
-* the split of one training step into physics, the rest of the env (Python), the policy's
+* the split of one training step into physics, the rest of the env and SB3 (Python), the policy's
   forward pass and the PPO update.
 
 Prints a table, writes benchmarks/results/batched_env.json and a figure of the split
@@ -39,6 +39,7 @@ import numpy as np
 import psutil
 import torch
 from mujoco import rollout
+from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
 from kinocatch.io import save_figure, write_json
@@ -123,8 +124,34 @@ def _cpu_seconds(proc: psutil.Process) -> float:
     return total
 
 
-def time_ppo(params, kind: str, n_steps: int) -> tuple[float, float]:
-    """PPO ``learn`` env steps/s and CPU time over wall time (this process and its workers)."""
+class _PhaseTimer(BaseCallback):
+    """Wall time of the rollout phases and of the updates between them."""
+
+    def __init__(self):
+        super().__init__()
+        self.rollout_s = self.update_s = 0.0
+        self.n_updates = 0
+        self._t: float | None = None
+        self._end: float | None = None
+
+    def _on_rollout_start(self) -> None:
+        self._t = time.perf_counter()
+        if self._end is not None:
+            self.update_s += self._t - self._end
+            self.n_updates += 1
+
+    def _on_rollout_end(self) -> None:
+        self._end = time.perf_counter()
+        self.rollout_s += self._end - self._t
+
+    def _on_step(self) -> bool:
+        return True
+
+
+def time_ppo(params, kind: str, n_steps: int) -> tuple[float, float, dict]:
+    """PPO ``learn`` env steps/s, CPU time over wall time (this process and its workers) and
+    the ms per env step of its rollout phases and of its updates (the last update, after the
+    last rollout, is not timed: the mean of the others stands in for it)."""
     cfg = params.train
     p = _with_vec(params, kind)
     venv = VecNormalize(
@@ -135,14 +162,20 @@ def time_ppo(params, kind: str, n_steps: int) -> tuple[float, float]:
         gamma=cfg.gamma,
     )
     model = build_model(p, venv, params.seed)
+    timer = _PhaseTimer()
     me = psutil.Process()
     c0, t0 = _cpu_seconds(me), time.perf_counter()
-    model.learn(total_timesteps=n_steps, progress_bar=False)
+    model.learn(total_timesteps=n_steps, progress_bar=False, callback=timer)
     wall = time.perf_counter() - t0
     cpu = _cpu_seconds(me) - c0
     n = model.num_timesteps
     venv.close()
-    return n / wall, cpu / wall
+    n_rollouts = timer.n_updates + 1
+    phases = {
+        "rollout": 1e3 * timer.rollout_s / n,
+        "update": 1e3 * timer.update_s / max(timer.n_updates, 1) * n_rollouts / n,
+    }
+    return n / wall, cpu / wall, phases
 
 
 def policy_forward_ms(params) -> float:
@@ -172,6 +205,7 @@ def main() -> None:
     env_sps: dict[str, list[float]] = {kind: [], "dummy": []}
     ppo_sps: dict[str, list[float]] = {kind: [], "dummy": []}
     cpu_wall: dict[str, list[float]] = {kind: [], "dummy": []}
+    phases: dict[str, list[dict]] = {kind: [], "dummy": []}
     for rep in range(args.repeats):
         for k in (kind, "dummy"):
             env_sps[k].append(time_vec_env(params, k, args.env_steps))
@@ -182,9 +216,10 @@ def main() -> None:
     print(f"raw rollout physics: {np.median(raw):.0f} world steps/s ({cores} threads)", flush=True)
     for rep in range(args.repeats):
         for k in (kind, "dummy"):
-            sps, cw = time_ppo(params, k, args.steps)
+            sps, cw, ph = time_ppo(params, k, args.steps)
             ppo_sps[k].append(sps)
             cpu_wall[k].append(cw)
+            phases[k].append(ph)
             print(f"PPO, run {rep + 1}, {k}: {sps:.0f} env steps/s, cpu/wall {cw:.2f}", flush=True)
     med = {
         name: {k: float(np.median(v)) for k, v in d.items()}
@@ -192,16 +227,21 @@ def main() -> None:
     }
     t_pol = policy_forward_ms(params)
 
-    # one training step of the block path, split (ms per env step)
-    env_ms = 1e3 / med["env"][kind]
-    physics_ms = 1e3 / float(np.median(raw))
-    learn_ms = 1e3 / med["ppo"][kind]
-    split = {
-        "physics": physics_ms,
-        "env_rest_python": max(env_ms - physics_ms, 0.0),
-        "policy_forward": t_pol,
-        "ppo_update_and_rest": max(learn_ms - env_ms - t_pol, 0.0),
-    }
+    # one training step, split (ms per env step): the rollout phase holds the env steps, the
+    # policy's forward pass and SB3's bookkeeping (VecNormalize, buffer); physics is the raw
+    # rollout of the worlds' visited states on one thread per world and core
+    def split_of(k: str) -> dict[str, float]:
+        rollout_ms = float(np.median([ph["rollout"] for ph in phases[k]]))
+        update_ms = float(np.median([ph["update"] for ph in phases[k]]))
+        physics_ms = 1e3 / (float(np.median(raw)) if k != "dummy" else raw_1)
+        return {
+            "physics": physics_ms,
+            "env_rest_and_sb3": max(rollout_ms - physics_ms - t_pol, 0.0),
+            "policy_forward": t_pol,
+            "ppo_update": update_ms,
+        }
+
+    split = split_of(kind)
     result = {
         "vec_env": kind,
         "n_envs": cfg.n_envs,
@@ -218,6 +258,7 @@ def main() -> None:
         "env_over_raw": med["env"][kind] / float(np.median(raw)),
         "env_over_raw_single": med["env"]["dummy"] / float(np.median(raw)),
         "ms_per_env_step": split,
+        "ms_per_env_step_single": split_of("dummy"),
         "targets": {
             "ppo_env_steps_per_s": 3 * TODAY_PPO,
             "train_env_steps_per_s": 2000,
