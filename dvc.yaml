@@ -47,6 +47,7 @@ stages:
       - src/kinocatch/world/reward.py
       - src/kinocatch/world/scene.py
       - src/kinocatch/world/scripted.py
+      - src/kinocatch/world/substeps.py
       - src/kinocatch/world/throughput.py
       - src/kinocatch/world/throws.py
       - notebooks/00_env_check.ipynb
@@ -112,6 +113,7 @@ stages:
       - src/kinocatch/world/reward.py
       - src/kinocatch/world/scene.py
       - src/kinocatch/world/scripted.py
+      - src/kinocatch/world/substeps.py
       - src/kinocatch/world/throws.py
       - notebooks/01_train_rl.ipynb
       - assets
@@ -177,6 +179,7 @@ stages:
       - src/kinocatch/world/reward.py
       - src/kinocatch/world/scene.py
       - src/kinocatch/world/scripted.py
+      - src/kinocatch/world/substeps.py
       - src/kinocatch/world/throws.py
       - notebooks/02_build_dataset.ipynb
       - assets
@@ -239,6 +242,7 @@ stages:
       - src/kinocatch/world/randomization.py
       - src/kinocatch/world/reward.py
       - src/kinocatch/world/scene.py
+      - src/kinocatch/world/substeps.py
       - src/kinocatch/world/throws.py
       - notebooks/03_fit_manifold.ipynb
       - data/dataset.npz
@@ -324,6 +328,7 @@ stages:
       - src/kinocatch/world/reward.py
       - src/kinocatch/world/scene.py
       - src/kinocatch/world/scripted.py
+      - src/kinocatch/world/substeps.py
       - src/kinocatch/world/throws.py
       - notebooks/04_evaluate.ipynb
       - models/policy
@@ -418,6 +423,7 @@ stages:
       - src/kinocatch/world/reward.py
       - src/kinocatch/world/scene.py
       - src/kinocatch/world/scripted.py
+      - src/kinocatch/world/substeps.py
       - src/kinocatch/world/throws.py
       - notebooks/05_sensitivity.ipynb
       - models/policy

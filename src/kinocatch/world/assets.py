@@ -162,7 +162,46 @@ def build_spec(params: Params, variant: ObjectVariant | None) -> mujoco.MjSpec:
             solimp=_pad(list(c.object_solimp), 5)[:5],
         )
         body.add_site(name="object_center", size=[0.004, 0, 0], rgba=[0, 0, 1, 1], group=4)
+        _add_substep_sensors(spec)
     return spec
+
+
+# the sensors every physics substep is read through (the env's contact and palm records):
+# contact sensors between the object and the robot (its whole body tree, the hand's, and the
+# pedestal) and the floor, with the number of contacts found and their net force, and the palm
+# site's position, linear velocity and normal
+CONTACT_SENSORS = {
+    "robot": ("xbody", "link_base", "found force"),
+    "hand": ("xbody", "hand", "found"),
+    "pedestal": ("geom", "pedestal", "found force"),
+    "floor": ("geom", FLOOR_GEOM, "found"),
+}
+PALM_SENSORS = {"pos": "framepos", "vel": "framelinvel", "normal": "framezaxis"}
+_OBJTYPES = {"xbody": mujoco.mjtObj.mjOBJ_XBODY, "geom": mujoco.mjtObj.mjOBJ_GEOM}
+_CONTACT_DATA = {"found": 1, "force": 2}  # mjtConDataField bits
+_NETFORCE = 3  # contact sensor reduction: one virtual contact with the net force
+
+
+def _add_substep_sensors(spec: mujoco.MjSpec) -> None:
+    for name, (kind, other, data) in CONTACT_SENSORS.items():
+        sensor = spec.add_sensor(
+            name=f"object_{name}_contact",
+            type=mujoco.mjtSensor.mjSENS_CONTACT,
+            objtype=mujoco.mjtObj.mjOBJ_BODY,
+            objname=OBJECT_BODY,
+            reftype=_OBJTYPES[kind],
+            refname=other,
+        )
+        sensor.intprm[0] = sum(_CONTACT_DATA[f] for f in data.split())
+        sensor.intprm[1] = _NETFORCE
+        sensor.intprm[2] = 1
+    for name, kind in PALM_SENSORS.items():
+        spec.add_sensor(
+            name=f"palm_{name}",
+            type=getattr(mujoco.mjtSensor, f"mjSENS_{kind.upper()}"),
+            objtype=mujoco.mjtObj.mjOBJ_SITE,
+            objname=PALM_SITE,
+        )
 
 
 def build_model(params: Params, variant: ObjectVariant | None) -> mujoco.MjModel:
@@ -254,6 +293,13 @@ class SceneIndex:
     @cached_property
     def object_dof(self) -> int:
         return int(self.model.jnt_dofadr[self.model.body_jntadr[self.object_body]])
+
+    def sensor_adr(self, name: str) -> int:
+        """Address of sensor ``name`` in ``sensordata``."""
+        i = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_SENSOR, name)
+        if i < 0:
+            raise KeyError(f"the model has no sensor '{name}' (a scene without an object?)")
+        return int(self.model.sensor_adr[i])
 
     @cached_property
     def geom_class(self) -> np.ndarray:

@@ -12,8 +12,9 @@ the home pose with the hand open.  At 50 Hz the policy commands
 
 Actions outside [-1, 1] are clipped (documented); NaN/inf raise ``ValueError``.
 
-Each control step runs 10 physics substeps (+-1 with timing jitter); after each, the object's
-contacts are read with ``mj_contactForce`` so the impact metrics see millisecond-scale peaks.
+Each control step runs 10 physics substeps (+-1 with timing jitter) in one ``mujoco.rollout``
+call (:mod:`kinocatch.world.substeps`); the object's contact forces and the palm's motion are
+read from sensors after every substep, so the impact metrics see millisecond-scale peaks.
 The episode ends when the object touches the floor or flies past the robot (terminated) or at
 ``max_episode_s`` (truncated); ``info["metrics"]`` then holds the SPEC 3.7 episode metrics and
 ``info["is_success"]`` the strict success flag.
@@ -36,6 +37,7 @@ from kinocatch.world.perception import OBS_DIM, Perception
 from kinocatch.world.randomization import ControlRandomizer, ObservationRandomizer
 from kinocatch.world.reward import RewardInput, compute_reward, vector_norm
 from kinocatch.world.scene import Scene, random_quat
+from kinocatch.world.substeps import record_substeps
 from kinocatch.world.throws import ClosestApproach, Throw, sample_throw, validate_throw
 
 ACT_DIM = 8
@@ -288,7 +290,6 @@ class CatchEnv(gym.Env):
     def _advance(self, qd_new: np.ndarray, synergy):
         """Move the joint target with velocity ``qd_new`` for one control period and simulate."""
         sc, m, d = self.scene, self.model, self.data
-        ix = sc.ix
         syn = np.asarray(synergy, dtype=float)
         if syn.shape not in ((), (5,)):
             raise ValueError(f"synergy must be a number or 5 numbers, got shape {syn.shape}")
@@ -298,31 +299,13 @@ class CatchEnv(gym.Env):
         cmd[:7], cmd[7:14], cmd[14:] = self.q_target, qd_new, syn
         self._write_ctrl(self.ctrl_rand.command(cmd, n_backlash=7))
 
-        peak = 0.0
-        hand = arm = floor = False
         cfg_s = self.params.success
-        oq, od = ix.object_qpos, ix.object_dof
-        monitor = self.scene.monitor
-        # while the object is far from the palm and touches nothing, substeps are only simulated;
-        # near the palm (soft zone) or once in contact every substep is recorded
+        # the substeps run in C; their states and sensor readings come back as rows.  While the
+        # object is far from the palm and touches nothing, substeps are only simulated; near the
+        # palm (soft zone) or once in contact every substep is recorded
+        states, sensors = sc.physics.run(m, d, self.ctrl_rand.n_substeps())
         near = self.rec.first_contact_t is not None or self._near
-        for _ in range(self.ctrl_rand.n_substeps()):
-            mujoco.mj_step(m, d)
-            if d.ncon == 0 and not near:
-                continue
-            s = monitor.sample(d) if d.ncon else NO_CONTACT
-            palm = d.site_xpos[ix.palm_site]
-            o = d.qpos[oq : oq + 3]
-            dist = math.dist(o, palm)
-            pv = self.palm_velocity()
-            ov = d.qvel[od : od + 3]
-            nrm = d.site_xmat[ix.palm_site][2::3]  # the palm normal (site z axis)
-            rel_n = -float((ov - pv).dot(nrm))  # speed into the palm
-            self.rec.add(d.time, s, float(ov[2]), math.dist(ov, pv), dist, rel_n, math.hypot(*ov))
-            peak = max(peak, self.rec.force_n[-1])
-            hand |= s.hand
-            arm |= s.arm
-            floor |= s.floor
+        peak, hand, arm, floor = record_substeps(self.rec, states, sensors, sc.physics.layout, near)
         self.episode_peak = max(self.episode_peak, peak)
         self.rec.max_torque_nm = max(
             self.rec.max_torque_nm, float(np.abs(d.qfrc_actuator[sc.arm_v]).max())

@@ -1,7 +1,9 @@
 """Success and impact metrics, defined once and used by every method (SPEC 3.7).
 
-Contact forces come from ``mujoco.mj_contactForce`` after *every physics substep*
-(:class:`ContactMonitor`), because the impact peak lasts only a few milliseconds.
+Contact forces are read after *every physics substep*, because the impact peak lasts only a
+few milliseconds: the env reads them from the scene's contact sensors
+(:mod:`kinocatch.world.substeps`); :class:`ContactMonitor` computes the same force from
+``mujoco.mj_contactForce`` contact by contact, the reference the sensors are tested against.
 """
 
 from __future__ import annotations
@@ -22,17 +24,16 @@ class ContactSample:
     """Contacts of the object after one physics substep."""
 
     force_robot: np.ndarray  # net contact force of the robot on the object, world frame (3,)
-    force_total: np.ndarray  # net contact force of everything on the object (3,)
     hand: bool
     arm: bool
     floor: bool
 
 
-NO_CONTACT = ContactSample(np.zeros(3), np.zeros(3), False, False, False)
+NO_CONTACT = ContactSample(np.zeros(3), False, False, False)
 
 
 class ContactMonitor:
-    """Reads the object's contacts from MuJoCo after a substep."""
+    """The object's contacts after a substep, contact by contact with ``mj_contactForce``."""
 
     def __init__(self, model: mujoco.MjModel, geom_class: np.ndarray, object_geom: int):
         self.model = model
@@ -50,7 +51,6 @@ class ContactMonitor:
         if idx.size == 0:
             return NO_CONTACT
         f_robot = np.zeros(3)
-        f_total = np.zeros(3)
         hand = arm = floor = False
         f6 = self._f6
         for i in idx:
@@ -63,7 +63,6 @@ class ContactMonitor:
                 other = g2
             else:
                 other = g1
-            f_total += fw
             cls = self.geom_class[other]
             if cls == HAND:
                 hand = True
@@ -73,7 +72,7 @@ class ContactMonitor:
                 f_robot += fw
             elif cls == FLOOR:
                 floor = True
-        return ContactSample(f_robot, f_total, hand, arm, floor)
+        return ContactSample(f_robot, hand, arm, floor)
 
 
 @dataclass

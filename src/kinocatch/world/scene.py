@@ -1,5 +1,6 @@
 """One compiled scene per object variant: model, data, index and the helpers the env steps
-with (dynamics randomizer, contact monitor, slices of the per-step reads and writes).
+with (dynamics randomizer, the substep physics and its readings, slices of the per-step reads and
+writes).
 """
 
 from __future__ import annotations
@@ -9,12 +10,8 @@ import numpy as np
 
 from kinocatch.params import Params
 from kinocatch.world.assets import SceneIndex, as_slice, build_model
-from kinocatch.world.metrics import (
-    ContactMonitor,
-)
-from kinocatch.world.randomization import (
-    DynamicsRandomizer,
-)
+from kinocatch.world.randomization import DynamicsRandomizer
+from kinocatch.world.substeps import SubstepPhysics
 
 
 def random_quat(rng: np.random.Generator) -> np.ndarray:
@@ -36,7 +33,7 @@ class Scene:
         self.dyn = DynamicsRandomizer(
             m, params.randomization.dynamics, robot_bodies, robot_dofs, ix.object_body
         )
-        self.monitor = ContactMonitor(m, ix.geom_class, ix.object_geom)
+        self.physics = SubstepPhysics(m, ix)
         # the per-step reads and writes as slices where the addresses are consecutive
         self.arm_q, self.arm_v = as_slice(ix.arm_qpos), as_slice(ix.arm_dof)
         self.ten, self.tips = as_slice(ix.tendons), as_slice(ix.tip_sites)

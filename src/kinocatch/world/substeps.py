@@ -1,0 +1,151 @@
+"""One control period of physics in C: ``mujoco.rollout`` steps a world's own ``MjData`` through
+its substeps and returns every substep's state and sensor values as arrays.
+
+The env reads the impact metrics at every substep (the force peak lasts a few milliseconds).
+Stepping in a Python loop and reading MuJoCo's contacts after each substep costs more than the
+physics itself; here the loop runs in C and the readings come from the scene's sensors
+(:data:`kinocatch.world.assets.CONTACT_SENSORS` and ``PALM_SENSORS``). The rollout runs on the
+world's own data and starts from its solver warm start, so the data ends exactly where the
+same substeps of ``mj_step`` would leave it (tested).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+from mujoco import rollout
+
+from kinocatch.world.assets import CONTACT_SENSORS, PALM_SENSORS, SceneIndex
+from kinocatch.world.metrics import NO_CONTACT, ContactSample, EpisodeRecorder
+
+STATE_SPEC = mujoco.mjtState.mjSTATE_FULLPHYSICS
+_CONTROL_SPEC = int(mujoco.mjtState.mjSTATE_CTRL)
+
+
+@dataclass(frozen=True)
+class SubstepLayout:
+    """Where each reading sits in a substep's state row and sensor row."""
+
+    time: int
+    obj_pos: slice
+    obj_vel: slice
+    found: dict[str, int]  # contacts found, per contact sensor
+    robot_force: slice
+    pedestal_force: slice
+    palm_pos: slice
+    palm_vel: slice
+    palm_normal: slice
+
+    @classmethod
+    def of(cls, model: mujoco.MjModel, ix: SceneIndex) -> SubstepLayout:
+        # a FULLPHYSICS state row is [time, qpos, qvel, ...]
+        nq = model.nq
+        oq, od = 1 + ix.object_qpos, 1 + nq + ix.object_dof
+        adr = {n: ix.sensor_adr(f"object_{n}_contact") for n in CONTACT_SENSORS}
+        palm = {n: ix.sensor_adr(f"palm_{n}") for n in PALM_SENSORS}
+        return cls(
+            time=0,
+            obj_pos=slice(oq, oq + 3),
+            obj_vel=slice(od, od + 3),
+            found=adr,
+            robot_force=slice(adr["robot"] + 1, adr["robot"] + 4),
+            pedestal_force=slice(adr["pedestal"] + 1, adr["pedestal"] + 4),
+            palm_pos=slice(palm["pos"], palm["pos"] + 3),
+            palm_vel=slice(palm["vel"], palm["vel"] + 3),
+            palm_normal=slice(palm["normal"], palm["normal"] + 3),
+        )
+
+
+class SubstepPhysics:
+    """Runs ``nstep`` substeps of one world in C; owns the rollout's buffers."""
+
+    def __init__(self, model: mujoco.MjModel, ix: SceneIndex):
+        self.layout = SubstepLayout.of(model, ix)
+        self._rollout = rollout.Rollout(nthread=0)
+        self._nstate = mujoco.mj_stateSize(model, STATE_SPEC)
+        self._x0 = np.empty((1, self._nstate))
+        self._warm = np.empty((1, model.nv))
+        self._nu, self._nsensor = model.nu, model.nsensordata
+        self._buffers: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+
+    def _buffers_for(self, nstep: int):
+        if nstep not in self._buffers:
+            self._buffers[nstep] = (
+                np.empty((1, nstep, self._nu)),
+                np.empty((1, nstep, self._nstate)),
+                np.empty((1, nstep, self._nsensor)),
+            )
+        return self._buffers[nstep]
+
+    def run(
+        self, model: mujoco.MjModel, data: mujoco.MjData, nstep: int
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Step ``data`` ``nstep`` times with its current controls held.
+
+        Returns the state rows (``nstep`` x FULLPHYSICS size) and sensor rows
+        (``nstep`` x nsensordata) after each substep; they are overwritten by the next call.
+        """
+        if nstep < 1:
+            raise ValueError(f"nstep must be >= 1, got {nstep}")
+        control, state, sensors = self._buffers_for(nstep)
+        mujoco.mj_getState(model, data, self._x0[0], STATE_SPEC)
+        self._warm[0] = data.qacc_warmstart
+        control[0] = data.ctrl
+        self._rollout.rollout(
+            [model],
+            [data],
+            self._x0,
+            control,
+            control_spec=_CONTROL_SPEC,
+            skip_checks=True,
+            nstep=nstep,
+            initial_warmstart=self._warm,
+            state=state,
+            sensordata=sensors,
+            chunk_size=1,
+        )
+        return state[0], sensors[0]
+
+
+def record_substeps(
+    rec: EpisodeRecorder,
+    states: np.ndarray,
+    sensors: np.ndarray,
+    layout: SubstepLayout,
+    near: bool,
+) -> tuple[float, bool, bool, bool]:
+    """Add the substeps to ``rec``: all of them when ``near``, else those with a contact.
+
+    Returns the largest robot force on the object among them and whether the object touched
+    the hand, the arm (links or pedestal) and the floor.
+    """
+    L = layout
+    f = sensors[:, [L.found["robot"], L.found["hand"], L.found["pedestal"], L.found["floor"]]]
+    touching = (f[:, 0] + f[:, 2] + f[:, 3]) > 0  # every contact of this scene is the object's
+    peak = 0.0
+    hand = arm = floor = False
+    for i in range(len(states)) if near else np.flatnonzero(touching):
+        st, se = states[i], sensors[i]
+        if touching[i]:
+            s = ContactSample(
+                se[L.robot_force] + se[L.pedestal_force],  # the robot's force on the object
+                hand=bool(f[i, 1] > 0),
+                arm=bool(f[i, 0] - f[i, 1] + f[i, 2] > 0),  # arm links and the pedestal
+                floor=bool(f[i, 3] > 0),
+            )
+        else:
+            s = NO_CONTACT
+        palm, pv, nrm = se[L.palm_pos], se[L.palm_vel], se[L.palm_normal]
+        o, ov = st[L.obj_pos], st[L.obj_vel]
+        rel_n = -float((ov - pv).dot(nrm))  # speed into the palm
+        rec.add(
+            st[0], s, float(ov[2]), math.dist(ov, pv), math.dist(o, palm), rel_n, math.hypot(*ov)
+        )
+        peak = max(peak, rec.force_n[-1])
+        hand |= s.hand
+        arm |= s.arm
+        floor |= s.floor
+    return peak, hand, arm, floor
