@@ -27,7 +27,10 @@ def _run(venv, n_steps: int, seed: int = 0):
 
 def test_blocks_split_evenly():
     assert blocks(8, 2) == [range(0, 4), range(4, 8)]
-    assert blocks(5, 2) == [range(0, 2), range(2, 5)] or blocks(5, 2) == [range(0, 3), range(3, 5)]
+    for n, w in ((5, 2), (7, 3), (16, 6)):
+        bl = blocks(n, w)
+        assert [i for b in bl for i in b] == list(range(n))  # contiguous, in order, all envs
+        assert len(bl) == w and max(map(len, bl)) - min(map(len, bl)) <= 1
     assert blocks(2, 8) == [range(0, 1), range(1, 2)]
     with pytest.raises(ValueError, match="n_workers"):
         blocks(4, 0)
