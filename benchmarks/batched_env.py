@@ -40,13 +40,13 @@ import psutil
 import torch
 from mujoco import rollout
 from stable_baselines3.common.callbacks import BaseCallback
-from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+from stable_baselines3.common.vec_env import DummyVecEnv
 
 from kinocatch.io import save_figure, write_json
 from kinocatch.learn.envs import make_vec_env
-from kinocatch.learn.training import build_model
-from kinocatch.learn.vec import local_cores
+from kinocatch.learn.training import build_model, normalized
 from kinocatch.params import REPO_ROOT, load_params
+from kinocatch.world.fanout import local_cores
 
 SPEC = mujoco.mjtState.mjSTATE_FULLPHYSICS
 TODAY_PPO = 913.0  # the issue's reference: PPO env steps/s of the one-process path
@@ -152,15 +152,8 @@ def time_ppo(params, kind: str, n_steps: int) -> tuple[float, float, dict]:
     """PPO ``learn`` env steps/s, CPU time over wall time (this process and its workers) and
     the ms per env step of its rollout phases and of its updates (the last update, after the
     last rollout, is not timed: the mean of the others stands in for it)."""
-    cfg = params.train
     p = _with_vec(params, kind)
-    venv = VecNormalize(
-        make_vec_env(p, seed=params.seed),
-        norm_obs=True,
-        norm_reward=cfg.norm_reward,
-        clip_obs=cfg.clip_obs,
-        gamma=cfg.gamma,
-    )
+    venv = normalized(p, make_vec_env(p, seed=params.seed))
     model = build_model(p, venv, params.seed)
     timer = _PhaseTimer()
     me = psutil.Process()
@@ -179,7 +172,7 @@ def time_ppo(params, kind: str, n_steps: int) -> tuple[float, float, dict]:
 
 
 def policy_forward_ms(params) -> float:
-    venv = VecNormalize(make_vec_env(_with_vec(params, "dummy"), seed=params.seed))
+    venv = normalized(params, make_vec_env(_with_vec(params, "dummy"), seed=params.seed))
     model = build_model(params, venv, params.seed)
     obs = venv.reset()
     t0 = time.perf_counter()

@@ -26,11 +26,10 @@ from pathlib import Path
 
 import numpy as np
 import torch
-from stable_baselines3.common.vec_env import VecNormalize
 
 from kinocatch.io import write_json
 from kinocatch.learn.envs import make_env, make_vec_env
-from kinocatch.learn.training import build_model
+from kinocatch.learn.training import build_model, normalized
 from kinocatch.params import REPO_ROOT, load_params
 
 
@@ -92,13 +91,8 @@ def main() -> None:
         reverse=True,
     )
 
-    venv = VecNormalize(  # as in training.train (validation and checkpoints are not timed)
-        make_vec_env(params, seed=params.seed),
-        norm_obs=True,
-        norm_reward=cfg.norm_reward,
-        clip_obs=cfg.clip_obs,
-        gamma=cfg.gamma,
-    )
+    # as in training.train (validation and checkpoints are not timed)
+    venv = normalized(params, make_vec_env(params, seed=params.seed))
     model = build_model(params, venv, params.seed)
     obs = venv.reset()
     t0 = time.perf_counter()

@@ -238,6 +238,14 @@ def latest_checkpoint(ckpt_dir: Path, cfg_hash: str) -> Path | None:
 # --------------------------------------------------------------------------------------------
 # training
 # --------------------------------------------------------------------------------------------
+def normalized(params: Params, venv: VecEnv) -> VecNormalize:
+    """``venv`` behind the training stage's VecNormalize (observations and rewards)."""
+    cfg = params.train
+    return VecNormalize(
+        venv, norm_obs=True, norm_reward=cfg.norm_reward, clip_obs=cfg.clip_obs, gamma=cfg.gamma
+    )
+
+
 def build_model(params: Params, venv: VecEnv, seed: int) -> PPO:
     cfg = params.train
     return PPO(
@@ -298,13 +306,7 @@ def train(
     if ckpt is None:
         if ckpt_dir.exists():  # stale checkpoints of another config
             shutil.rmtree(ckpt_dir)
-        venv = VecNormalize(
-            venv_raw,
-            norm_obs=True,
-            norm_reward=cfg.norm_reward,
-            clip_obs=cfg.clip_obs,
-            gamma=cfg.gamma,
-        )
+        venv = normalized(params, venv_raw)
         model = build_model(params, venv, params.seed)
         history = History()
     else:

@@ -12,7 +12,6 @@ infos), so training is the same whichever of the two runs it.
 from __future__ import annotations
 
 import multiprocessing as mp
-import os
 from collections.abc import Callable, Sequence
 from typing import Any
 
@@ -200,11 +199,3 @@ class BlockVecEnv(VecEnv):
             for w, idx in self._by_worker(indices).items()
             for v in self._call(w, "is_wrapped", (wrapper_class, idx))
         ]
-
-
-def local_cores() -> int:
-    """CPU cores this process may run on."""
-    try:
-        return len(os.sched_getaffinity(0))
-    except AttributeError:  # not Linux
-        return os.cpu_count() or 1

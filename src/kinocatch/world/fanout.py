@@ -65,6 +65,14 @@ def get_path(obj, dotted: str):
     return functools.reduce(getattr, dotted.split("."), obj)
 
 
+def local_cores() -> int:
+    """CPU cores this process may run on."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not Linux
+        return os.cpu_count() or 1
+
+
 def resolve_workers(cfg: ComputeParams) -> int:
     """``compute.workers``, or this machine's cores, or the cluster's CPUs under RAY_ADDRESS."""
     if cfg.workers is not None:
@@ -74,7 +82,7 @@ def resolve_workers(cfg: ComputeParams) -> int:
         import ray  # noqa: PLC0415
 
         return max(1, int(ray.cluster_resources().get("CPU", 1)))
-    return os.cpu_count() or 1
+    return local_cores()
 
 
 @contextlib.contextmanager
@@ -133,7 +141,7 @@ def _init_ray(n_cpus: int | None) -> None:
     address = os.environ.get(ADDRESS_ENV) or None
     ray.init(
         address=address,
-        num_cpus=None if address else max(n_cpus or 1, os.cpu_count() or 1),
+        num_cpus=None if address else max(n_cpus or 1, local_cores()),
         include_dashboard=False,
         logging_level=logging.ERROR,
         log_to_driver=True,

@@ -33,6 +33,7 @@ class SubstepLayout:
     obj_pos: slice
     obj_vel: slice
     found: dict[str, int]  # contacts found, per contact sensor
+    found_cols: list[int]  # the same, as columns: robot, hand, pedestal, floor
     robot_force: slice
     pedestal_force: slice
     palm_pos: slice
@@ -51,6 +52,7 @@ class SubstepLayout:
             obj_pos=slice(oq, oq + 3),
             obj_vel=slice(od, od + 3),
             found=adr,
+            found_cols=[adr["robot"], adr["hand"], adr["pedestal"], adr["floor"]],
             robot_force=slice(adr["robot"] + 1, adr["robot"] + 4),
             pedestal_force=slice(adr["pedestal"] + 1, adr["pedestal"] + 4),
             palm_pos=slice(palm["pos"], palm["pos"] + 3),
@@ -123,7 +125,7 @@ def record_substeps(
     the hand, the arm (links or pedestal) and the floor.
     """
     L = layout
-    f = sensors[:, [L.found["robot"], L.found["hand"], L.found["pedestal"], L.found["floor"]]]
+    f = sensors[:, L.found_cols]
     touching = (f[:, 0] + f[:, 2] + f[:, 3]) > 0  # every contact of this scene is the object's
     peak = 0.0
     hand = arm = floor = False
