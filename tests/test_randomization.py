@@ -114,3 +114,34 @@ def test_dynamics_draws_leave_the_derived_constants_current(params):
     dyn.apply(rng, object_mass=0.07)  # and a new object mass
     assert m.body_mass[env.scene.ix.object_body] == 0.07
     assert stale() == []
+
+
+def test_delayed_vision_is_never_ahead_of_the_object(params):
+    """Noise off, delays and periods on: every perceived state is the true one at its time.
+
+    The vision buffer starts with the object's ballistic past, so the first readings after
+    launch are propagated from real (earlier) states, not from the launch state re-labelled.
+    """
+    cfg = params.randomization.observation.model_copy(
+        update={
+            "object_pos_noise_m": 0.0,
+            "object_vel_noise_m_s": 0.0,
+            "vision_dropout_prob": (0.0, 0.0),
+        }
+    )
+    dt = 0.02
+    r = ObservationRandomizer(cfg, params.env.gravity, dt)
+    g = np.asarray(params.env.gravity)
+    x0 = np.array([2.5, 0.1, 1.1, -5.0, 0.2, 1.5])
+
+    def true(t):
+        return np.concatenate([x0[:3] + x0[3:] * t + 0.5 * g * t * t, x0[3:] + g * t])
+
+    seen = set()
+    for seed in range(40):
+        d = r.reset(np.random.default_rng(seed), np.zeros(24), x0)
+        seen.add((d.vision_period, d.vision_delay))
+        for k in range(6):  # the reset's reading is step 0 at t = 0
+            _, est = r.observe(np.zeros(24), true(k * dt))
+            np.testing.assert_allclose(est, true(k * dt), atol=1e-12)
+    assert len(seen) == 4  # every period/delay combination was exercised

@@ -179,14 +179,23 @@ class ObservationRandomizer:
         self.proprio_buf: deque = deque(
             [proprio.copy()] * (draw.proprio_delay + 1), maxlen=draw.proprio_delay + 1
         )
+        # The object flies before launch too: the vision buffer holds its ballistic past, so the
+        # first observations are as late as every later one (the reset's reading is a step at
+        # t = 0 whose measurement is ``vision_delay`` steps old), never ahead of the object.
+        n = draw.vision_delay + 1
         self.obj_buf: deque = deque(
-            [obj.copy()] * (draw.vision_delay + 1), maxlen=draw.vision_delay + 1
+            [self._ballistic(obj, -(n - k) * self.dt) for k in range(n)], maxlen=n
         )
         self.step_count = 0
-        # the initial estimate is the (noisy) launch state, as a tracker would report it
-        self.estimate = self._noisy_obj(obj)
+        # the initial estimate: a (noisy) reading of the state one step before launch, which the
+        # reset's reading propagates to t = 0
+        self.estimate = self._noisy_obj(self._ballistic(obj, -self.dt))
         self.estimate_age = 0.0
         return draw
+
+    def _ballistic(self, obj: np.ndarray, t: float) -> np.ndarray:
+        """The drag-free object state ``t`` seconds from ``obj`` (negative: in the past)."""
+        return np.concatenate([obj[:3] + obj[3:] * t + self._half_g * t * t, obj[3:] + self.g * t])
 
     def _noisy_obj(self, obj: np.ndarray) -> np.ndarray:
         if not self.cfg.enabled:
