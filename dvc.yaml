@@ -442,8 +442,8 @@ stages:
       - dataset
       - manifold
       - control
-      - evaluate.estimate_steps
-      - evaluate.estimate_steps_per_method
+      - evaluate.plan_steps
+      - evaluate.plan_steps_per_method
       - evaluate.promp_basis
       - evaluate.promp_ridge
       - online_opt

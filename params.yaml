@@ -192,7 +192,7 @@ dataset:                     # build_dataset stage (SPEC 5)
   interpolation: linear      # keeps the recorded reference inside the velocity/acceleration limits
   filter:                    # impact-aware filter of the successes (benchmarks/dataset_filter.py)
     max_rel_contact_ratio: 0.79  # relative contact speed / incoming speed
-    max_peak_force_n: 45.0
+    max_peak_force_n: 44.0
     min_trajectories: 2000       # fewer left: build_dataset stops
 
 manifold:                    # fit_manifold stage (SPEC 6): conditional autoencoder + geometry
@@ -262,14 +262,16 @@ online_opt:                  # the CasADi + IPOPT direct-transcription baseline 
   tol: 1.0e-4
 
 evaluate:                    # evaluate stage (SPEC 8): Table I on the test throws
-  estimate_steps: 8          # launch-state estimate: LS fit of the first 8+1 observations;
-                             # chosen on validation throws (benchmarks/validation_sweep.py)
-  estimate_steps_per_method:  # the best window per method in the same sweep; others: estimate_steps
-    ours_replan: 0
-    ours_replan_corrected: 0
-    nearest: 12
-    promp: 12
-    online_opt: 8
+  plan_steps: [0, 8, 16]     # a planning method queries its planner at these control steps, each
+                             # time on the LS launch-state fit of every observation so far: it starts
+                             # moving at launch and refines its reference twice; chosen on validation
+                             # throws (benchmarks/validation_sweep.py, best for ours)
+  plan_steps_per_method:      # the best schedule per method in the same sweep; others: plan_steps
+    ours_replan: [0]          # (and then every step until contact)
+    ours_replan_corrected: [0]
+    nearest: [12]
+    promp: [0, 8, 16, 24]
+    online_opt: [12]          # one IPOPT solve after a 12-step window
   methods: [baseline, ours, ours_refined, ours_stiff, ours_no_geo, ours_replan, ours_corrected,
             ours_replan_corrected, nearest, promp, online_opt]
   n_test_throws: 300         # the same seeded test throws as train.test_seed (never trained on)

@@ -56,7 +56,7 @@ def _part(part: str, workers: int, n_test: int, n_sens: int, out: Path) -> None:
         df = df.drop(columns="plan_latency_ms")
     else:
         methods = build_methods(P, root, ds, list(P.sensitivity.methods))
-        k = P.evaluate.estimate_steps
+        k = P.evaluate.plan_steps[-1]
         df = pd.concat(
             [
                 sensitivity.run_sensitivity(P, methods),

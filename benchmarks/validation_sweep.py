@@ -1,11 +1,12 @@
-"""Choose each planning method's launch-state estimate window on validation throws.
+"""Choose each planning method's query schedule (``evaluate.plan_steps``) on validation throws.
 
-The planning methods plan from a least-squares fit of the first ``estimate_steps`` + 1 object
-observations: more observations give a better launch-state estimate but a later start, which
-the controller then has to make up.  This sweeps the window for every planning method on
-validation throws with their own seed (never the test throws); ``evaluate.estimate_steps`` and
-``evaluate.estimate_steps_per_method`` hold the chosen values (the best window per method,
-the earliest on ties).  Usage: ``python benchmarks/validation_sweep.py [n_throws [methods]]``
+A planning method queries its planner at a list of control steps, each time on the
+least-squares launch-state fit of every object observation so far.  A late first query leaves
+the arm too little time; an early one plans from a noisy estimate, which later queries can
+refine.  This sweeps candidate schedules for every planning method on validation throws with
+their own seed (never the test throws); ``evaluate.plan_steps`` and
+``evaluate.plan_steps_per_method`` hold the chosen ones (the best schedule per method, the
+earliest listed on ties).  Usage: ``python benchmarks/validation_sweep.py [n_throws [methods]]``
 (``methods`` comma-separated: sweep only those and merge them into the existing results, so
 two processes can share the work); writes ``benchmarks/results/validation_sweep.json``.
 Uses the committed paper-profile artifacts.
@@ -26,15 +27,31 @@ from kinocatch.params import REPO_ROOT, load_params
 from kinocatch.world.episodes import episode_seeds, run_episodes
 
 SEED = VALIDATION_SEED
-STEPS = [0, 3, 5, 8, 12]
+# one query after a window of k steps, and starts at launch with later refinements
+SCHEDULES = [
+    [0],
+    [3],
+    [5],
+    [8],
+    [12],
+    [0, 8],
+    [0, 12],
+    [0, 8, 16],
+    [0, 8, 16, 24],
+    [0, 4, 8, 12, 16],
+]
 METHODS = ["ours", "ours_replan", "nearest", "promp", "online_opt"]
+ONE_QUERY = {"online_opt"}  # an IPOPT solve per query: only single-query schedules are swept
 
 
-def best_windows(out: dict) -> dict[str, int]:
-    """Per method, the window with the highest validation success (the earliest on ties)."""
-    steps = out["estimate_steps"]
+def schedules_of(name: str) -> list[list[int]]:
+    return [s for s in SCHEDULES if len(s) == 1] if name in ONE_QUERY else SCHEDULES
+
+
+def best_schedules(out: dict) -> dict[str, list[int]]:
+    """Per method, the schedule with the highest validation success (the earliest on ties)."""
     return {
-        m: steps[max(range(len(r)), key=lambda i: (r[i], -i))]
+        m: max(r, key=lambda row: (row["success_rate"], -r.index(row)))["plan_steps"]
         for m, r in out["success_rate"].items()
     }
 
@@ -45,26 +62,35 @@ def main(n: int = 100, methods: list[str] | None = None) -> dict:
     ds = kd.load(REPO_ROOT / "data" / "dataset.npz")
     seeds = episode_seeds(n, SEED)
     path = REPO_ROOT / "benchmarks" / "results" / "validation_sweep.json"
-    out = {"n_throws": n, "seed": SEED, "estimate_steps": STEPS, "success_rate": {}}
+    out = {"n_throws": n, "seed": SEED, "schedules": SCHEDULES, "success_rate": {}}
     for name in methods or METHODS:
         out["success_rate"][name] = []
-        for k in STEPS:
-            meth = build_methods(p, REPO_ROOT, ds, [name])[name]
-            meth.estimate_steps = k
-            df = run_episodes(p, meth, seeds, desc=f"{name} estimate_steps={k}")
-            out["success_rate"][name].append(float(df["success"].mean()))
+        for steps in schedules_of(name):
+            # through the params, so that a method rebuilt on a Ray worker has the schedule too
+            per_method = {**p.evaluate.plan_steps_per_method, name: steps}
+            ps = load_params(
+                profile="paper", overrides={"evaluate.plan_steps_per_method": per_method}
+            )
+            meth = build_methods(ps, REPO_ROOT, ds, [name])[name]
+            assert meth.plan_steps == steps
+            df = run_episodes(p, meth, seeds, desc=f"{name} plan_steps={steps}")
+            row = {"plan_steps": steps, "success_rate": float(df["success"].mean())}
+            out["success_rate"][name].append(row)
     if methods is not None and path.is_file():  # merge with the other methods' rows
         old = json.loads(path.read_text())
-        if old.get("n_throws") == n and old.get("estimate_steps") == STEPS:
+        if old.get("n_throws") == n and old.get("schedules") == SCHEDULES:
             for k, v in old["success_rate"].items():
                 if k in METHODS and k not in out["success_rate"]:
                     out["success_rate"][k] = v
     out["success_rate"] = {k: out["success_rate"][k] for k in METHODS if k in out["success_rate"]}
-    out["best_estimate_steps"] = best_windows(out)
-    print(f"estimate_steps: {STEPS} ({n} validation throws)")
+    out["best_plan_steps"] = best_schedules(out)
+    print(f"success (%) per plan_steps schedule ({n} validation throws)")
     for name, r in out["success_rate"].items():
-        print(f"{name:<12}", " ".join(f"{100 * v:5.1f}" for v in r))
-    print("best window per method:", out["best_estimate_steps"])
+        print(
+            f"{name:<12}",
+            "  ".join(f"{row['plan_steps']}: {100 * row['success_rate']:.1f}" for row in r),
+        )
+    print("best schedule per method:", out["best_plan_steps"])
     write_json(path, out)
     return out
 

@@ -20,6 +20,7 @@ from kinocatch.manifold.synthesis import Reference, velocity_frame
 from kinocatch.methods.registry import ReferenceMethod, build_methods
 from kinocatch.params import PLANNING_METHODS, load_params
 from kinocatch.report.tables import table1, to_latex, to_markdown
+from kinocatch.world.env import CatchEnv
 from kinocatch.world.episodes import episode_seeds, run_episodes
 from kinocatch.world.throws import ballistic_state
 
@@ -210,17 +211,48 @@ def test_tables_from_episode_frame():
     json.dumps(s)
 
 
-def test_estimate_window_per_method():
+def test_plan_steps_per_method():
     p = load_params(
         profile="ci",
         overrides={
-            "evaluate.estimate_steps": 3,
-            "evaluate.estimate_steps_per_method": {"promp": 8},
+            "evaluate.plan_steps": [0, 3],
+            "evaluate.plan_steps_per_method": {"promp": [8]},
         },
     )
-    assert ReferenceMethod("promp", p, planner=None).estimate_steps == 8
-    assert ReferenceMethod("ours", p, planner=None).estimate_steps == 3
-    assert ReferenceMethod("ours", p, planner=None, estimate_steps=0).estimate_steps == 0
+    assert ReferenceMethod("promp", p, planner=None).plan_steps == [8]
+    assert ReferenceMethod("ours", p, planner=None).plan_steps == [0, 3]
+    assert ReferenceMethod("ours", p, planner=None, plan_steps=[2]).plan_steps == [2]
+    with pytest.raises(ValueError, match="strictly increasing"):
+        ReferenceMethod("ours", p, planner=None, plan_steps=[4, 2])
+
+
+def test_reference_method_queries_at_its_plan_steps(params):
+    """The planner is asked at each listed step, on the launch fit of every observation so far,
+    the arm holds its start pose before the first, and nothing is asked after the last."""
+
+    calls = []
+
+    class Recording:
+        def synthesize(self, x0):
+            calls.append(len(meth._obs) - 1)
+            t = np.linspace(0.0, 1.0, 20)
+            q = np.tile(env.unwrapped.home_q, (20, 1))
+            z = np.zeros(1)
+            return Reference(q[None], np.zeros_like(q)[None], z + 0.6, t[None], z, z.astype(bool))
+
+    env = CatchEnv(params, variants=["sphere_smaller"])
+    meth = ReferenceMethod("ours", params, Recording(), plan_steps=[2, 5, 9])
+    obs, info = env.reset(seed=3)
+    meth.reset(env, obs, info)
+    q_start = env.data.qpos[env.scene.ix.arm_qpos].copy()
+    for k in range(12):
+        if k < 2:
+            assert not meth.planned
+        obs, *_ = meth.step(env, obs)
+        if k == 1:
+            np.testing.assert_allclose(env.q_target, q_start)  # held until the first query
+    assert calls == [2, 5, 9] and len(meth.plan_ms) == 1 and len(meth.replan_ms) == 2
+    env.close()
 
 
 def test_method_registry_matches_the_planning_method_names():
@@ -309,3 +341,13 @@ def test_a_failing_worker_stops_the_call_with_its_error(params):
 def test_an_in_memory_dataset_keeps_the_methods_in_process(artifacts):
     p, root, ds = artifacts  # built in memory: no file a worker could read
     assert build_methods(p, root, ds, ["ours"])["ours"].recipe is None
+
+
+def test_plan_schedules_are_the_validation_sweeps_choice():
+    """params.yaml's query schedules equal benchmarks/validation_sweep.py's best per method."""
+    from kinocatch.params import REPO_ROOT
+
+    best = json.loads((REPO_ROOT / "benchmarks/results/validation_sweep.json").read_text())
+    p = load_params(profile="paper")
+    for method, steps in best["best_plan_steps"].items():
+        assert p.evaluate.plan_steps_of(method) == steps, method

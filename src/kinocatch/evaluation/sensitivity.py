@@ -14,8 +14,8 @@ Two ways the error can last (both are run by the sensitivity stage):
 * ``persistent`` (the SPEC 9 analysis, ``bias_steps=None``): the estimator keeps the wrong launch
   state for the whole episode, like a calibration error: no later observation corrects it;
 * ``transient`` (``bias_steps=k``): only the first ``k`` + 1 object estimates (the launch
-  observation and the next ``k`` control steps, i.e. the launch-estimation window of the
-  planning methods when ``k = evaluate.estimate_steps``) are wrong; later ones are the
+  observation and the next ``k`` control steps, i.e. every estimate the plan-once methods use
+  when ``k`` is the last of ``evaluate.plan_steps``) are wrong; later ones are the
   ordinary noisy estimates.  A method that keeps observing can recover, one that plans once from
   the window cannot.
 """

@@ -2,9 +2,9 @@
 
 A method implements ``make_env(params, randomize, render_mode)``, ``reset(env, obs, info)``
 and ``step(env, obs) -> gymnasium step tuple``.  It sees only what a real system would see:
-the estimated initial object state is the first (noisy) observation ``obs[:6]``; the replanning
-method also sees the later observations.  To add a method, write such a class and put it in
-:data:`METHOD_BUILDERS`.
+the noisy, delayed object observations ``obs[:6]``, from which the planning methods fit the
+launch state at their query steps (``evaluate.plan_steps``), and the policy its features.  To
+add a method, write such a class and put it in :data:`METHOD_BUILDERS`.
 
 * ``baseline``: the RL policy executed directly (:class:`kinocatch.learn.policy.PolicyMethod`);
 * ``ours``, ``ours_no_geo``, ``ours_stiff``, ``ours_refined``, ``ours_replan``,
@@ -15,6 +15,7 @@ method also sees the later observations.  To add a method, write such a class an
 
 from __future__ import annotations
 
+import itertools
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -43,12 +44,13 @@ from kinocatch.world.throws import ballistic_state, fit_launch_state
 class ReferenceMethod:
     """Plan a reference from the estimated launch state, track it compliantly.
 
-    ``planner.synthesize(x0) -> Reference``.  The launch-state estimate is the least-squares
-    ballistic fit of the first ``estimate_steps`` + 1 observations (default: the method's entry
-    in ``evaluate.estimate_steps_per_method``, else ``evaluate.estimate_steps``; 0: the first
-    observation alone, planned at launch); until then the arm holds its start pose.  With
-    ``replan`` the fit is redone from all observations so far and the planner re-queried at
-    every control step until first contact (same time base: seconds since launch).
+    ``planner.synthesize(x0) -> Reference``.  The method queries its planner at the control
+    steps ``plan_steps`` (default: :meth:`~kinocatch.params.EvaluateParams.plan_steps_of` its
+    name), each time on the least-squares ballistic fit of every observation so far (step 0: the
+    first observation alone, at launch).  Until the first query the arm holds its start pose;
+    each later query replaces the reference (same time base: seconds since launch), and after
+    the last one the reference runs open loop.  With ``replan`` the planner is re-queried at
+    every control step after the first query, until first contact.
     """
 
     def __init__(
@@ -58,21 +60,34 @@ class ReferenceMethod:
         planner,
         stiff: bool = False,
         replan: bool = False,
-        estimate_steps: int | None = None,
+        plan_steps: list[int] | None = None,
     ):
         self.name, self.params, self.planner = name, params, planner
         self.ctrl = CompliantController(params.control, stiff=stiff)
         self.replan = replan
-        ev = params.evaluate
-        if estimate_steps is None:
-            estimate_steps = ev.estimate_steps_per_method.get(name, ev.estimate_steps)
-        self.estimate_steps = estimate_steps
-        self.replan_ms: list[float] = []
-        self.plan_ms: list[float] = []  # one per episode: the planning query
+        self.plan_steps = plan_steps  # validated by the setter
+        self.replan_ms: list[float] = []  # every query after the first
+        self.plan_ms: list[float] = []  # one per episode: the first planning query
         self.ood_flags: list[bool] = []
         self.recipe: Recipe | None = None  # set by build_methods (rebuilds it on a worker)
 
     log_attrs = ("plan_ms", "replan_ms", "ood_flags")  # per-episode logs (world.fanout)
+
+    @property
+    def plan_steps(self) -> list[int]:
+        return self._plan_steps
+
+    @plan_steps.setter
+    def plan_steps(self, steps: list[int] | None) -> None:
+        if steps is None:
+            steps = self.params.evaluate.plan_steps_of(self.name)
+        steps = [int(k) for k in steps]
+        if not steps or steps[0] < 0 or any(b <= a for a, b in itertools.pairwise(steps)):
+            raise ValueError(
+                f"{self.name}: plan_steps must be a non-empty, strictly increasing list of "
+                f"steps >= 0, got {steps}"
+            )
+        self._plan_steps = steps
 
     def make_env(self, params: Params, randomize: bool = True, render_mode: str | None = None):
         return CatchEnv(params, randomize=randomize, render_mode=render_mode)
@@ -88,7 +103,8 @@ class ReferenceMethod:
         self._t, self._obs = [base.data.time], [np.asarray(obs[:6], dtype=float)]
         self._q_start = base.data.qpos[base.scene.ix.arm_qpos].copy()
         self.planned = False
-        if self.estimate_steps == 0:
+        self._later = set(self.plan_steps[1:])
+        if self.plan_steps[0] == 0:
             self._start(base, self._obs[0])
 
     def _start(self, base, x0: np.ndarray) -> None:
@@ -99,21 +115,25 @@ class ReferenceMethod:
         self.ctrl.reset(base, ref.times[0], ref.q[0], ref.qd[0], ref.t_c[0])
         self.planned = True
 
+    def _requery(self, base) -> None:
+        t0 = time.perf_counter()
+        ref = self._plan(base, self._estimate(base))
+        self.ctrl.set_reference(ref.times[0], ref.q[0], ref.qd[0], ref.t_c[0])
+        self.replan_ms.append((time.perf_counter() - t0) * 1e3)
+
     def step(self, env, obs: np.ndarray):
         base = env.unwrapped
         if base.steps > 0:
             self._t.append(base.data.time)
             self._obs.append(np.asarray(obs[:6], dtype=float))
+        k = len(self._obs) - 1  # observations after the launch one
         if not self.planned:
-            if len(self._obs) > self.estimate_steps:
+            if k >= self.plan_steps[0]:
                 self._start(base, self._estimate(base))
             else:  # still estimating the launch state: hold the start pose, hand pre-shaped
                 return base.step_command(self._q_start, self.params.control.preshape_synergy)
-        elif self.replan and base.rec.first_contact_t is None:
-            t0 = time.perf_counter()
-            ref = self.planner.synthesize(self._estimate(base))
-            self.ctrl.set_reference(ref.times[0], ref.q[0], ref.qd[0], ref.t_c[0])
-            self.replan_ms.append((time.perf_counter() - t0) * 1e3)
+        elif base.rec.first_contact_t is None and (self.replan or k in self._later):
+            self._requery(base)
         return self.ctrl.step(base, obs[:6])
 
 

@@ -3,6 +3,7 @@ online-optimization baseline, evaluation and sensitivity (SPEC 4-9)."""
 
 from __future__ import annotations
 
+import itertools
 from typing import Annotated, Literal
 
 from pydantic import Field, model_validator
@@ -183,8 +184,11 @@ class OnlineOptParams(_Strict):
 
 class EvaluateParams(_Strict):
     methods: list[str]
-    estimate_steps: NonNegInt
-    estimate_steps_per_method: dict[str, NonNegInt]
+    # control steps at which a planning method queries its planner on the launch-state fit of
+    # every observation so far (the arm holds its start pose until the first; open loop after
+    # the last, unless the method re-plans every step)
+    plan_steps: list[NonNegInt]
+    plan_steps_per_method: dict[str, list[NonNegInt]]
     n_test_throws: PosInt
     test_seed: NonNegInt
     n_bootstrap: PosInt
@@ -203,13 +207,24 @@ class EvaluateParams(_Strict):
 
     @model_validator(mode="after")
     def _check(self):
-        unknown = sorted(set(self.estimate_steps_per_method) - set(PLANNING_METHODS))
+        unknown = sorted(set(self.plan_steps_per_method) - set(PLANNING_METHODS))
         if unknown:
             raise ValueError(
-                f"evaluate.estimate_steps_per_method: {unknown} are not planning methods "
+                f"evaluate.plan_steps_per_method: {unknown} are not planning methods "
                 f"(known: {list(PLANNING_METHODS)})"
             )
+        schedules = {"evaluate.plan_steps": self.plan_steps}
+        schedules |= {
+            f"evaluate.plan_steps_per_method.{k}": v for k, v in self.plan_steps_per_method.items()
+        }
+        for key, steps in schedules.items():
+            if not steps or any(b <= a for a, b in itertools.pairwise(steps)):
+                raise ValueError(f"{key}: need a non-empty, strictly increasing list, got {steps}")
         return self
+
+    def plan_steps_of(self, method: str) -> list[int]:
+        """``method``'s query steps: its ``plan_steps_per_method`` entry, else ``plan_steps``."""
+        return list(self.plan_steps_per_method.get(method, self.plan_steps))
 
 
 class SensitivityParams(_Strict):
