@@ -133,7 +133,9 @@ scripted:
   contact_palm_speed_m_s: 1.75   # the give: palm speed along the object's direction at t_c
   joint_speed_fraction: 0.95     # joint velocities of that motion within this x the limit
   give_damping: 0.1              # damped least squares for that joint velocity
-  approach_time_s: 0.3           # Hermite segment that accelerates the palm into the give
+  approach_time_s: 0.3           # Hermite segment that accelerates the palm into the give,
+  give_lead_s: 0.05              # ... ending this long before t_c at the give's velocity
+  servo_lead_s: 0.02             # reference commanded this far ahead (the servos lag it)
   cushion_time_s: 0.3            # ... and the one that brings it to rest after contact
   min_catch_time_s: 0.5
   fingers_down: true
@@ -191,8 +193,8 @@ dataset:                     # build_dataset stage (SPEC 5)
   retime_tol_rad: 0.01
   interpolation: linear      # keeps the recorded reference inside the velocity/acceleration limits
   filter:                    # impact-aware filter of the successes (benchmarks/dataset_filter.py)
-    max_rel_contact_ratio: 0.79  # relative contact speed / incoming speed
-    max_peak_force_n: 44.0
+    max_rel_contact_ratio: 0.76  # relative contact speed / incoming speed
+    max_peak_force_n: 42.0
     min_trajectories: 2000       # fewer left: build_dataset stops
 
 manifold:                    # fit_manifold stage (SPEC 6): conditional autoencoder + geometry
@@ -262,15 +264,15 @@ online_opt:                  # the CasADi + IPOPT direct-transcription baseline 
   tol: 1.0e-4
 
 evaluate:                    # evaluate stage (SPEC 8): Table I on the test throws
-  plan_steps: [0, 8, 16]     # a planning method queries its planner at these control steps, each
-                             # time on the LS launch-state fit of every observation so far: it starts
-                             # moving at launch and refines its reference twice; chosen on validation
-                             # throws (benchmarks/validation_sweep.py, best for ours)
+  plan_steps: [0, 4, 8, 12, 16]  # a planning method queries its planner at these control steps,
+                             # each time on the LS launch-state fit of every observation so far: it
+                             # starts moving at launch and refines its reference as the fit improves;
+                             # chosen on validation throws (benchmarks/validation_sweep.py, best for ours)
   plan_steps_per_method:      # the best schedule per method in the same sweep; others: plan_steps
     ours_replan: [0]          # (and then every step until contact)
     ours_replan_corrected: [0]
-    nearest: [12]
-    promp: [0, 8, 16, 24]
+    nearest: [0, 8, 16]
+    promp: [0, 8, 16]
     online_opt: [12]          # one IPOPT solve after a 12-step window
   methods: [baseline, ours, ours_refined, ours_stiff, ours_no_geo, ours_replan, ours_corrected,
             ours_replan_corrected, nearest, promp, online_opt]

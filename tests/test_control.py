@@ -153,3 +153,23 @@ def test_scripted_catcher_gives_at_contact(params):
     assert m["rel_contact_speed_m_s"] < 0.9 * m["incoming_speed_m_s"]
     assert info["plan"]["palm_speed_planned_m_s"] > 0.5 * params.scripted.contact_palm_speed_m_s
     env.close()
+
+
+def test_scripted_reference_reaches_the_give_velocity_before_t_c(params):
+    """From give_lead_s before t_c the reference moves at the give's joint velocity through
+    the catch pose; the whole reference is read servo_lead_s ahead of the control clock."""
+    from kinocatch.world.scripted import ScriptedCatcher
+
+    env = CatchEnv(params, variants=["sphere_larger"], randomize=False)
+    _, info = env.reset(seed=3)
+    c = ScriptedCatcher(params.scripted)
+    plan = c.reset(env, info["x0"])
+    s = params.scripted
+    v = c.give_velocity()
+    for t in (plan["t_c"] - s.give_lead_s + 1e-3, plan["t_c"] - 0.5 * s.give_lead_s):
+        q, qd = c._reference(env, t - s.servo_lead_s)  # no contact yet: still approaching
+        np.testing.assert_allclose(qd, v, atol=1e-9)
+        np.testing.assert_allclose(q, plan["q_c"] + (t - plan["t_c"]) * v, atol=1e-9)
+    q, qd = c._reference(env, plan["t_c"] - s.servo_lead_s)
+    np.testing.assert_allclose(q, plan["q_c"], atol=1e-9)
+    env.close()

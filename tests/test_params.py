@@ -36,6 +36,8 @@ def test_env_variable_selects_profile(monkeypatch):
         ("dataset.filter.max_rel_contact_ratio", 0.0, "dataset.filter.max_rel_contact_ratio"),
         ("dataset.filter.max_peak_force_n", -5.0, "dataset.filter.max_peak_force_n"),
         ("scripted.contact_palm_speed_m_s", -1.0, "scripted.contact_palm_speed_m_s"),
+        ("scripted.give_lead_s", 0.5, "scripted.give_lead_s"),
+        ("scripted.servo_lead_s", -0.01, "scripted.servo_lead_s"),
     ],
 )
 def test_bad_values_name_the_key(key, value, fragment):

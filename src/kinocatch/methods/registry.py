@@ -68,7 +68,7 @@ class ReferenceMethod:
         self.plan_steps = plan_steps  # validated by the setter
         self.replan_ms: list[float] = []  # every query after the first
         self.plan_ms: list[float] = []  # one per episode: the first planning query
-        self.ood_flags: list[bool] = []
+        self.ood_flags: list[bool] = []  # per episode: the last query's state was out of dist.
         self.recipe: Recipe | None = None  # set by build_methods (rebuilds it on a worker)
 
     log_attrs = ("plan_ms", "replan_ms", "ood_flags")  # per-episode logs (world.fanout)
@@ -120,6 +120,7 @@ class ReferenceMethod:
         ref = self._plan(base, self._estimate(base))
         self.ctrl.set_reference(ref.times[0], ref.q[0], ref.qd[0], ref.t_c[0])
         self.replan_ms.append((time.perf_counter() - t0) * 1e3)
+        self.ood_flags[-1] = bool(ref.out_of_distribution[0])  # the reference that runs
 
     def step(self, env, obs: np.ndarray):
         base = env.unwrapped

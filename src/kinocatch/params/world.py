@@ -240,10 +240,21 @@ class ScriptedParams(_Strict):
     joint_speed_fraction: Prob  # of the joint velocity limit, for that motion
     give_damping: PosFloat  # damped least squares of that joint velocity
     approach_time_s: PosFloat
+    give_lead_s: NonNegFloat  # the approach ends this long before t_c, at the give's velocity
+    servo_lead_s: NonNegFloat  # the reference is commanded this far ahead of the control clock
     cushion_time_s: PosFloat
     min_catch_time_s: PosFloat
     fingers_down: bool
     aim_offset_m: float
+
+    @model_validator(mode="after")
+    def _check_leads(self):
+        if self.give_lead_s >= self.approach_time_s:
+            raise ValueError(
+                f"scripted.give_lead_s ({self.give_lead_s}) must be shorter than "
+                f"scripted.approach_time_s ({self.approach_time_s})"
+            )
+        return self
 
 
 class EnvCheckParams(_Strict):

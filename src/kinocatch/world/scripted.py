@@ -13,8 +13,11 @@ learned methods.  It sees the initial object state it is given, plans once and r
    speed; the first impact peak scales with it).  The joint velocity at the catch pose comes
    from the palm's position Jacobian by damped least squares, with joints that would exceed the
    velocity limit saturated and the rest re-solved (the palm's orientation is left free);
-4. the approach is a cubic Hermite segment in joint space over ``approach_time_s``, from
-   wherever the joint target is when it starts to (q_c, qdot_c) at t_c;
+4. the approach is a cubic Hermite segment in joint space from wherever the joint target is
+   ``approach_time_s`` before t_c to the give's joint velocity ``give_lead_s`` before t_c; from
+   there the target moves at that velocity through (q_c, qdot_c) at t_c, so the palm is at full
+   speed when contact comes early.  The whole reference is commanded ``servo_lead_s`` ahead of
+   the control clock, which makes up for the servos' tracking lag;
 5. from first contact (or t_c) a second Hermite segment brings the arm to rest over
    ``cushion_time_s``, the cushion: the palm decelerates the object over about
    ``contact_palm_speed_m_s * cushion_time_s / 2``.  :attr:`ScriptedCatcher.speed` (default
@@ -162,17 +165,22 @@ class ScriptedCatcher:
 
     def _reference(self, env: CatchEnv, t: float) -> tuple[np.ndarray, np.ndarray]:
         c, plan = self.cfg, self.plan
+        t = t + c.servo_lead_s  # the servos lag their target: command it that much ahead
         if self.t_start_cushion is None:
             t_c = plan["t_c"]
+            t1 = t_c - c.give_lead_s  # from here the target moves at the give's velocity
             if t < t_c - c.approach_time_s:
                 return plan["q_pre"], np.zeros(7)
+            v = self.give_velocity()
+            if t >= t1 and c.give_lead_s > 0:
+                return plan["q_c"] + (t - t_c) * v, v
             if self._approach_start is None:
                 # start from the joint target as it is now (on time or late), at least a few
-                # control steps before t_c
-                t0 = min(t, t_c - 2 * env.dt)
+                # control steps before the give
+                t0 = min(t, t1 - 2 * env.dt)
                 self._approach_start = (t0, env.q_target.copy(), env.qd_ref.copy())
             t0, q0, v0 = self._approach_start
-            end = (t_c, plan["q_c"], self.give_velocity())
+            end = (t1, plan["q_c"] - c.give_lead_s * v, v)
         else:
             if self._cushion_start is None:
                 q_rest = plan["q_c"] + 0.5 * c.cushion_time_s * self.give_velocity()
