@@ -73,7 +73,7 @@ def main(n: int = 100, methods: list[str] | None = None) -> dict:
             )
             meth = build_methods(ps, REPO_ROOT, ds, [name])[name]
             assert meth.plan_steps == steps
-            df = run_episodes(p, meth, seeds, desc=f"{name} plan_steps={steps}")
+            df = run_episodes(ps, meth, seeds, desc=f"{name} plan_steps={steps}")
             row = {"plan_steps": steps, "success_rate": float(df["success"].mean())}
             out["success_rate"][name].append(row)
     if methods is not None and path.is_file():  # merge with the other methods' rows

@@ -15,7 +15,6 @@ add a method, write such a class and put it in :data:`METHOD_BUILDERS`.
 
 from __future__ import annotations
 
-import itertools
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -34,6 +33,7 @@ from kinocatch.manifold.synthesis import Synthesizer, velocity_frame
 from kinocatch.methods.baselines import ConditionalProMP, NearestTrajectory
 from kinocatch.methods.online_opt import OnlineOptPlanner
 from kinocatch.params import Params
+from kinocatch.params.stages import is_schedule
 from kinocatch.world.assets import SceneIndex
 from kinocatch.world.control import CompliantController
 from kinocatch.world.env import CatchEnv
@@ -82,12 +82,13 @@ class ReferenceMethod:
         if steps is None:
             steps = self.params.evaluate.plan_steps_of(self.name)
         steps = [int(k) for k in steps]
-        if not steps or steps[0] < 0 or any(b <= a for a, b in itertools.pairwise(steps)):
+        if not is_schedule(steps):
             raise ValueError(
                 f"{self.name}: plan_steps must be a non-empty, strictly increasing list of "
                 f"steps >= 0, got {steps}"
             )
         self._plan_steps = steps
+        self._later = set(steps[1:])  # the refining queries
 
     def make_env(self, params: Params, randomize: bool = True, render_mode: str | None = None):
         return CatchEnv(params, randomize=randomize, render_mode=render_mode)
@@ -103,7 +104,6 @@ class ReferenceMethod:
         self._t, self._obs = [base.data.time], [np.asarray(obs[:6], dtype=float)]
         self._q_start = base.data.qpos[base.scene.ix.arm_qpos].copy()
         self.planned = False
-        self._later = set(self.plan_steps[1:])
         if self.plan_steps[0] == 0:
             self._start(base, self._obs[0])
 

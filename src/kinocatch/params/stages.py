@@ -182,6 +182,11 @@ class OnlineOptParams(_Strict):
     tol: PosFloat
 
 
+def is_schedule(steps: list[int]) -> bool:
+    """A query schedule: a non-empty, strictly increasing list of control steps >= 0."""
+    return bool(steps) and steps[0] >= 0 and all(b > a for a, b in itertools.pairwise(steps))
+
+
 class EvaluateParams(_Strict):
     methods: list[str]
     # control steps at which a planning method queries its planner on the launch-state fit of
@@ -218,7 +223,7 @@ class EvaluateParams(_Strict):
             f"evaluate.plan_steps_per_method.{k}": v for k, v in self.plan_steps_per_method.items()
         }
         for key, steps in schedules.items():
-            if not steps or any(b <= a for a, b in itertools.pairwise(steps)):
+            if not is_schedule(steps):
                 raise ValueError(f"{key}: need a non-empty, strictly increasing list, got {steps}")
         return self
 

@@ -15,6 +15,7 @@ import mujoco
 import numpy as np
 
 from kinocatch.params import ControlRandomization, DynamicsRandomization, ObservationRandomization
+from kinocatch.world.throws import ballistic_state
 
 # --------------------------------------------------------------------------------------------
 # dynamics
@@ -184,18 +185,14 @@ class ObservationRandomizer:
         # t = 0 whose measurement is ``vision_delay`` steps old), never ahead of the object.
         n = draw.vision_delay + 1
         self.obj_buf: deque = deque(
-            [self._ballistic(obj, -(n - k) * self.dt) for k in range(n)], maxlen=n
+            [ballistic_state(obj, -(n - k) * self.dt, self.g) for k in range(n)], maxlen=n
         )
         self.step_count = 0
         # the initial estimate: a (noisy) reading of the state one step before launch, which the
         # reset's reading propagates to t = 0
-        self.estimate = self._noisy_obj(self._ballistic(obj, -self.dt))
+        self.estimate = self._noisy_obj(ballistic_state(obj, -self.dt, self.g))
         self.estimate_age = 0.0
         return draw
-
-    def _ballistic(self, obj: np.ndarray, t: float) -> np.ndarray:
-        """The drag-free object state ``t`` seconds from ``obj`` (negative: in the past)."""
-        return np.concatenate([obj[:3] + obj[3:] * t + self._half_g * t * t, obj[3:] + self.g * t])
 
     def _noisy_obj(self, obj: np.ndarray) -> np.ndarray:
         if not self.cfg.enabled:

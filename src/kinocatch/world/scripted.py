@@ -172,7 +172,7 @@ class ScriptedCatcher:
             if t < t_c - c.approach_time_s:
                 return plan["q_pre"], np.zeros(7)
             v = self.give_velocity()
-            if t >= t1 and c.give_lead_s > 0:
+            if t >= t1:
                 return plan["q_c"] + (t - t_c) * v, v
             if self._approach_start is None:
                 # start from the joint target as it is now (on time or late), at least a few
