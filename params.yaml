@@ -218,6 +218,9 @@ manifold:                    # fit_manifold stage (SPEC 6): conditional autoenco
   l_dyn: 1.0                 # l2
   l_geo: 0.1                 # l3 (0 in the no_geo variant)
   l_tan: 0.1                 # l4 (0 in the no_geo variant)
+  w_palm: 0.0                # palm-position term: the decoded palm near the catch against the data's
+  palm_window: [-4, 3]       #   at these samples around the catch sample (h_pre - 1), inclusive
+  palm_scale_m: 0.01         #   errors in units of this (m)
   n_neighbors: 5             # kNN pairs in (xi, c) for L_geo / L_tan
   pairs_per_batch: 64
   geo_segments: 4            # K

@@ -56,7 +56,7 @@ def _part(part: str, workers: int, n_test: int, n_sens: int, out: Path) -> None:
         df = df.drop(columns="plan_latency_ms")
     else:
         methods = build_methods(P, root, ds, list(P.sensitivity.methods))
-        k = P.evaluate.plan_steps[-1]
+        k = sensitivity.transient_steps(P)
         df = pd.concat(
             [
                 sensitivity.run_sensitivity(P, methods),

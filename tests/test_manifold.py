@@ -9,7 +9,7 @@ from kinocatch.manifold import geometry
 from kinocatch.manifold.dataset import Dataset, grid_params, time_grid
 from kinocatch.manifold.fit import fit, split_indices
 from kinocatch.manifold.limits import limit_violations, project_limits, project_limits_time_major
-from kinocatch.manifold.losses import loss_dyn, loss_tan, segment_length, w_sqnorm
+from kinocatch.manifold.losses import loss_dyn, loss_palm, loss_tan, segment_length, w_sqnorm
 from kinocatch.manifold.model import (
     CondAutoencoder,
     Limits,
@@ -306,3 +306,35 @@ def test_synthesis_from_a_given_latent(fitted):
         syn.synthesize(c, z=zm[:2])
     with pytest.raises(ValueError, match="latent contains NaN"):
         syn.synthesize(c[0], z=np.full(zm.shape[1], np.nan))
+
+
+def toy_fk(q):
+    """A differentiable stand-in for the arm kinematics: the 'palm' is a nonlinear map of q."""
+    return torch.stack(
+        [q[..., 0] + torch.sin(q[..., 1]), q[..., 2] * q[..., 3], q[..., 4]], -1
+    ), None
+
+
+def test_loss_palm_is_zero_on_the_data_and_counts_metres_in_its_scale():
+    q = torch.randn(5, 12, 7, dtype=torch.float64)
+    ks = torch.arange(6, 9)
+    palm, _ = toy_fk(q[:, ks])
+    assert float(loss_palm(toy_fk, q, palm, ks, 0.01)) == 0.0
+    shifted = palm + torch.tensor([0.02, 0.0, 0.0], dtype=torch.float64)
+    assert float(loss_palm(toy_fk, q, shifted, ks, 0.01)) == pytest.approx(4.0)
+
+
+def test_palm_term_trains_and_its_bad_settings_are_named(cfg):
+    ds = synthetic_dataset()
+    tr, va, _ = split_indices(len(ds), 0.15, 0.15, 0)
+    on = cfg.model_copy(update={"w_palm": 0.1, "palm_window": (-2, 1), "epochs": 15})
+    _, hist = fit(ds, on, LIM, tr, va, use_geo=False, seed=0, progress=False, fk=toy_fk)
+    assert hist[-1]["train_palm"] < hist[0]["train_palm"]
+    with pytest.raises(ValueError, match="needs the arm kinematics"):
+        fit(ds, on, LIM, tr, va, use_geo=False, seed=0, progress=False)
+    wide = on.model_copy(update={"palm_window": (-2, H_POST + 1)})
+    with pytest.raises(ValueError, match="palm_window"):
+        fit(ds, wide, LIM, tr, va, use_geo=False, seed=0, progress=False, fk=toy_fk)
+    off = cfg.model_copy(update={"epochs": 2})
+    _, hist = fit(ds, off, LIM, tr, va, use_geo=False, seed=0, progress=False)
+    assert "train_palm" not in hist[-1]

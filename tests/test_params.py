@@ -38,6 +38,9 @@ def test_env_variable_selects_profile(monkeypatch):
         ("scripted.contact_palm_speed_m_s", -1.0, "scripted.contact_palm_speed_m_s"),
         ("scripted.give_lead_s", 0.5, "scripted.give_lead_s"),
         ("scripted.servo_lead_s", -0.01, "scripted.servo_lead_s"),
+        ("manifold.palm_window", [1, 3], "manifold.palm_window"),
+        ("manifold.w_palm", -0.1, "manifold.w_palm"),
+        ("manifold.palm_scale_m", 0.0, "manifold.palm_scale_m"),
     ],
 )
 def test_bad_values_name_the_key(key, value, fragment):

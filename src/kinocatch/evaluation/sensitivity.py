@@ -65,6 +65,12 @@ class PerturbedPerception(gym.Wrapper):
         return self.env.reset(seed=seed, options=options)
 
 
+def transient_steps(params: Params) -> int:
+    """``bias_steps`` of the transient analysis: the launch-estimation window, i.e. the last of
+    ``evaluate.plan_steps`` (every estimate a plan-once method with that schedule uses)."""
+    return int(params.evaluate.plan_steps[-1])
+
+
 def run_sensitivity(
     params: Params, methods: dict, progress: bool = True, bias_steps: int | None = None
 ) -> pd.DataFrame:

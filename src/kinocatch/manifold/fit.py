@@ -10,7 +10,14 @@ from tqdm.auto import tqdm
 
 from kinocatch.manifold.dataset import Dataset, time_grid
 from kinocatch.manifold.limits import limit_violations, project_limits
-from kinocatch.manifold.losses import loss_dyn, loss_geo, loss_rec, loss_smooth, loss_tan
+from kinocatch.manifold.losses import (
+    loss_dyn,
+    loss_geo,
+    loss_palm,
+    loss_rec,
+    loss_smooth,
+    loss_tan,
+)
 from kinocatch.manifold.model import (
     CondAutoencoder,
     Limits,
@@ -46,6 +53,28 @@ def knn_pairs(xin: np.ndarray, cn: np.ndarray, k: int) -> np.ndarray:
     return np.stack([i, nn_idx.reshape(-1)], axis=1)
 
 
+def palm_targets(ds: Dataset, cfg: ManifoldParams, fk) -> tuple[torch.Tensor, torch.Tensor | None]:
+    """The samples of the palm term (``cfg.palm_window`` around the catch sample) and the data's
+    palm positions there (N, W, 3); ``None`` positions when the term is off (``w_palm`` = 0).
+    """
+    lo, hi = cfg.palm_window
+    k_c = ds.horizon_pre - 1
+    if not (0 <= k_c + lo and k_c + hi < ds.horizon):
+        raise ValueError(
+            f"manifold.palm_window {list(cfg.palm_window)} reaches outside the {ds.horizon} "
+            f"samples of a trajectory (catch sample {k_c})"
+        )
+    ks = torch.arange(k_c + lo, k_c + hi + 1)
+    if cfg.w_palm == 0:
+        return ks, None
+    if fk is None:
+        raise ValueError("manifold.w_palm > 0 needs the arm kinematics: pass fit(..., fk=ArmFK)")
+    q, _ = ds.q_qd()
+    with torch.no_grad():
+        palm, _ = fk(torch.as_tensor(q[:, ks.numpy()].astype(np.float64)))
+    return ks, palm
+
+
 def fit(
     ds: Dataset,
     cfg: ManifoldParams,
@@ -55,11 +84,14 @@ def fit(
     use_geo: bool,
     seed: int,
     progress: bool = True,
+    fk=None,
 ) -> tuple[ManifoldModel, list[dict]]:
     """Fit the conditional autoencoder; ``use_geo=False`` is the ``no_geo`` ablation (l3=l4=0).
 
-    Keeps the weights with the lowest validation generation loss.  Returns the model and the
-    per-epoch history.
+    ``fk``: the arm's differentiable kinematics (:class:`~kinocatch.manifold.fk_torch.ArmFK`),
+    needed when ``cfg.w_palm`` > 0 (the palm-position term near the catch).  Keeps the weights
+    with the lowest validation score (generation + reconstruction + weighted palm term).
+    Returns the model and the per-epoch history.
     """
     torch.manual_seed(seed)
     rng = np.random.default_rng(seed)
@@ -103,6 +135,7 @@ def fit(
     pairs = knn_pairs(X[train_idx].numpy(), C[train_idx].numpy(), cfg.n_neighbors)
     pairs = train_idx[pairs] if len(pairs) else pairs
     l3 = cfg.l_geo if use_geo else 0.0
+    ks, palm_data = palm_targets(ds, cfg, fk)
     l4 = cfg.l_tan if use_geo else 0.0
     opt = torch.optim.Adam(net.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     n_batches = max(1, int(np.ceil(len(train_idx) / cfg.batch_size)))
@@ -127,6 +160,9 @@ def fit(
         )
         out["smooth"] = loss_smooth(model.split(torch.cat([xi_hat, xi_gen]))[0])
         out["dyn"] = loss_dyn(q_r, qd_r, dt, lim, qd_scale)
+        if palm_data is not None:
+            pd_ = palm_data[idx]
+            out["palm"] = loss_palm(fk, q_r, torch.cat([pd_, pd_]), ks, cfg.palm_scale_m)
         if pair_idx is not None and len(pair_idx) and (l3 > 0 or l4 > 0):
             a, b = pair_idx[:, 0], pair_idx[:, 1]
             if l3 > 0:
@@ -145,6 +181,7 @@ def fit(
             + cfg.l_dyn * t["dyn"]
             + l3 * t.get("geo", torch.zeros((), dtype=f64))
             + l4 * t.get("tan", torch.zeros((), dtype=f64))
+            + cfg.w_palm * t.get("palm", torch.zeros((), dtype=f64))
         )
 
     history: list[dict] = []
@@ -175,7 +212,7 @@ def fit(
         row = {"epoch": epoch, **{f"train_{k}": v for k, v in sums.items()}}
         row.update({f"val_{k}": float(v) for k, v in vt.items()})
         history.append(row)
-        score = row["val_gen"] + row["val_rec"]
+        score = row["val_gen"] + row["val_rec"] + cfg.w_palm * row.get("val_palm", 0.0)
         if score < best:
             best = score
             best_state = {k: v.clone() for k, v in net.state_dict().items()}
@@ -186,8 +223,10 @@ def fit(
     return model, history
 
 
-def heldout_metrics(model: ManifoldModel, ds: Dataset, idx: np.ndarray) -> dict:
-    """Reconstruction and generation RMSE per channel, t_c error and limit-violation rates."""
+def heldout_metrics(model: ManifoldModel, ds: Dataset, idx: np.ndarray, fk=None) -> dict:
+    """Reconstruction and generation RMSE per channel, t_c error and limit-violation rates;
+    with the arm kinematics ``fk``, also the mean palm-position error at the catch sample (m).
+    """
     xi, cond = ds.xi[idx].astype(np.float64), ds.cond[idx]
     q, qd = model.split(torch.as_tensor(xi))
     q, qd = q.numpy(), qd.numpy()
@@ -205,6 +244,12 @@ def heldout_metrics(model: ManifoldModel, ds: Dataset, idx: np.ndarray) -> dict:
             np.mean((qdh - qd) ** 2, axis=(0, 1))
         ).tolist()
         out[f"{name}_tc_mae_s"] = float(np.mean(np.abs(tch - ds.t_c[idx])))
+        if fk is not None and len(idx):
+            k_c = ds.horizon_pre - 1
+            with torch.no_grad():
+                p_hat, _ = fk(torch.as_tensor(qh[:, k_c]))
+                p_dat, _ = fk(torch.as_tensor(q[:, k_c]))
+            out[f"{name}_palm_error_tc_m"] = float((p_hat - p_dat).norm(dim=-1).mean())
         times = np.stack([time_grid(max(t, 0.05), grid_cfg) for t in tch])
         v = limit_violations(qh, qdh, times, model.lim)
         out[f"{name}_raw_limit_violation_rate"] = float(v["any"].mean()) if len(idx) else 0.0

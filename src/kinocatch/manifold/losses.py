@@ -87,3 +87,16 @@ def loss_tan(model: CondAutoencoder, xi_i, c_i, xi_j, c_j, w: torch.Tensor) -> t
     z_i, z_j = model.encode(xi_i, c_i), model.encode(xi_j, c_j)
     _, jz = torch.func.jvp(lambda z: model.decode(z, c_i)[0], (z_i,), (z_j - z_i,))
     return w_sqnorm((xi_j - xi_i) - jz, w).mean()
+
+
+def loss_palm(fk, q: torch.Tensor, palm: torch.Tensor, ks: torch.Tensor, scale: float):
+    """L_palm: mean squared palm-position error at samples ``ks``, in units of ``scale`` (m).
+
+    ``q`` (B, H, 7) raw-unit decoded joint positions, ``palm`` (B, len(ks), 3) the data's palm
+    positions at the same samples, ``fk`` the differentiable arm kinematics
+    (:class:`~kinocatch.manifold.fk_torch.ArmFK`).  Joint-space errors that cancel at the palm
+    cost nothing here; the few centimetres a joint-space fit leaves at the catch are what the
+    term removes.
+    """
+    p, _ = fk(q[:, ks])
+    return ((p - palm) / scale).pow(2).sum(-1).mean()

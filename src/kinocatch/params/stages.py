@@ -107,6 +107,9 @@ class ManifoldParams(_Strict):
     l_dyn: NonNegFloat
     l_geo: NonNegFloat
     l_tan: NonNegFloat
+    w_palm: NonNegFloat = 0.0
+    palm_window: tuple[int, int] = (0, 0)
+    palm_scale_m: PosFloat = 0.01
     n_neighbors: PosInt
     pairs_per_batch: PosInt
     geo_segments: Annotated[int, Field(ge=1, le=64)]
@@ -127,6 +130,16 @@ class ManifoldParams(_Strict):
     correct_ik_iters: PosInt
     correct_ik_damping: PosFloat
     correct_rest_weight: NonNegFloat
+
+    @model_validator(mode="after")
+    def _check(self):
+        lo, hi = self.palm_window
+        if not lo <= 0 <= hi:
+            raise ValueError(
+                f"manifold.palm_window must be [before, after] with before <= 0 <= after "
+                f"(samples around the catch sample), got {list(self.palm_window)}"
+            )
+        return self
 
 
 # --------------------------------------------------------------------------------------------
