@@ -221,6 +221,7 @@ stages:
       - src/kinocatch/manifold/__init__.py
       - src/kinocatch/manifold/dataset.py
       - src/kinocatch/manifold/fit.py
+      - src/kinocatch/manifold/fk_torch.py
       - src/kinocatch/manifold/geometry.py
       - src/kinocatch/manifold/limits.py
       - src/kinocatch/manifold/losses.py

@@ -218,8 +218,8 @@ manifold:                    # fit_manifold stage (SPEC 6): conditional autoenco
   l_dyn: 1.0                 # l2
   l_geo: 0.1                 # l3 (0 in the no_geo variant)
   l_tan: 0.1                 # l4 (0 in the no_geo variant)
-  w_palm: 0.0                # palm-position term: the decoded palm near the catch against the data's
-  palm_window: [-4, 3]       #   at these samples around the catch sample (h_pre - 1), inclusive
+  w_palm: 0.1                # palm-position term: the decoded palm near the catch against the data's
+  palm_window: [-10, 3]      #   at these samples around the catch sample (h_pre - 1), inclusive
   palm_scale_m: 0.01         #   errors in units of this (m)
   n_neighbors: 5             # kNN pairs in (xi, c) for L_geo / L_tan
   pairs_per_batch: 64
@@ -267,15 +267,13 @@ online_opt:                  # the CasADi + IPOPT direct-transcription baseline 
   tol: 1.0e-4
 
 evaluate:                    # evaluate stage (SPEC 8): Table I on the test throws
-  plan_steps: [0, 4, 8, 12, 16]  # a planning method queries its planner at these control steps,
+  plan_steps: [0, 4, 8, 12, 16, 20, 24]  # a planning method queries its planner at these control steps,
                              # each time on the LS launch-state fit of every observation so far: it
                              # starts moving at launch and refines its reference as the fit improves;
-                             # chosen on validation throws (benchmarks/validation_sweep.py, best for ours)
+                             # chosen on validation throws (benchmarks/validation_sweep.py; best for ours, nearest, promp)
   plan_steps_per_method:      # the best schedule per method in the same sweep; others: plan_steps
     ours_replan: [0]          # (and then every step until contact)
     ours_replan_corrected: [0]
-    nearest: [0, 8, 16]
-    promp: [0, 8, 16]
     online_opt: [12]          # one IPOPT solve after a 12-step window
   methods: [baseline, ours, ours_refined, ours_stiff, ours_no_geo, ours_replan, ours_corrected,
             ours_replan_corrected, nearest, promp, online_opt]

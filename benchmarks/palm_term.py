@@ -44,6 +44,12 @@ SETTINGS = [
 ]
 
 
+def best_setting(rows: list[dict]) -> dict:
+    """The setting with the highest validation success (the earliest listed on ties)."""
+    row = max(rows, key=lambda r: (r["success_rate"], -rows.index(r)))
+    return {"w_palm": row["w_palm"], "palm_window": row["palm_window"]}
+
+
 def artifact_root(tmp: Path, model_dir: Path) -> Path:
     """A root that is the committed one except for ``models/manifold/ours``."""
     root = tmp / f"root_{model_dir.name}"
@@ -95,6 +101,7 @@ def main(n: int = 200) -> dict:
             print(row, flush=True)
             rows.append(row)
     out = {"n_throws": n, "seed": SEED, "method": "ours", "settings": rows}
+    out["best"] = best_setting(rows)
     write_json(REPO_ROOT / "benchmarks" / "results" / "palm_term.json", out)
     return out
 

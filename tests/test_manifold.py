@@ -338,3 +338,14 @@ def test_palm_term_trains_and_its_bad_settings_are_named(cfg):
     off = cfg.model_copy(update={"epochs": 2})
     _, hist = fit(ds, off, LIM, tr, va, use_geo=False, seed=0, progress=False)
     assert "train_palm" not in hist[-1]
+
+
+def test_palm_term_is_the_validation_choice():
+    """params.yaml's palm term equals benchmarks/palm_term.py's best setting."""
+    import json
+
+    from kinocatch.params import REPO_ROOT
+
+    best = json.loads((REPO_ROOT / "benchmarks/results/palm_term.json").read_text())["best"]
+    m = load_params(profile="paper").manifold
+    assert (m.w_palm, list(m.palm_window)) == (best["w_palm"], best["palm_window"])

@@ -42,6 +42,7 @@ REQUIRED_METRICS = {  # SPEC 14
         "rec_rmse_qdot_rad_s",
         "gen_rmse_q_rad",
         "gen_rmse_qdot_rad_s",
+        "gen_palm_error_tc_m",
         "limit_violation_rate",
         "no_geo",
     ],

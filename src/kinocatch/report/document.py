@@ -299,7 +299,13 @@ def build_report(root: Path = REPO_ROOT) -> str:
         f"- manifold (held out): generation RMSE {man['gen_rmse_q_rad']:.4f} rad / "
         f"{man['gen_rmse_qdot_rad_s']:.3f} rad/s (no_geo: {man['no_geo']['gen_rmse_q_rad']:.4f} / "
         f"{man['no_geo']['gen_rmse_qdot_rad_s']:.3f}); limit violations "
-        f"{man['limit_violation_rate']:.1%} (no_geo {man['no_geo']['limit_violation_rate']:.1%})",
+        f"{man['limit_violation_rate']:.1%} (no_geo {man['no_geo']['limit_violation_rate']:.1%})"
+        + (
+            f"; palm at the catch {100 * man['gen_palm_error_tc_m']:.1f} cm from the data's "
+            f"(reconstruction {100 * man['rec_palm_error_tc_m']:.1f} cm)"
+            if "gen_palm_error_tc_m" in man
+            else ""
+        ),
     ]
     dur = stage_durations(root)
     if dur:
