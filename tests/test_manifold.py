@@ -43,7 +43,12 @@ def synthetic_dataset(n=120, seed=0) -> Dataset:
 def cfg():
     return load_params(
         profile="ci",
-        overrides={"manifold.epochs": 40, "manifold.batch_size": 32, "manifold.latent_dim": 3},
+        overrides={
+            "manifold.epochs": 40,
+            "manifold.batch_size": 32,
+            "manifold.latent_dim": 3,
+            "manifold.w_palm": 0.0,  # the synthetic trajectories have no arm (see the palm tests)
+        },
     ).manifold
 
 

@@ -14,6 +14,7 @@ from kinocatch.learn import training
 from kinocatch.manifold import dataset as kd
 from kinocatch.manifold.correction import interception_target
 from kinocatch.manifold.fit import fit, split_indices
+from kinocatch.manifold.fk_torch import ArmFK
 from kinocatch.manifold.limits import limit_violations
 from kinocatch.manifold.model import Limits
 from kinocatch.manifold.synthesis import Reference, velocity_frame
@@ -59,8 +60,10 @@ def artifacts(tmp_path_factory):
     m = p.manifold
     tr, va, _ = split_indices(len(ds), m.val_fraction, m.test_fraction, m.split_seed)
     lim = Limits(np.full(7, -6.3), np.full(7, 6.3), 3.14, 40.0)
+    ix = CatchEnv(p, variants=None).scene.ix
+    fk = ArmFK(ix.model, ix.palm_site, ix.arm_qpos)  # the palm term, as in the stage
     for name, geo in (("ours", True), ("no_geo", False)):
-        model, _ = fit(ds, m, lim, tr, va, use_geo=geo, seed=0, progress=False)
+        model, _ = fit(ds, m, lim, tr, va, use_geo=geo, seed=0, progress=False, fk=fk)
         model.save(root / "models" / "manifold" / name)
     return p, root, ds
 

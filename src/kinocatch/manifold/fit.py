@@ -59,14 +59,14 @@ def palm_targets(ds: Dataset, cfg: ManifoldParams, fk) -> tuple[torch.Tensor, to
     """
     lo, hi = cfg.palm_window
     k_c = ds.horizon_pre - 1
+    ks = torch.arange(max(k_c + lo, 0), min(k_c + hi, ds.horizon - 1) + 1)
+    if cfg.w_palm == 0:
+        return ks, None
     if not (0 <= k_c + lo and k_c + hi < ds.horizon):
         raise ValueError(
             f"manifold.palm_window {list(cfg.palm_window)} reaches outside the {ds.horizon} "
             f"samples of a trajectory (catch sample {k_c})"
         )
-    ks = torch.arange(k_c + lo, k_c + hi + 1)
-    if cfg.w_palm == 0:
-        return ks, None
     if fk is None:
         raise ValueError("manifold.w_palm > 0 needs the arm kinematics: pass fit(..., fk=ArmFK)")
     q, _ = ds.q_qd()
