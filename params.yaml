@@ -270,10 +270,11 @@ evaluate:                    # evaluate stage (SPEC 8): Table I on the test thro
   plan_steps: [0, 4, 8, 12, 16, 20, 24]  # a planning method queries its planner at these control steps,
                              # each time on the LS launch-state fit of every observation so far: it
                              # starts moving at launch and refines its reference as the fit improves;
-                             # chosen on validation throws (benchmarks/validation_sweep.py; best for ours, nearest, promp)
+                             # chosen on validation throws (benchmarks/validation_sweep.py; best for ours and nearest)
   plan_steps_per_method:      # the best schedule per method in the same sweep; others: plan_steps
     ours_replan: [0]          # (and then every step until contact)
     ours_replan_corrected: [0]
+    promp: [0, 4, 8, 12, 16, 20, 24, 28]
     online_opt: [12]          # one IPOPT solve after a 12-step window
   methods: [baseline, ours, ours_refined, ours_stiff, ours_no_geo, ours_replan, ours_corrected,
             ours_replan_corrected, nearest, promp, online_opt]

@@ -31,9 +31,11 @@ from validation import VALIDATION_SEED  # noqa: E402
 from kinocatch.io import write_json  # noqa: E402
 from kinocatch.manifold import dataset as kd  # noqa: E402
 from kinocatch.manifold.fit import fit, heldout_metrics, split_indices  # noqa: E402
+from kinocatch.manifold.fk_torch import ArmFK  # noqa: E402
 from kinocatch.manifold.model import ManifoldModel  # noqa: E402
 from kinocatch.manifold.synthesis import Synthesizer  # noqa: E402
 from kinocatch.params import REPO_ROOT, load_params  # noqa: E402
+from kinocatch.world.env import CatchEnv  # noqa: E402
 from kinocatch.world.episodes import episode_seeds  # noqa: E402
 
 WIDTHS = [[128, 128, 128], [256, 256, 128], [256, 256]]
@@ -52,6 +54,8 @@ def main(n: int = 100) -> dict:
     M = p.manifold
     ds = kd.load(REPO_ROOT / "data" / "dataset.npz")
     committed = ManifoldModel.load(REPO_ROOT / "models" / "manifold" / "ours")
+    ix = CatchEnv(p, variants=None).scene.ix
+    fk = ArmFK(ix.model, ix.palm_site, ix.arm_qpos)  # the fit's palm term
     tr, va, te = split_indices(len(ds), M.val_fraction, M.test_fraction, M.split_seed)
     seeds = episode_seeds(n, VALIDATION_SEED)
     queries = ds.cond[te]
@@ -65,7 +69,7 @@ def main(n: int = 100) -> dict:
             torch.set_num_threads(M.torch_threads)
             model, _ = fit(
                 ds, M.model_copy(update={"dec_hidden": widths}), committed.lim, tr, va,
-                use_geo=True, seed=p.seed,
+                use_geo=True, seed=p.seed, fk=fk,
             )  # fmt: skip
             model.save(root / "models" / "manifold" / "ours")
             fits.append((str(widths), model, heldout_metrics(model, ds, te), root))

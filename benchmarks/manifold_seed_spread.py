@@ -22,9 +22,11 @@ from validation import VALIDATION_SEED
 from kinocatch.io import write_json
 from kinocatch.manifold import dataset as kd
 from kinocatch.manifold.fit import fit, heldout_metrics, split_indices
+from kinocatch.manifold.fk_torch import ArmFK
 from kinocatch.manifold.model import ManifoldModel
 from kinocatch.methods.registry import build_methods
 from kinocatch.params import REPO_ROOT, load_params
+from kinocatch.world.env import CatchEnv
 from kinocatch.world.episodes import episode_seeds, run_episodes
 
 SEED = VALIDATION_SEED
@@ -45,6 +47,8 @@ def main(n_seeds: int = 3, n: int = 100) -> dict:
     ds = kd.load(REPO_ROOT / "data" / "dataset.npz")
     # the limits the committed fit used (stored with its weights)
     lim = ManifoldModel.load(REPO_ROOT / "models" / "manifold" / "ours").lim
+    ix = CatchEnv(p, variants=None).scene.ix
+    fk = ArmFK(ix.model, ix.palm_site, ix.arm_qpos)  # the fit's palm term
     tr, va, te = split_indices(len(ds), M.val_fraction, M.test_fraction, M.split_seed)
     seeds = episode_seeds(n, SEED)
     rows = [{"fit_seed": f"{p.seed} (committed)", **evaluate(p, REPO_ROOT, ds, seeds)}]
@@ -53,7 +57,7 @@ def main(n_seeds: int = 3, n: int = 100) -> dict:
         (root / "models").mkdir()
         os.symlink(REPO_ROOT / "models" / "policy", root / "models" / "policy")
         for s in range(p.seed + 1, p.seed + 1 + n_seeds):
-            model, _ = fit(ds, M, lim, tr, va, use_geo=True, seed=s)
+            model, _ = fit(ds, M, lim, tr, va, use_geo=True, seed=s, fk=fk)
             model.save(root / "models" / "manifold" / "ours")
             r = heldout_metrics(model, ds, te)
             rows.append(

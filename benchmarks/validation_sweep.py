@@ -40,6 +40,8 @@ SCHEDULES = [
     [0, 8, 16, 24],
     [0, 4, 8, 12, 16],
     [0, 4, 8, 12, 16, 20, 24],
+    [0, 4, 8, 12, 16, 20, 24, 28],
+    list(range(0, 25, 2)),
 ]
 METHODS = ["ours", "ours_replan", "nearest", "promp", "online_opt"]
 ONE_QUERY = {"online_opt"}  # an IPOPT solve per query: only single-query schedules are swept
