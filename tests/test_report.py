@@ -66,3 +66,12 @@ def test_marked_values_format_and_fail_loudly(tmp_path):
     assert "-->85.1 %<!--/v-->" in out and "-->500<!--/v-->" in out
     with pytest.raises(KeyError, match="a.c"):
         sync_values("<!--v m.json:a.c:.1f-->1<!--/v-->", tmp_path)
+
+
+def test_design_claim_ours_and_the_policy_hit_alike_over_their_catches():
+    """docs/design.md: over successful catches, ours and the policy hit within a newton."""
+    import pandas as pd
+
+    df = pd.read_csv(REPO_ROOT / "results" / "eval_episodes.csv")
+    caught = df[df["success"].astype(bool)].groupby("method")["peak_contact_force_n"].mean()
+    assert abs(caught["ours"] - caught["baseline"]) < 1.0
