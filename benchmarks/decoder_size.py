@@ -55,7 +55,7 @@ def main(n: int = 100) -> dict:
     ds = kd.load(REPO_ROOT / "data" / "dataset.npz")
     committed = ManifoldModel.load(REPO_ROOT / "models" / "manifold" / "ours")
     ix = CatchEnv(p, variants=None).scene.ix
-    fk = ArmFK(ix.model, ix.palm_site, ix.arm_qpos)  # the fit's palm term
+    fk = ArmFK.palm(ix)  # the fit's palm term
     tr, va, te = split_indices(len(ds), M.val_fraction, M.test_fraction, M.split_seed)
     seeds = episode_seeds(n, VALIDATION_SEED)
     queries = ds.cond[te]

@@ -99,7 +99,7 @@ def main(n: int = 100) -> dict:
     train_idx, _, _ = split_indices(len(ds), m.val_fraction, m.test_fraction, m.split_seed)
     env = CatchEnv(p, variants=[next(iter(ds.variants))])
     ix = env.scene.ix
-    fk = ArmFK(env.model, ix.palm_site, ix.arm_qpos)
+    fk = ArmFK.palm(ix)
     offset = palm_object_offset(ds, fk, np.asarray(p.env.gravity), train_idx)
     synth = Synthesizer(ManifoldModel.load(REPO_ROOT / "models" / "manifold" / "ours"), 4.5)
     correction = InterceptionCorrection(

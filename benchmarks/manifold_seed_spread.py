@@ -48,7 +48,7 @@ def main(n_seeds: int = 3, n: int = 100) -> dict:
     # the limits the committed fit used (stored with its weights)
     lim = ManifoldModel.load(REPO_ROOT / "models" / "manifold" / "ours").lim
     ix = CatchEnv(p, variants=None).scene.ix
-    fk = ArmFK(ix.model, ix.palm_site, ix.arm_qpos)  # the fit's palm term
+    fk = ArmFK.palm(ix)  # the fit's palm term
     tr, va, te = split_indices(len(ds), M.val_fraction, M.test_fraction, M.split_seed)
     seeds = episode_seeds(n, SEED)
     rows = [{"fit_seed": f"{p.seed} (committed)", **evaluate(p, REPO_ROOT, ds, seeds)}]

@@ -50,23 +50,12 @@ def best_setting(rows: list[dict]) -> dict:
     return {"w_palm": row["w_palm"], "palm_window": row["palm_window"]}
 
 
-def artifact_root(tmp: Path, model_dir: Path) -> Path:
-    """A root that is the committed one except for ``models/manifold/ours``."""
-    root = tmp / f"root_{model_dir.name}"
-    (root / "models" / "manifold").mkdir(parents=True)
-    (root / "models" / "policy").symlink_to(REPO_ROOT / "models" / "policy")
-    (root / "models" / "manifold" / "no_geo").symlink_to(REPO_ROOT / "models/manifold/no_geo")
-    (root / "models" / "manifold" / "ours").symlink_to(model_dir)
-    (root / "data").symlink_to(REPO_ROOT / "data")
-    return root
-
-
 def main(n: int = 200) -> dict:
     p = load_params(profile="paper")
     torch.set_num_threads(p.manifold.torch_threads)
     ds = kd.load(REPO_ROOT / "data" / "dataset.npz")
     ix = CatchEnv(p, variants=None).scene.ix
-    fk = ArmFK(ix.model, ix.palm_site, ix.arm_qpos)
+    fk = ArmFK.palm(ix)
     lim = Limits(
         ix.arm_range[:, 0].copy(),
         ix.arm_range[:, 1].copy(),
@@ -81,11 +70,11 @@ def main(n: int = 200) -> dict:
         for k, (w, window) in enumerate(SETTINGS):
             cfg = m.model_copy(update={"w_palm": w, "palm_window": window})
             model, _ = fit(ds, cfg, lim, tr, va, use_geo=True, seed=p.seed, fk=fk)
-            model_dir = Path(tmp) / f"ours_{k}"
-            model.save(model_dir)
+            root = Path(tmp) / f"setting_{k}"  # `ours` needs only its manifold from the root
+            model.save(root / "models" / "manifold" / "ours")
             held = heldout_metrics(model, ds, te, fk=fk)
             torch.set_num_threads(1)
-            meth = build_methods(p, artifact_root(Path(tmp), model_dir), ds, ["ours"])["ours"]
+            meth = build_methods(p, root, ds, ["ours"])["ours"]
             df = run_episodes(p, meth, seeds, desc=f"ours w_palm={w} window={list(window)}")
             torch.set_num_threads(m.torch_threads)
             touched = df["first_contact_time_s"].notna()

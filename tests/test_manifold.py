@@ -1,4 +1,5 @@
 import copy
+import json
 
 import numpy as np
 import pytest
@@ -19,7 +20,7 @@ from kinocatch.manifold.model import (
     time_steps,
 )
 from kinocatch.manifold.synthesis import Synthesizer
-from kinocatch.params import load_params
+from kinocatch.params import REPO_ROOT, load_params
 
 H_PRE, H_POST = 8, 4
 GRID = grid_params(H_PRE, H_POST, 0.3)
@@ -347,10 +348,6 @@ def test_palm_term_trains_and_its_bad_settings_are_named(cfg):
 
 def test_palm_term_is_the_validation_choice():
     """params.yaml's palm term equals benchmarks/palm_term.py's best setting."""
-    import json
-
-    from kinocatch.params import REPO_ROOT
-
     best = json.loads((REPO_ROOT / "benchmarks/results/palm_term.json").read_text())["best"]
     m = load_params(profile="paper").manifold
     assert (m.w_palm, list(m.palm_window)) == (best["w_palm"], best["palm_window"])

@@ -61,7 +61,7 @@ def artifacts(tmp_path_factory):
     tr, va, _ = split_indices(len(ds), m.val_fraction, m.test_fraction, m.split_seed)
     lim = Limits(np.full(7, -6.3), np.full(7, 6.3), 3.14, 40.0)
     ix = CatchEnv(p, variants=None).scene.ix
-    fk = ArmFK(ix.model, ix.palm_site, ix.arm_qpos)  # the palm term, as in the stage
+    fk = ArmFK.palm(ix)  # the palm term, as in the stage
     for name, geo in (("ours", True), ("no_geo", False)):
         model, _ = fit(ds, m, lim, tr, va, use_geo=geo, seed=0, progress=False, fk=fk)
         model.save(root / "models" / "manifold" / name)

@@ -53,15 +53,14 @@ def knn_pairs(xin: np.ndarray, cn: np.ndarray, k: int) -> np.ndarray:
     return np.stack([i, nn_idx.reshape(-1)], axis=1)
 
 
-def palm_targets(ds: Dataset, cfg: ManifoldParams, fk) -> tuple[torch.Tensor, torch.Tensor | None]:
+def palm_targets(ds: Dataset, cfg: ManifoldParams, fk) -> tuple[torch.Tensor, torch.Tensor] | None:
     """The samples of the palm term (``cfg.palm_window`` around the catch sample) and the data's
-    palm positions there (N, W, 3); ``None`` positions when the term is off (``w_palm`` = 0).
+    palm positions there (N, W, 3); ``None`` when the term is off (``w_palm`` = 0).
     """
+    if cfg.w_palm == 0:
+        return None
     lo, hi = cfg.palm_window
     k_c = ds.horizon_pre - 1
-    ks = torch.arange(max(k_c + lo, 0), min(k_c + hi, ds.horizon - 1) + 1)
-    if cfg.w_palm == 0:
-        return ks, None
     if not (0 <= k_c + lo and k_c + hi < ds.horizon):
         raise ValueError(
             f"manifold.palm_window {list(cfg.palm_window)} reaches outside the {ds.horizon} "
@@ -69,6 +68,7 @@ def palm_targets(ds: Dataset, cfg: ManifoldParams, fk) -> tuple[torch.Tensor, to
         )
     if fk is None:
         raise ValueError("manifold.w_palm > 0 needs the arm kinematics: pass fit(..., fk=ArmFK)")
+    ks = torch.arange(k_c + lo, k_c + hi + 1)
     q, _ = ds.q_qd()
     with torch.no_grad():
         palm, _ = fk(torch.as_tensor(q[:, ks.numpy()].astype(np.float64)))
@@ -135,8 +135,8 @@ def fit(
     pairs = knn_pairs(X[train_idx].numpy(), C[train_idx].numpy(), cfg.n_neighbors)
     pairs = train_idx[pairs] if len(pairs) else pairs
     l3 = cfg.l_geo if use_geo else 0.0
-    ks, palm_data = palm_targets(ds, cfg, fk)
     l4 = cfg.l_tan if use_geo else 0.0
+    palm = palm_targets(ds, cfg, fk)
     opt = torch.optim.Adam(net.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     n_batches = max(1, int(np.ceil(len(train_idx) / cfg.batch_size)))
     sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=cfg.epochs * n_batches)
@@ -160,9 +160,9 @@ def fit(
         )
         out["smooth"] = loss_smooth(model.split(torch.cat([xi_hat, xi_gen]))[0])
         out["dyn"] = loss_dyn(q_r, qd_r, dt, lim, qd_scale)
-        if palm_data is not None:
-            pd_ = palm_data[idx]
-            out["palm"] = loss_palm(fk, q_r, torch.cat([pd_, pd_]), ks, cfg.palm_scale_m)
+        if palm is not None:
+            ks, p_data = palm[0], palm[1][idx]  # rec and gen rows against the same data
+            out["palm"] = loss_palm(fk, q_r, torch.cat([p_data, p_data]), ks, cfg.palm_scale_m)
         if pair_idx is not None and len(pair_idx) and (l3 > 0 or l4 > 0):
             a, b = pair_idx[:, 0], pair_idx[:, 1]
             if l3 > 0:

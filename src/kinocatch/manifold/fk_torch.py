@@ -63,6 +63,11 @@ class ArmFK(torch.nn.Module):
             "site_rot", torch.tensor(_quat_to_mat(model.site_quat[site_id]), dtype=f64)
         )
 
+    @classmethod
+    def palm(cls, ix) -> ArmFK:
+        """The palm site's kinematics for a scene's :class:`~kinocatch.world.assets.SceneIndex`."""
+        return cls(ix.model, ix.palm_site, ix.arm_qpos)
+
     @staticmethod
     def _axis_rot(axis: torch.Tensor, angle: torch.Tensor) -> torch.Tensor:
         """Rodrigues rotation about a unit ``axis`` (3,) by ``angle`` (...)."""

@@ -315,7 +315,7 @@ def build_methods(params: Params, root: Path, ds: Dataset, names: list[str]) -> 
         params,
         Path(root),
         ds,
-        ArmFK(env.model, ix.palm_site, ix.arm_qpos),
+        ArmFK.palm(ix),
         train_idx,
         ix,
     )
