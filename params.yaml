@@ -152,7 +152,7 @@ env_check:
 
 train:                       # train_rl stage (SPEC 4): PPO, MlpPolicy, VecNormalize
   action_mode: residual      # joint | cartesian | residual (see README design decisions)
-  total_timesteps: 600000
+  total_timesteps: 1000000
   n_envs: 8
   vec_env: block              # one process per core, each stepping a block of the envs (docs/design.md)
   learning_rate: 1.0e-4
@@ -172,7 +172,7 @@ train:                       # train_rl stage (SPEC 4): PPO, MlpPolicy, VecNorma
   clip_obs: 10.0
   checkpoint_every: 50000
   eval_every: 50000
-  n_val_throws: 60
+  n_val_throws: 150           # best checkpoint by these (seed val_seed, never the test throws)
   val_seed: 777
   n_test_throws: 300
   test_seed: 2024
@@ -183,6 +183,7 @@ train:                       # train_rl stage (SPEC 4): PPO, MlpPolicy, VecNorma
   residual_synergy: 1.0
   residual_give_m_s: 1.0     # 9th action: palm speed of the give, +-1 m/s around the base's
   replan_steps: [3, 6, 10, 15, 20, 25]
+  residual_fit_obs: true     # the policy also sees the base's launch fit (benchmarks/fit_features.py)
 
 dataset:                     # build_dataset stage (SPEC 5)
   n_throws: 3500

@@ -2,16 +2,19 @@
 
 Rolls the trained policy (``models/policy``) out on validation throws, as the build_dataset
 stage does on its own throws, and takes the impact measures of the successful episodes: the
-relative contact speed over the incoming speed, and the peak contact force.  The rule: keep the
-gentler three quarters by contact-speed ratio (its 75th percentile, rounded up to 0.01) and cut
-the hardest tenth by force (its 90th percentile, rounded up to 1 N).  ``params.yaml``'s
-``dataset.filter`` holds these values (a test checks it).  Usage:
+relative contact speed over the incoming speed, and the peak contact force.  The rule: a
+quantile of each among the successes (the ratio's rounded up to 0.01, the force's up to 1 N);
+the pair of quantiles is the one ``benchmarks/filter_sweep.py`` chose by what ``ours`` does with
+the filtered data (without its results: the gentler three quarters by ratio, and the hardest
+tenth by force cut).  ``params.yaml``'s ``dataset.filter`` holds these values (a test checks
+it).  Usage:
 ``python benchmarks/dataset_filter.py [n_throws]``; writes
 ``benchmarks/results/dataset_filter.json``.
 """
 
 from __future__ import annotations
 
+import json
 import math
 import sys
 
@@ -25,7 +28,26 @@ from kinocatch.manifold.impact_filter import contact_ratio, impact_filter
 from kinocatch.params import REPO_ROOT, load_params
 from kinocatch.world.episodes import episode_seeds, run_episodes
 
-RATIO_QUANTILE, FORCE_QUANTILE = 0.75, 0.90
+DEFAULT_QUANTILES = {"ratio_quantile": 0.75, "force_quantile": 0.90}
+SWEEP = REPO_ROOT / "benchmarks" / "results" / "filter_sweep.json"
+
+
+NO_LIMIT = {"max_rel_contact_ratio": 1.0e3, "max_peak_force_n": 1.0e6}  # a quantile of None
+
+
+def thresholds(
+    ratio: np.ndarray, force: np.ndarray, rq: float | None, fq: float | None
+) -> dict[str, float]:
+    """The filter's thresholds: quantile ``rq`` of the successes' ratios, ``fq`` of their forces.
+
+    A quantile of ``None`` leaves that criterion out (a threshold nothing reaches).
+    """
+    out = dict(NO_LIMIT)
+    if rq is not None:
+        out["max_rel_contact_ratio"] = math.ceil(np.nanquantile(ratio, rq) * 100) / 100
+    if fq is not None:
+        out["max_peak_force_n"] = float(math.ceil(np.nanquantile(force, fq)))
+    return out
 
 
 def main(n: int = 300) -> dict:
@@ -36,18 +58,16 @@ def main(n: int = 300) -> dict:
     ok = df["success"].to_numpy(dtype=bool)
     ratio = contact_ratio(df)[ok]
     force = df["peak_contact_force_n"].to_numpy(dtype=float)[ok]
-    chosen = {
-        "max_rel_contact_ratio": math.ceil(np.nanquantile(ratio, RATIO_QUANTILE) * 100) / 100,
-        "max_peak_force_n": float(math.ceil(np.nanquantile(force, FORCE_QUANTILE))),
-    }
+    q = json.loads(SWEEP.read_text())["best"] if SWEEP.is_file() else DEFAULT_QUANTILES
+    chosen = thresholds(ratio, force, q["ratio_quantile"], q["force_quantile"])
     cfg = params.dataset.filter.model_copy(update=chosen)
     res = impact_filter(df, cfg)
     out = {
         "n_throws": n,
         "seed": VALIDATION_SEED,
         "policy_success_rate": float(ok.mean()),
-        "ratio_quantile": RATIO_QUANTILE,
-        "force_quantile": FORCE_QUANTILE,
+        "ratio_quantile": q["ratio_quantile"],
+        "force_quantile": q["force_quantile"],
         "chosen": chosen,
         "kept_fraction_of_successes": res.n_kept / max(res.n_success, 1),
         "removed_by_criterion": res.removed,

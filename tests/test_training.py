@@ -161,6 +161,35 @@ def test_action_modes_step(params):
         assert np.all(np.isfinite(obs)) and np.isfinite(r)
 
 
+def test_fit_features_extend_the_observation_and_leave_the_catch_alone(params):
+    """The fit features are appended; the episode (the base's plan and the readings) is the same."""
+    from kinocatch.learn.actions import N_FIT_FEATURES, wrap_action_mode
+    from kinocatch.world.env import CatchEnv
+    from kinocatch.world.throws import ballistic_state, fit_launch_state
+
+    runs = {}
+    for fit_obs in (False, True):
+        cfg = params.train.model_copy(update={"residual_fit_obs": fit_obs})
+        env = wrap_action_mode(CatchEnv(params, variants=["sphere_larger"]), "residual", cfg)
+        obs, _ = env.reset(seed=3)
+        seq = [obs]
+        for _ in range(12):
+            obs, *_ = env.step(np.zeros(env.action_space.shape, dtype=np.float32))
+            seq.append(obs)
+        runs[fit_obs] = (env, np.array(seq))
+    plain, (fit_env, fit) = runs[False][1], runs[True]
+    n = plain.shape[1]
+    assert fit_env.observation_space.shape == (n + N_FIT_FEATURES,)
+    assert fit_env.observation_space.contains(fit[-1])
+    assert np.array_equal(fit[:, :n], plain)
+    # the appended state is the fit of every reading so far, carried to now, minus the reading
+    base = fit_env.unwrapped
+    x0 = fit_launch_state(np.array(fit_env._t), np.array(fit_env._obs), base.g)
+    now = ballistic_state(x0, base.data.time, base.g)
+    assert np.allclose(fit[-1, n : n + 6], now - fit[-1, :6], atol=1e-5)
+    assert fit[-1, -1] > 0  # time to go before the closest approach
+
+
 def test_give_action_sets_the_base_palm_speed(params):
     from kinocatch.learn.actions import wrap_action_mode
     from kinocatch.world.env import CatchEnv

@@ -14,7 +14,10 @@ alternatives are compared on a short training budget (docs/design.md):
   the palm speed of the base's give by ``action[8] * residual_give_m_s`` around its default
   (``scripted.contact_palm_speed_m_s``), so the policy decides how much to give per throw.
   The base sees only what the policy sees (noisy, delayed object estimates), never the true
-  state.
+  state.  With ``residual_fit_obs`` the policy also sees what the base plans from: the
+  least-squares launch fit of every reading so far, as the fitted object state now minus the
+  latest reading, and the fit's closest approach relative to the palm with its time to go
+  (:data:`N_FIT_FEATURES` more observation entries).
 
 Whatever the mode, the environment records joint-space ``q`` and ``qdot``.
 """
@@ -30,9 +33,11 @@ from gymnasium import spaces
 
 from kinocatch.params import ScriptedParams
 from kinocatch.world.env import CatchEnv
-from kinocatch.world.throws import fit_launch_state
+from kinocatch.world.throws import ballistic_state, fit_launch_state
 
 ACTION_MODES = ("joint", "cartesian", "residual")
+
+N_FIT_FEATURES = 10  # fit now - reading (6), fitted closest approach - palm (3), time to go
 
 
 class CartesianAction(gym.ActionWrapper):
@@ -72,6 +77,7 @@ class ResidualScripted(gym.Wrapper):
         residual_synergy: float,
         replan_steps: tuple[int, ...],
         residual_give_m_s: float = 0.0,
+        fit_obs: bool = False,
     ):
         super().__init__(env)
         from kinocatch.world.scripted import ScriptedCatcher  # noqa: PLC0415 (scripted imports env)
@@ -84,19 +90,40 @@ class ResidualScripted(gym.Wrapper):
         # a 9th action changes the palm speed of the give when residual_give_m_s > 0
         n = 9 if residual_give_m_s > 0 else 8
         self.action_space = spaces.Box(-1.0, 1.0, shape=(n,), dtype=np.float32)
+        self.fit_obs = fit_obs
+        if fit_obs:
+            inf = np.full(N_FIT_FEATURES, np.inf, dtype=np.float32)
+            lo = np.concatenate([env.observation_space.low, -inf])
+            hi = np.concatenate([env.observation_space.high, inf])
+            self.observation_space = spaces.Box(lo, hi, dtype=np.float32)
+
+    def _fit(self) -> np.ndarray:
+        """Launch-state fit of the readings so far (computed once per control step)."""
+        if self._x0 is None:
+            base: CatchEnv = self.env.unwrapped
+            self._x0 = fit_launch_state(np.asarray(self._t), np.asarray(self._obs), base.g)
+        return self._x0
 
     def _replan(self, warm: dict | None = None) -> None:
-        base: CatchEnv = self.env.unwrapped
-        x0 = fit_launch_state(np.asarray(self._t), np.asarray(self._obs), base.g)
-        self.catcher.reset(base, x0, warm)
+        self.catcher.reset(self.env.unwrapped, self._fit(), warm)
         self.catcher.t_start_cushion = None
+
+    def _observe(self, obs: np.ndarray) -> np.ndarray:
+        if not self.fit_obs:
+            return obs
+        base: CatchEnv = self.env.unwrapped
+        now = ballistic_state(self._fit(), base.data.time, base.g)
+        palm, _ = base.palm_pose()
+        pred, ttg = base.perception.approach(now, palm)
+        extra = np.concatenate([now - self._obs[-1], pred - palm, [ttg]])
+        return np.concatenate([obs, extra]).astype(np.float32)
 
     def reset(self, **kwargs) -> tuple[np.ndarray, dict[str, Any]]:
         obs, info = self.env.reset(**kwargs)
         self._t, self._obs = [0.0], [obs[:6].astype(float)]
-        self._k = 0
+        self._k, self._x0 = 0, None
         self._replan()
-        return obs, info
+        return self._observe(obs), info
 
     def step(self, action):
         a = np.asarray(action, dtype=float).reshape(-1)
@@ -116,6 +143,7 @@ class ResidualScripted(gym.Wrapper):
         self._k += 1
         self._t.append(base.data.time)
         self._obs.append(obs[:6].astype(float))
+        self._x0 = None
         if self._k in self.replan_steps and base.rec.first_contact_t is None:
             cushion, speed = self.catcher.t_start_cushion, self.catcher.speed
             # cold-started IK: the same target always gives the same joint solution (no path
@@ -123,7 +151,7 @@ class ResidualScripted(gym.Wrapper):
             # consistent family for the manifold
             self._replan()
             self.catcher.t_start_cushion, self.catcher.speed = cushion, speed
-        return obs, r, term, trunc, info
+        return self._observe(obs), r, term, trunc, info
 
 
 def wrap_action_mode(env: CatchEnv, mode: str, cfg) -> gym.Env:
@@ -140,5 +168,6 @@ def wrap_action_mode(env: CatchEnv, mode: str, cfg) -> gym.Env:
             cfg.residual_synergy,
             tuple(cfg.replan_steps),
             cfg.residual_give_m_s,
+            cfg.residual_fit_obs,
         )
     raise ValueError(f"unknown action mode '{mode}', expected one of {ACTION_MODES}")

@@ -54,6 +54,7 @@ class TrainParams(_Strict):
     residual_synergy: NonNegFloat
     residual_give_m_s: NonNegFloat  # 0: no give action (8-D residual)
     replan_steps: list[NonNegInt]
+    residual_fit_obs: bool = False  # the policy also sees the base's launch fit (learn.actions)
 
     @model_validator(mode="after")
     def _check(self):
