@@ -186,7 +186,7 @@ train:                       # train_rl stage (SPEC 4): PPO, MlpPolicy, VecNorma
   residual_fit_obs: true     # the policy also sees the base's launch fit (benchmarks/fit_features.py)
 
 dataset:                     # build_dataset stage (SPEC 5)
-  n_throws: 3500
+  n_throws: 5000             # enough left after the impact-aware filter (benchmarks/filter_sweep.py)
   seed: 31337
   horizon_pre: 35            # samples over [0, t_c]
   horizon_post: 15           # samples over [t_c, t_c + post_window_s]  -> H = 50, D = 700
@@ -194,8 +194,8 @@ dataset:                     # build_dataset stage (SPEC 5)
   retime_tol_rad: 0.01
   interpolation: linear      # keeps the recorded reference inside the velocity/acceleration limits
   filter:                    # impact-aware filter of the successes (benchmarks/dataset_filter.py)
-    max_rel_contact_ratio: 0.76  # relative contact speed / incoming speed
-    max_peak_force_n: 42.0
+    max_rel_contact_ratio: 0.75  # relative contact speed / incoming speed
+    max_peak_force_n: 44.0
     min_trajectories: 2000       # fewer left: build_dataset stops
 
 manifold:                    # fit_manifold stage (SPEC 6): conditional autoencoder + geometry
@@ -268,14 +268,15 @@ online_opt:                  # the CasADi + IPOPT direct-transcription baseline 
   tol: 1.0e-4
 
 evaluate:                    # evaluate stage (SPEC 8): Table I on the test throws
-  plan_steps: [0, 4, 8, 12, 16, 20, 24]  # a planning method queries its planner at these control steps,
+  plan_steps: [0, 4, 8, 12, 16, 20, 24, 28]  # a planning method queries its planner at these control steps,
                              # each time on the LS launch-state fit of every observation so far: it
                              # starts moving at launch and refines its reference as the fit improves;
-                             # chosen on validation throws (benchmarks/validation_sweep.py; best for ours and nearest)
+                             # chosen on validation throws (benchmarks/validation_sweep.py; best for ours)
   plan_steps_per_method:      # the best schedule per method in the same sweep; others: plan_steps
     ours_replan: [0]          # (and then every step until contact)
     ours_replan_corrected: [0]
-    promp: [0, 4, 8, 12, 16, 20, 24, 28]
+    nearest: [0, 4, 8, 12, 16, 20, 24]
+    promp: [0, 4, 8, 12, 16, 20, 24]
     online_opt: [12]          # one IPOPT solve after a 12-step window
   methods: [baseline, ours, ours_refined, ours_stiff, ours_no_geo, ours_replan, ours_corrected,
             ours_replan_corrected, nearest, promp, online_opt]

@@ -59,6 +59,8 @@ def main(n: int = 300) -> dict:
     ratio = contact_ratio(df)[ok]
     force = df["peak_contact_force_n"].to_numpy(dtype=float)[ok]
     q = json.loads(SWEEP.read_text())["best"] if SWEEP.is_file() else DEFAULT_QUANTILES
+    if q is None:
+        raise SystemExit(f"{SWEEP} chose no pair of quantiles: extend the sweep (its docstring)")
     chosen = thresholds(ratio, force, q["ratio_quantile"], q["force_quantile"])
     cfg = params.dataset.filter.model_copy(update=chosen)
     res = impact_filter(df, cfg)

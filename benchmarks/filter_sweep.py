@@ -6,14 +6,19 @@ force's quantiles.  This sweeps that pair.  For each, it filters the build_datas
 rollouts (the committed policy on ``dataset.n_throws`` throws of ``dataset.seed``, rolled out
 again here), fits the ``ours`` manifold on what is kept (the fit_manifold stage's settings,
 split and seed), and runs ``ours`` (its committed query schedule) on validation throws (their
-own seed, never the test throws).  A pair that keeps fewer than
-``dataset.filter.min_trajectories`` is measured but not chosen.  The choice: the highest
-validation success, the earliest listed on ties.  Usage:
-``python benchmarks/filter_sweep.py [n_throws]``; writes ``benchmarks/results/filter_sweep.json``.
+own seed, never the test throws).  The choice: among the pairs whose kept data are impact-aware
+(median relative contact speed at most :data:`MAX_DATASET_RATIO` of the median incoming speed)
+and many enough (``dataset.filter.min_trajectories``), rolled out on the params'
+``dataset.n_throws``, the one with the highest validation success (the earliest listed on
+ties); the others are measured and reported.  Usage:
+``python benchmarks/filter_sweep.py [n_throws [pairs]]`` with ``pairs`` like ``0.75/0.9,none/0.75``
+(default: :data:`SETTINGS`); rows of other pairs or rollout counts already in
+``benchmarks/results/filter_sweep.json`` are kept, so the sweep can be extended.
 """
 
 from __future__ import annotations
 
+import json
 import sys
 import tempfile
 from pathlib import Path
@@ -39,18 +44,36 @@ from kinocatch.world.objects import make_variants
 SEED = VALIDATION_SEED
 # (ratio quantile, force quantile), None: that criterion left out; no filter, then stricter
 SETTINGS = [(None, None), (0.9, 0.9), (0.75, 0.9), (None, 0.75), (0.75, 0.75)]
+MAX_DATASET_RATIO = 0.7  # the dataset's median relative contact speed / median incoming speed
+OUT = REPO_ROOT / "benchmarks" / "results" / "filter_sweep.json"
 
 
-def best_setting(rows: list[dict]) -> dict | None:
+def allowed(row: dict, n_rollouts: int) -> bool:
+    """A pair may be chosen: enough impact-aware trajectories from the stage's rollout count."""
+    return (
+        row["n_rollouts"] == n_rollouts
+        and row["enough"]
+        and row["dataset_rel_over_incoming"] <= MAX_DATASET_RATIO
+    )
+
+
+def best_setting(rows: list[dict], n_rollouts: int) -> dict | None:
     """The allowed pair with the highest validation success (the earliest listed on ties)."""
-    allowed = [r for r in rows if r["enough"]]
-    if not allowed:
+    ok = [r for r in rows if allowed(r, n_rollouts)]
+    if not ok:
         return None
-    row = max(allowed, key=lambda r: (r["success_rate"], -rows.index(r)))
+    row = max(ok, key=lambda r: (r["success_rate"], -rows.index(r)))
     return {"ratio_quantile": row["ratio_quantile"], "force_quantile": row["force_quantile"]}
 
 
-def main(n: int = 200) -> dict:
+def parse_pairs(text: str) -> list[tuple[float | None, float | None]]:
+    """``"0.75/0.9,none/0.75"`` -> ``[(0.75, 0.9), (None, 0.75)]``."""
+    q = lambda v: None if v.strip().lower() == "none" else float(v)  # noqa: E731
+    return [tuple(q(v) for v in pair.split("/")) for pair in text.split(",")]
+
+
+def main(n: int = 200, settings=None) -> dict:
+    settings = SETTINGS if settings is None else settings
     p = load_params(profile="paper")
     D, m = p.dataset, p.manifold
     torch.set_num_threads(1)
@@ -74,7 +97,7 @@ def main(n: int = 200) -> dict:
     seeds = episode_seeds(n, SEED)
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
-        for k, (rq, fq) in enumerate(SETTINGS):
+        for k, (rq, fq) in enumerate(settings):
             chosen = thresholds(ratio_ok, force_ok, rq, fq)
             flt = impact_filter(episodes, D.filter.model_copy(update=chosen))
             ds = kd.build(episodes, trajs, D, variants, keep=flt.keep)
@@ -89,15 +112,18 @@ def main(n: int = 200) -> dict:
             df = run_episodes(p, meth, seeds, desc=f"ours, filter quantiles {rq}/{fq}")
             touched = df["first_contact_time_s"].notna()
             kept = episodes[flt.keep]
+            rel = float(np.nanmedian(kept["rel_contact_speed_m_s"]))
+            inc = float(np.nanmedian(kept["incoming_speed_m_s"]))
             row = {
                 "ratio_quantile": rq,
                 "force_quantile": fq,
+                "n_rollouts": D.n_throws,
                 "thresholds": chosen,
                 "n_trajectories": flt.n_kept,
                 "enough": flt.n_kept >= D.filter.min_trajectories,
-                "dataset_median_rel_contact_speed_m_s": float(
-                    np.nanmedian(kept["rel_contact_speed_m_s"])
-                ),
+                "dataset_median_rel_contact_speed_m_s": rel,
+                "dataset_median_incoming_speed_m_s": inc,
+                "dataset_rel_over_incoming": rel / inc,
                 "dataset_median_peak_force_n": float(np.nanmedian(kept["peak_contact_force_n"])),
                 "gen_rmse_q_rad": held["gen_rmse_q_rad"],
                 "gen_palm_error_tc_m": held["gen_palm_error_tc_m"],
@@ -109,12 +135,20 @@ def main(n: int = 200) -> dict:
             }
             print(row, flush=True)
             rows.append(row)
+    key = lambda r: (r["n_rollouts"], r["ratio_quantile"], r["force_quantile"])  # noqa: E731
+    new = {key(r) for r in rows}
+    old = json.loads(OUT.read_text())["settings"] if OUT.is_file() else []
+    rows = [r for r in old if "n_rollouts" in r and key(r) not in new] + rows
     out = {"n_throws": n, "seed": SEED, "method": "ours", "settings": rows}
-    out["best"] = best_setting(rows)
+    out["max_dataset_rel_over_incoming"] = MAX_DATASET_RATIO
+    out["best"] = best_setting(rows, D.n_throws)
     print("best:", out["best"])
-    write_json(REPO_ROOT / "benchmarks" / "results" / "filter_sweep.json", out)
+    write_json(OUT, out)
     return out
 
 
 if __name__ == "__main__":
-    main(*(int(a) for a in sys.argv[1:2]))
+    main(
+        int(sys.argv[1]) if len(sys.argv) > 1 else 200,
+        parse_pairs(sys.argv[2]) if len(sys.argv) > 2 else None,
+    )

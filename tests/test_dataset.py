@@ -216,3 +216,15 @@ def test_filter_thresholds_are_the_ones_chosen_on_validation_throws():
     f = load_params(profile="paper").dataset.filter
     assert f.max_rel_contact_ratio == chosen["max_rel_contact_ratio"]
     assert f.max_peak_force_n == chosen["max_peak_force_n"]
+
+
+def test_filter_quantiles_are_the_ones_the_filter_sweep_chose():
+    """benchmarks/dataset_filter.py used the quantile pair benchmarks/filter_sweep.py chose."""
+    import json
+
+    from kinocatch.params import REPO_ROOT
+
+    res = REPO_ROOT / "benchmarks" / "results"
+    used = json.loads((res / "dataset_filter.json").read_text())
+    best = json.loads((res / "filter_sweep.json").read_text())["best"]
+    assert {k: used[k] for k in ("ratio_quantile", "force_quantile")} == best
