@@ -1,3 +1,5 @@
+import json
+
 import pytest
 
 from kinocatch.params import REPO_ROOT
@@ -69,9 +71,22 @@ def test_marked_values_format_and_fail_loudly(tmp_path):
 
 
 def test_design_claim_ours_and_the_policy_hit_alike_over_their_catches():
-    """docs/design.md: over successful catches, ours and the policy hit within a newton."""
+    """docs/design.md: over successful catches, ours hits no harder than the policy, and by
+    less than two newtons softer."""
     import pandas as pd
 
     df = pd.read_csv(REPO_ROOT / "results" / "eval_episodes.csv")
     caught = df[df["success"].astype(bool)].groupby("method")["peak_contact_force_n"].mean()
-    assert abs(caught["ours"] - caught["baseline"]) < 1.0
+    assert 0.0 <= caught["baseline"] - caught["ours"] < 2.0
+
+
+def test_design_claim_ours_and_the_policy_swap_places_between_throw_sets():
+    """docs/design.md: on the estimate benchmark's validation throws ours catches more than the
+    policy, on the test throws fewer, with overlapping 95 % intervals."""
+    val = json.loads((REPO_ROOT / "benchmarks/results/estimate_vs_true_state.json").read_text())[
+        "success_rate"
+    ]
+    test = json.loads((REPO_ROOT / "metrics/eval.json").read_text())["methods"]
+    assert val["ours"] > val["baseline"]
+    assert test["ours"]["success_rate"] < test["baseline"]["success_rate"]
+    assert test["ours"]["success_rate_ci95"][1] >= test["baseline"]["success_rate_ci95"][0]
