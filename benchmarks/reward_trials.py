@@ -3,9 +3,10 @@
 Trains PPO (paper-profile settings otherwise) for the same short budget under reward variants
 that make a soft catch worth more, and compares each best-by-validation policy with the
 zero-action base (the giving scripted planner alone) on validation throws with their own seed
-(never the test throws): success and mean peak force of the episodes with contact.  The full
-training run's best checkpoint comes early (``metrics/train.json``, ``best_step``), so a short
-budget is representative.  Usage: ``python benchmarks/reward_trials.py [steps [n_throws]]``;
+(never the test throws): success and mean peak force of the episodes with contact.  A short
+budget shows which way a reward moves the trade between capture and force, not the level the
+full run reaches (its best checkpoint: ``metrics/train.json``, ``best_step``).  Usage:
+``python benchmarks/reward_trials.py [steps [n_throws]]``;
 writes ``benchmarks/results/reward_trials.json``.
 """
 

@@ -90,3 +90,14 @@ def test_design_claim_ours_and_the_policy_swap_places_between_throw_sets():
     assert val["ours"] > val["baseline"]
     assert test["ours"]["success_rate"] < test["baseline"]["success_rate"]
     assert test["ours"]["success_rate_ci95"][1] >= test["baseline"]["success_rate_ci95"][0]
+
+
+def test_design_claim_softer_rewards_give_back_the_gain_and_hit_harder_than_the_base():
+    """docs/design.md: the softer reward trials catch less than the committed reward and still
+    hit harder than the zero-action base."""
+    res = json.loads((REPO_ROOT / "benchmarks/results/reward_trials.json").read_text())
+    base, committed = res["zero_action"], res["variants"]["committed"]
+    for name, v in res["variants"].items():
+        if name != "committed":
+            assert v["success_rate"] < committed["success_rate"], name
+            assert v["peak_contact_force_n"] > base["peak_contact_force_n"], name
