@@ -26,18 +26,16 @@ from pathlib import Path
 import numpy as np
 import torch
 from dataset_filter import thresholds
+from palm_term import palm_and_limits
 from validation import VALIDATION_SEED
 
 from kinocatch.io import write_json
 from kinocatch.learn.policy import PolicyMethod
 from kinocatch.manifold import dataset as kd
 from kinocatch.manifold.fit import fit, heldout_metrics, split_indices
-from kinocatch.manifold.fk_torch import ArmFK
 from kinocatch.manifold.impact_filter import contact_ratio, impact_filter
-from kinocatch.manifold.model import Limits
 from kinocatch.methods.registry import build_methods
 from kinocatch.params import REPO_ROOT, load_params
-from kinocatch.world.env import CatchEnv
 from kinocatch.world.episodes import episode_seeds, run_episodes
 from kinocatch.world.objects import make_variants
 
@@ -86,14 +84,7 @@ def main(n: int = 200, settings=None) -> dict:
     episodes = run_episodes(p, rec, episode_seeds(D.n_throws, D.seed), desc="dataset rollouts")
     trajs = rec.arrays()
     variants = list(make_variants(p.objects))
-    ix = CatchEnv(p, variants=None).scene.ix
-    fk = ArmFK.palm(ix)
-    lim = Limits(
-        ix.arm_range[:, 0].copy(),
-        ix.arm_range[:, 1].copy(),
-        p.env.arm.vel_limit_rad_s,
-        m.acc_limit_rad_s2,
-    )
+    fk, lim = palm_and_limits(p)
     seeds = episode_seeds(n, SEED)
     rows = []
     with tempfile.TemporaryDirectory() as tmp:

@@ -44,6 +44,18 @@ SETTINGS = [
 ]
 
 
+def palm_and_limits(p) -> tuple[ArmFK, Limits]:
+    """The palm kinematics and joint limits the fit_manifold stage fits with."""
+    ix = CatchEnv(p, variants=None).scene.ix
+    lim = Limits(
+        ix.arm_range[:, 0].copy(),
+        ix.arm_range[:, 1].copy(),
+        p.env.arm.vel_limit_rad_s,
+        p.manifold.acc_limit_rad_s2,
+    )
+    return ArmFK.palm(ix), lim
+
+
 def best_setting(rows: list[dict]) -> dict:
     """The setting with the highest validation success (the earliest listed on ties)."""
     row = max(rows, key=lambda r: (r["success_rate"], -rows.index(r)))
@@ -54,14 +66,7 @@ def main(n: int = 200) -> dict:
     p = load_params(profile="paper")
     torch.set_num_threads(p.manifold.torch_threads)
     ds = kd.load(REPO_ROOT / "data" / "dataset.npz")
-    ix = CatchEnv(p, variants=None).scene.ix
-    fk = ArmFK.palm(ix)
-    lim = Limits(
-        ix.arm_range[:, 0].copy(),
-        ix.arm_range[:, 1].copy(),
-        p.env.arm.vel_limit_rad_s,
-        p.manifold.acc_limit_rad_s2,
-    )
+    fk, lim = palm_and_limits(p)
     m = p.manifold
     tr, va, te = split_indices(len(ds), m.val_fraction, m.test_fraction, m.split_seed)
     seeds = episode_seeds(n, SEED)
