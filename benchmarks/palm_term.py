@@ -47,13 +47,7 @@ SETTINGS = [
 def palm_and_limits(p) -> tuple[ArmFK, Limits]:
     """The palm kinematics and joint limits the fit_manifold stage fits with."""
     ix = CatchEnv(p, variants=None).scene.ix
-    lim = Limits(
-        ix.arm_range[:, 0].copy(),
-        ix.arm_range[:, 1].copy(),
-        p.env.arm.vel_limit_rad_s,
-        p.manifold.acc_limit_rad_s2,
-    )
-    return ArmFK.palm(ix), lim
+    return ArmFK.palm(ix), Limits.of_arm(ix, p)
 
 
 def best_setting(rows: list[dict]) -> dict:

@@ -351,3 +351,16 @@ def test_palm_term_is_the_validation_choice():
     best = json.loads((REPO_ROOT / "benchmarks/results/palm_term.json").read_text())["best"]
     m = load_params(profile="paper").manifold
     assert (m.w_palm, list(m.palm_window)) == (best["w_palm"], best["palm_window"])
+
+
+def test_limits_of_the_arm_come_from_its_range_and_the_params():
+    from kinocatch.world.env import CatchEnv  # noqa: PLC0415
+
+    p = load_params(profile="paper")
+    ix = CatchEnv(p, variants=["sphere_smaller"]).scene.ix
+    lim = Limits.of_arm(ix, p)
+    assert np.array_equal(lim.q_lo, ix.arm_range[:, 0])
+    assert np.array_equal(lim.q_hi, ix.arm_range[:, 1])
+    assert (lim.qd_max, lim.qdd_max) == (p.env.arm.vel_limit_rad_s, p.manifold.acc_limit_rad_s2)
+    lim.q_lo[0] = 99.0  # a copy: the scene's range is untouched
+    assert ix.arm_range[0, 0] != 99.0

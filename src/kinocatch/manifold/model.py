@@ -88,6 +88,18 @@ class Limits:
     qd_max: float
     qdd_max: float
 
+    @classmethod
+    def of_arm(cls, ix, params) -> Limits:
+        """The arm's joint range (a scene's ``SceneIndex``), the velocity limit of
+        ``env.arm`` and the acceleration limit the manifold is fit with
+        (``manifold.acc_limit_rad_s2``)."""
+        return cls(
+            ix.arm_range[:, 0].copy(),
+            ix.arm_range[:, 1].copy(),
+            params.env.arm.vel_limit_rad_s,
+            params.manifold.acc_limit_rad_s2,
+        )
+
 
 def channel_weights(horizon: int, w_q: float, w_qd: float) -> torch.Tensor:
     """Diagonal of W in the normalized space (D,)."""
