@@ -20,7 +20,7 @@ import time
 from pathlib import Path
 
 import torch
-from reward_trials import summarize
+from reward_trials import N_SELECT, summarize
 from validation import VALIDATION_SEED
 
 from kinocatch.io import write_json
@@ -33,7 +33,11 @@ from kinocatch.world.episodes import episode_seeds, run_episodes
 def main(steps: int = 200_000, n: int = 150) -> dict:
     torch.set_num_threads(1)
     seeds = episode_seeds(n, VALIDATION_SEED)
-    overrides = {"train.eval_every": 50_000, "train.checkpoint_every": steps}
+    overrides = {
+        "train.eval_every": 50_000,
+        "train.checkpoint_every": steps,
+        "train.n_val_throws": N_SELECT,
+    }
     out = {"steps": steps, "n_throws": n, "seed": VALIDATION_SEED, "variants": {}}
     p = load_params(profile="paper", overrides=overrides)
     out["zero_action"] = summarize(run_episodes(p, ZeroActionMethod(p), seeds, progress=False))

@@ -50,6 +50,11 @@ def summarize(df) -> dict:
     }
 
 
+# throws of train.val_seed that pick each trial's checkpoint: fixed here, so the trials keep
+# their design when the full run's train.n_val_throws changes
+N_SELECT = 150
+
+
 def main(steps: int = 200_000, n: int = 150) -> dict:
     torch.set_num_threads(1)
     seeds = episode_seeds(n, VALIDATION_SEED)
@@ -63,6 +68,7 @@ def main(steps: int = 200_000, n: int = 150) -> dict:
                 **overrides,
                 "train.eval_every": 50_000,
                 "train.checkpoint_every": steps,
+                "train.n_val_throws": N_SELECT,
             },
         )
         with tempfile.TemporaryDirectory() as tmp:
