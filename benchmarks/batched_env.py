@@ -16,7 +16,11 @@ action interface, randomization on, random actions, so the throws are caught and
   one-process env alternating ``--repeats`` times (medians), and the process-plus-workers CPU
   time over wall time of the block runs;
 * the split of one training step into physics, the rest of the env and SB3 (Python), the policy's
-  forward pass and the PPO update.
+  forward pass and the PPO update, and the main process's own CPU time per env step (SB3's
+  side, during which the block env's workers wait) with the bound it sets on PPO even for an env
+  that cost nothing but its physics;
+* PPO on the block env with ``--more-envs`` x the envs (``n_steps`` divided by it, so each
+  update sees as many samples): how far more worlds per vec step amortize SB3's side.
 
 Prints a table, writes benchmarks/results/batched_env.json and a figure of the split
 (benchmarks/results/batched_env.png / .pdf).
@@ -150,23 +154,27 @@ class _PhaseTimer(BaseCallback):
 
 def time_ppo(params, kind: str, n_steps: int) -> tuple[float, float, dict]:
     """PPO ``learn`` env steps/s, CPU time over wall time (this process and its workers) and
-    the ms per env step of its rollout phases and of its updates (the last update, after the
-    last rollout, is not timed: the mean of the others stands in for it)."""
+    the ms per env step of its rollout phases, of its updates (the last update, after the
+    last rollout, is not timed: the mean of the others stands in for it) and of this process's
+    own CPU time (``main``: with the block env, SB3's side of every step, while the workers
+    wait for the next actions)."""
     p = _with_vec(params, kind)
     venv = normalized(p, make_vec_env(p, seed=params.seed))
     model = build_model(p, venv, params.seed)
     timer = _PhaseTimer()
     me = psutil.Process()
-    c0, t0 = _cpu_seconds(me), time.perf_counter()
+    c0, t0, m0 = _cpu_seconds(me), time.perf_counter(), sum(me.cpu_times()[:2])
     model.learn(total_timesteps=n_steps, progress_bar=False, callback=timer)
     wall = time.perf_counter() - t0
     cpu = _cpu_seconds(me) - c0
+    main_cpu = sum(me.cpu_times()[:2]) - m0
     n = model.num_timesteps
     venv.close()
     n_rollouts = timer.n_updates + 1
     phases = {
         "rollout": 1e3 * timer.rollout_s / n,
         "update": 1e3 * timer.update_s / max(timer.n_updates, 1) * n_rollouts / n,
+        "main": 1e3 * main_cpu / n,
     }
     return n / wall, cpu / wall, phases
 
@@ -188,6 +196,7 @@ def main() -> None:
     ap.add_argument("--steps", type=int, default=16384, help="PPO learn steps per run")
     ap.add_argument("--env-steps", type=int, default=400, help="vec-env steps per env run")
     ap.add_argument("--repeats", type=int, default=2)
+    ap.add_argument("--more-envs", type=int, default=2, help="x envs of the last PPO runs")
     args = ap.parse_args()
     torch.set_num_threads(1)
     params = load_params(profile="paper")
@@ -214,6 +223,20 @@ def main() -> None:
             cpu_wall[k].append(cw)
             phases[k].append(ph)
             print(f"PPO, run {rep + 1}, {k}: {sps:.0f} env steps/s, cpu/wall {cw:.2f}", flush=True)
+    more = params.model_copy(
+        update={
+            "train": cfg.model_copy(
+                update={
+                    "n_envs": cfg.n_envs * args.more_envs,
+                    "n_steps": cfg.n_steps // args.more_envs,
+                }
+            )
+        }
+    )
+    ppo_more = []
+    for rep in range(args.repeats):
+        ppo_more.append(time_ppo(more, kind, args.steps)[0])
+        print(f"PPO, {more.train.n_envs} envs, run {rep + 1}: {ppo_more[-1]:.0f} env steps/s")
     med = {
         name: {k: float(np.median(v)) for k, v in d.items()}
         for name, d in (("env", env_sps), ("ppo", ppo_sps), ("cpu", cpu_wall))
@@ -235,6 +258,12 @@ def main() -> None:
         }
 
     split = split_of(kind)
+    # What the block env leaves on the table: SB3's side of a step (policy, VecNormalize,
+    # buffer, pipes, update) runs in the main process while the workers wait, and the workers
+    # step while it waits. Even an env that cost nothing but its physics (spread over the
+    # cores) would then train at most at this speed with these settings:
+    main_ms = float(np.median([ph["main"] for ph in phases[kind]]))
+    bound = 1e3 / (main_ms + split["physics"])
     result = {
         "vec_env": kind,
         "n_envs": cfg.n_envs,
@@ -252,14 +281,29 @@ def main() -> None:
         "env_over_raw_single": med["env"]["dummy"] / float(np.median(raw)),
         "ms_per_env_step": split,
         "ms_per_env_step_single": split_of("dummy"),
+        "main_process_ms_per_env_step": main_ms,
+        "ppo_env_steps_per_s_more_envs": float(np.median(ppo_more)),
+        "n_envs_more": more.train.n_envs,
+        "ppo_bound_physics_only_env_steps_per_s": bound,
         "targets": {
             "ppo_env_steps_per_s": 3 * TODAY_PPO,
             "train_env_steps_per_s": 2000,
             "env_over_raw": 0.70,
             "cpu_over_wall": 1.6,
         },
-        "runs": {"env": env_sps, "ppo": ppo_sps, "cpu_over_wall": cpu_wall, "raw": raw},
-        "settings": {"ppo_steps": args.steps, "env_steps": args.env_steps, "repeats": args.repeats},
+        "runs": {
+            "env": env_sps,
+            "ppo": ppo_sps,
+            "ppo_more_envs": ppo_more,
+            "cpu_over_wall": cpu_wall,
+            "raw": raw,
+        },
+        "settings": {
+            "ppo_steps": args.steps,
+            "env_steps": args.env_steps,
+            "repeats": args.repeats,
+            "more_envs": args.more_envs,
+        },
         "machine": {
             "cpus": cores,
             "platform": platform.platform(),
@@ -274,6 +318,9 @@ def main() -> None:
         "env_steps_per_s_single",
         "raw_physics_steps_per_s",
         "env_over_raw",
+        "main_process_ms_per_env_step",
+        "ppo_bound_physics_only_env_steps_per_s",
+        "ppo_env_steps_per_s_more_envs",
     ):
         print(f"{key:>28}: {result[key]:.2f}")
     for key, v in split.items():

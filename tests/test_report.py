@@ -101,3 +101,18 @@ def test_design_claim_softer_rewards_give_back_the_gain_and_hit_harder_than_the_
         if name != "committed":
             assert v["success_rate"] < committed["success_rate"], name
             assert v["peak_contact_force_n"] > base["peak_contact_force_n"], name
+
+
+def test_design_claim_the_score_barely_prefers_the_kept_checkpoint_to_the_first():
+    """docs/design.md: by the validation score the kept checkpoint is barely ahead of the first
+    one, which it beats in validation success while hitting harder."""
+    import pandas as pd
+
+    val = pd.read_csv(REPO_ROOT / "plots" / "train" / "validation.csv").drop_duplicates("step")
+    train = json.loads((REPO_ROOT / "metrics/train.json").read_text())
+    kept = val.loc[val["val_score"].idxmax()]
+    first = val.sort_values("step").iloc[0]
+    assert int(kept["step"]) == train["best_step"] and int(first["step"]) < 100_000
+    assert 0.0 < kept["val_score"] - first["val_score"] < 0.01
+    assert kept["val_success_rate"] >= first["val_success_rate"] + 0.03
+    assert kept["val_peak_force_n"] > first["val_peak_force_n"]
