@@ -20,7 +20,9 @@ action interface, randomization on, random actions, so the throws are caught and
   side, during which the block env's workers wait) with the bound it sets on PPO even for an env
   that cost nothing but its physics;
 * PPO on the block env with ``--more-envs`` x the envs (``n_steps`` divided by it, so each
-  update sees as many samples): how far more worlds per vec step amortize SB3's side.
+  update sees as many samples): how far more worlds per vec step amortize SB3's side;
+* the median cost of one training env's steps that re-plan the base, that end the episode
+  (with the reset) and of the rest: why blocks stepped in lockstep wait for each other.
 
 Prints a table, writes benchmarks/results/batched_env.json and a figure of the split
 (benchmarks/results/batched_env.png / .pdf).
@@ -179,6 +181,29 @@ def time_ppo(params, kind: str, n_steps: int) -> tuple[float, float, dict]:
     return n / wall, cpu / wall, phases
 
 
+def step_costs(params, n_steps: int) -> dict[str, float]:
+    """Median ms of one training env's steps (random actions): steps that re-plan the base
+    (its IK), steps that end the episode (the reset included) and the rest."""
+    from kinocatch.learn.envs import make_env  # noqa: PLC0415
+
+    env = make_env(params)
+    rng = np.random.default_rng(1)
+    env.reset(seed=params.seed)
+    cost: dict[str, list[float]] = {"typical": [], "replan": [], "reset": []}
+    for _ in range(n_steps):
+        a = rng.uniform(-1.0, 1.0, env.action_space.shape).astype(np.float32)
+        t0 = time.perf_counter()
+        _, _, term, trunc, _ = env.step(a)
+        replanned = env._k in env.replan_steps and env.unwrapped.rec.first_contact_t is None
+        if term or trunc:
+            env.reset()
+        dt = 1e3 * (time.perf_counter() - t0)
+        kind = "reset" if term or trunc else "replan" if replanned else "typical"
+        cost[kind].append(dt)
+    env.close()
+    return {k: float(np.median(v)) for k, v in cost.items()}
+
+
 def policy_forward_ms(params) -> float:
     venv = normalized(params, make_vec_env(_with_vec(params, "dummy"), seed=params.seed))
     model = build_model(params, venv, params.seed)
@@ -242,6 +267,7 @@ def main() -> None:
         for name, d in (("env", env_sps), ("ppo", ppo_sps), ("cpu", cpu_wall))
     }
     t_pol = policy_forward_ms(params)
+    costs = step_costs(params, 20 * args.env_steps)
 
     # one training step, split (ms per env step): the rollout phase holds the env steps, the
     # policy's forward pass and SB3's bookkeeping (VecNormalize, buffer); physics is the raw
@@ -282,6 +308,7 @@ def main() -> None:
         "ms_per_env_step": split,
         "ms_per_env_step_single": split_of("dummy"),
         "main_process_ms_per_env_step": main_ms,
+        "step_cost_ms": costs,
         "ppo_env_steps_per_s_more_envs": float(np.median(ppo_more)),
         "n_envs_more": more.train.n_envs,
         "ppo_bound_physics_only_env_steps_per_s": bound,
@@ -325,6 +352,8 @@ def main() -> None:
         print(f"{key:>28}: {result[key]:.2f}")
     for key, v in split.items():
         print(f"{'ms/step ' + key:>28}: {v:.3f}")
+    for key, v in costs.items():
+        print(f"{'ms, one ' + key + ' step':>28}: {v:.3f}")
     out = REPO_ROOT / "benchmarks" / "results"
     write_json(out / "batched_env.json", result)
 

@@ -116,3 +116,12 @@ def test_design_claim_the_score_barely_prefers_the_kept_checkpoint_to_the_first(
     assert 0.0 < kept["val_score"] - first["val_score"] < 0.01
     assert kept["val_success_rate"] >= first["val_success_rate"] + 0.03
     assert kept["val_peak_force_n"] > first["val_peak_force_n"]
+
+
+def test_design_claim_the_block_env_bound_is_near_three_times_the_old_speed():
+    """docs/design.md: an env of pure physics would train within a tenth of 3 x 913 env
+    steps/s with the training settings (the block env's ceiling)."""
+    res = json.loads((REPO_ROOT / "benchmarks/results/batched_env.json").read_text())
+    goal = res["targets"]["ppo_env_steps_per_s"]
+    assert goal == 3 * 913.0
+    assert abs(res["ppo_bound_physics_only_env_steps_per_s"] / goal - 1.0) < 0.1
