@@ -33,7 +33,7 @@ from kinocatch.io import write_json
 from kinocatch.learn.policy import PolicyMethod
 from kinocatch.manifold import dataset as kd
 from kinocatch.manifold.fit import fit, heldout_metrics, split_indices
-from kinocatch.manifold.impact_filter import contact_ratio, impact_filter
+from kinocatch.manifold.impact_filter import contact_ratio, impact_filter, kept_speeds
 from kinocatch.methods.registry import build_methods
 from kinocatch.params import REPO_ROOT, load_params
 from kinocatch.world.episodes import episode_seeds, run_episodes
@@ -103,8 +103,7 @@ def main(n: int = 200, settings=None) -> dict:
             df = run_episodes(p, meth, seeds, desc=f"ours, filter quantiles {rq}/{fq}")
             touched = df["first_contact_time_s"].notna()
             kept = episodes[flt.keep]
-            rel = float(np.nanmedian(kept["rel_contact_speed_m_s"]))
-            inc = float(np.nanmedian(kept["incoming_speed_m_s"]))
+            rel, inc = kept_speeds(episodes, flt) or (np.nan, np.nan)
             row = {
                 "ratio_quantile": rq,
                 "force_quantile": fq,

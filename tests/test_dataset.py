@@ -228,3 +228,17 @@ def test_filter_quantiles_are_the_ones_the_filter_sweep_chose():
     used = json.loads((res / "dataset_filter.json").read_text())
     best = json.loads((res / "filter_sweep.json").read_text())["best"]
     assert {k: used[k] for k in ("ratio_quantile", "force_quantile")} == best
+
+
+def test_kept_speeds_are_the_medians_over_the_kept_episodes():
+    df = pd.DataFrame(
+        {
+            "rel_contact_speed_m_s": [1.0, 2.0, 9.0, np.nan],
+            "incoming_speed_m_s": [4.0, 6.0, 1.0, 5.0],
+        }
+    )
+    keep = np.array([True, True, False, True])
+    res = kf.FilterResult(keep=keep, n_success=4, removed={}, n_removed=1)
+    assert kf.kept_speeds(df, res) == (1.5, 5.0)  # NaN ignored, the unkept row left out
+    none = kf.FilterResult(keep=np.zeros(4, dtype=bool), n_success=0, removed={}, n_removed=0)
+    assert kf.kept_speeds(df, none) is None

@@ -70,6 +70,17 @@ def impact_filter(episodes: pd.DataFrame, cfg: DatasetFilterParams) -> FilterRes
     )
 
 
+def kept_speeds(episodes: pd.DataFrame, result: FilterResult) -> tuple[float, float] | None:
+    """Median relative contact speed and median incoming speed (m/s) of the kept episodes,
+    ``None`` when none is kept: their ratio is the dataset's impact measure."""
+    if not result.n_kept:
+        return None
+    return (
+        float(np.nanmedian(episodes["rel_contact_speed_m_s"][result.keep])),
+        float(np.nanmedian(episodes["incoming_speed_m_s"][result.keep])),
+    )
+
+
 def check_enough(result: FilterResult, cfg: DatasetFilterParams) -> None:
     """Raise when the filter leaves fewer trajectories than ``cfg.min_trajectories``."""
     if result.n_kept < cfg.min_trajectories:
