@@ -173,6 +173,7 @@ train:                       # train_rl stage (SPEC 4): PPO, MlpPolicy, VecNorma
   checkpoint_every: 50000
   eval_every: 50000
   n_val_throws: 150           # best checkpoint by these (seed val_seed, never the test throws)
+  select_by: score            # keep the checkpoint by the validation score (success: plain success)
   val_seed: 777
   n_test_throws: 300
   test_seed: 2024

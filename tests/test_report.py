@@ -125,3 +125,17 @@ def test_design_claim_the_block_env_bound_is_near_three_times_the_old_speed():
     goal = res["targets"]["ppo_env_steps_per_s"]
     assert goal == 3 * 913.0
     assert abs(res["ppo_bound_physics_only_env_steps_per_s"] / goal - 1.0) < 0.1
+
+
+def test_design_claim_the_policy_margin_is_below_six_points_and_selection_by_success_is_behind():
+    """docs/design.md: on the margin benchmark's throws the kept policy's success margin over
+    its zero-action base lies below six points, and the checkpoint kept by plain validation
+    success does worse than the kept one on both success and force."""
+    res = REPO_ROOT / "benchmarks" / "results"
+    kept = json.loads((res / "policy_margin.json").read_text())
+    alt = json.loads((res / "policy_margin_select_by_success.json").read_text())
+    assert kept["n_throws"] == alt["n_throws"] and kept["seed"] == alt["seed"]
+    assert kept["zero_action"] == alt["zero_action"]  # the same throws and base
+    assert kept["margin"]["success_points_ci95"][1] < kept["goal"]["success_points"]
+    assert alt["margin"]["success_points"] < kept["margin"]["success_points"]
+    assert alt["margin"]["force_fraction"] > kept["margin"]["force_fraction"] > 0

@@ -68,7 +68,13 @@ def test_checkpoint_of_a_differently_behaving_env_is_not_resumed(tiny, tmp_path,
     assert cfg["behaviour_fingerprint"] == training.behaviour_fingerprint(tiny)  # deterministic
     loads = []
     orig_load = training.PPO.load
-    monkeypatch.setattr(training.PPO, "load", lambda *a, **k: loads.append(1) or orig_load(*a, **k))
+
+    def counting_load(path, *a, **k):  # resumes load a checkpoint; validation loads candidates
+        if "step_" in str(path):
+            loads.append(1)
+        return orig_load(path, *a, **k)
+
+    monkeypatch.setattr(training.PPO, "load", counting_load)
     training.train(tiny, ckpt, out, progress=False, verbose=0)  # same behaviour: resumes
     assert loads == [1]
     # the env now behaves differently (another fingerprint): trained anew, not resumed
@@ -207,3 +213,17 @@ def test_give_action_sets_the_base_palm_speed(params):
     assert np.allclose(env.catcher.give_velocity(), env.catcher.plan["qd_unit"] * env.catcher.speed)
     with pytest.raises(ValueError, match="unknown action mode"):
         wrap_action_mode(CatchEnv(params, variants=["sphere_larger"]), "torque", params.train)
+
+
+def test_checkpoint_selection_by_success_breaks_ties_by_score():
+    # success first: more catches win even when they are harder (lower score)
+    assert training.improves("success", 0.90, 0.60, 0.88, 0.70)
+    assert not training.improves("success", 0.88, 0.80, 0.90, 0.60)
+    # equal success: the higher score wins; a full tie keeps the earlier checkpoint
+    assert training.improves("success", 0.90, 0.71, 0.90, 0.70)
+    assert not training.improves("success", 0.90, 0.70, 0.90, 0.70)
+    # by score, success does not enter
+    assert not training.improves("score", 0.95, 0.60, 0.80, 0.70)
+    assert training.improves("score", 0.80, 0.71, 0.95, 0.70)
+    with pytest.raises(ValueError, match="select_by"):
+        training.improves("force", 0.9, 0.7, 0.8, 0.6)

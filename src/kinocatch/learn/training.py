@@ -6,9 +6,9 @@
    ``checkpoint_every`` steps it writes a checkpoint (policy + optimizer, VecNormalize statistics,
    learning-curve history, config hash) into the checkpoint folder; a later call with the same
    config resumes from the newest one.  Every ``eval_every`` steps it evaluates the deterministic
-   policy on a fixed validation throw set and keeps the best checkpoint by validation score:
-   the mean of the reward's success bonus (success, worth less the harder the catch), so a
-   checkpoint that catches as often but more softly wins.
+   policy on a fixed validation throw set and keeps the best checkpoint by ``train.select_by``:
+   validation success (ties to the higher score), or the validation score, the mean of the
+   reward's success bonus (success, worth less the harder the catch).
 3. :class:`PolicyMethod` loads a saved policy + statistics and acts through the common evaluation
    interface (:func:`kinocatch.world.episodes.run_episodes`).
 
@@ -66,7 +66,7 @@ class History:
 
     train: list[dict] = field(default_factory=list)
     val: list[dict] = field(default_factory=list)
-    best_val_success: float = -1.0  # validation success of the best-score checkpoint
+    best_val_success: float = -1.0  # validation success of the kept checkpoint
     best_step: int = -1
     best_val_score: float = -1.0
     wall_s: float = 0.0
@@ -91,6 +91,21 @@ def validation_score(episodes, cfg) -> float:
     g = [gentle_fraction(f, *cfg.gentle_force_n) for f in episodes["peak_contact_force_n"]]
     bonus = 1.0 - cfg.success_impact_share * (1.0 - np.asarray(g))
     return float(np.mean(episodes["success"].to_numpy(dtype=float) * bonus))
+
+
+def improves(
+    select_by: str, success: float, score: float, best_success: float, best_score: float
+) -> bool:
+    """Whether a checkpoint with validation ``success`` and ``score`` replaces the kept one.
+
+    ``select_by="success"``: higher success wins, equal success goes to the higher score;
+    ``"score"``: higher score wins.  Ties with the kept checkpoint keep the earlier one.
+    """
+    if select_by == "success":
+        return (success, score) > (best_success, best_score)
+    if select_by == "score":
+        return score > best_score
+    raise ValueError(f"train.select_by must be 'success' or 'score', got {select_by!r}")
 
 
 def _episode_row(infos: list[dict]) -> dict | None:
@@ -175,7 +190,12 @@ class TrainingCallback(BaseCallback):
     def _validate(self) -> None:
         from kinocatch.world.episodes import episode_seeds, run_episodes  # noqa: PLC0415
 
-        method = PolicyMethod(self.model, self.model.get_env(), self.params)
+        # the candidate goes to disk and is loaded back, so it carries a recipe and its
+        # episodes fan out to the workers (the env processes wait meanwhile); a folder per
+        # step, so no worker reuses a candidate it built earlier
+        cand = self.ckpt_dir / f"val_{int(self.num_timesteps):09d}"
+        save_policy(self.model, self.model.get_env(), cand, self.params)
+        method = PolicyMethod.load(cand, self.params)
         seeds = episode_seeds(self.cfg.n_val_throws, self.cfg.val_seed)
         df = run_episodes(self.params, method, seeds, progress=False)
         sr = float(df["success"].mean())
@@ -188,10 +208,14 @@ class TrainingCallback(BaseCallback):
                 "val_peak_force_n": float(df["peak_contact_force_n"].median()),
             }
         )
-        if score > self.history.best_val_score:
+        h = self.history
+        if improves(self.cfg.select_by, sr, score, h.best_val_success, h.best_val_score):
             self.history.best_val_score, self.history.best_step = score, int(self.num_timesteps)
             self.history.best_val_success = sr
-            save_policy(self.model, self.model.get_env(), self.ckpt_dir / "best", self.params)
+            shutil.rmtree(self.ckpt_dir / "best", ignore_errors=True)
+            os.replace(cand, self.ckpt_dir / "best")
+        else:
+            shutil.rmtree(cand)
         if self.verbose:
             print(f"[val] step {self.num_timesteps}: success {sr:.3f}")
         self._t_last = time.perf_counter()  # validation time is not training time

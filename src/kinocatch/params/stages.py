@@ -45,6 +45,7 @@ class TrainParams(_Strict):
     eval_every: PosInt
     n_val_throws: PosInt
     val_seed: NonNegInt
+    select_by: Literal["success", "score"]  # which validation measure keeps a checkpoint
     n_test_throws: PosInt
     test_seed: NonNegInt
     cartesian_lin_m_s: PosFloat

@@ -1,0 +1,104 @@
+"""How far the trained policy stands above its zero-action base, on many throws.
+
+Issue 16 asks the learned policy to beat its non-learned part (the residual's zero action: the
+base planner alone) by 6 points of success or 10 % less mean peak force on the 300 test throws,
+where each success rate has a 95 % interval about four points wide on each side.  This rolls
+the policy and its zero-action base out on the same ``n_throws`` validation throws (seed
+``VALIDATION_SEED``, never the test throws) and gives the paired differences with bootstrap
+intervals over throws, so the margin the policy really has is known to a point or so.
+
+Usage: ``python benchmarks/policy_margin.py [n_throws [policy_dir [label]]]``.  With the
+committed policy (``models/policy``, the default) it writes
+``benchmarks/results/policy_margin.json``; for another folder (a training run that was not
+kept, e.g. from ``dvc exp run -S train.select_by=success``) it writes
+``benchmarks/results/policy_margin_<label>.json`` when a label is given, else prints only.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+import torch
+from validation import VALIDATION_SEED
+
+from kinocatch.io import write_json
+from kinocatch.learn.policy import PolicyMethod, ZeroActionMethod
+from kinocatch.params import REPO_ROOT, load_params
+from kinocatch.world.episodes import episode_seeds, run_episodes
+
+N_BOOT = 2000
+BOOT_SEED = 7
+
+
+def paired_margin(policy, base, n_boot: int = N_BOOT, seed: int = BOOT_SEED) -> dict:
+    """Policy minus base over the same throws: success (points) and mean peak force (N, %),
+    each with a 95 % bootstrap interval that resamples throws (both methods' rows together)."""
+    s_p, s_b = (d["success"].to_numpy(dtype=float) for d in (policy, base))
+    f_p, f_b = (d["peak_contact_force_n"].to_numpy(dtype=float) for d in (policy, base))
+    if len(s_p) != len(s_b):
+        raise ValueError(f"policy has {len(s_p)} rows, base {len(s_b)}: not the same throws")
+
+    def stats(i):
+        fp, fb = (
+            np.nanmean(np.where(f_p[i] > 0, f_p[i], np.nan)),
+            np.nanmean(np.where(f_b[i] > 0, f_b[i], np.nan)),
+        )
+        return s_p[i].mean() - s_b[i].mean(), fp - fb, fp / fb - 1.0
+
+    rng = np.random.default_rng(seed)
+    n = len(s_p)
+    boots = np.array([stats(rng.integers(0, n, n)) for _ in range(n_boot)])
+    point = stats(np.arange(n))
+    keys = ("success_points", "force_n", "force_fraction")
+    out = {}
+    for j, k in enumerate(keys):
+        scale = 100.0 if k == "success_points" else 1.0
+        out[k] = float(point[j] * scale)
+        out[f"{k}_ci95"] = [float(np.quantile(boots[:, j], q) * scale) for q in (0.025, 0.975)]
+    return out
+
+
+def summary(df) -> dict:
+    f = df["peak_contact_force_n"].to_numpy(dtype=float)
+    return {
+        "success_rate": float(df["success"].mean()),
+        "peak_contact_force_n": float(np.mean(f[f > 0])),
+    }
+
+
+def main(n_throws: int, policy_dir: Path, label: str | None = None) -> dict:
+    torch.set_num_threads(1)
+    params = load_params(profile="paper")
+    seeds = episode_seeds(n_throws, VALIDATION_SEED)
+    policy = run_episodes(params, PolicyMethod.load(policy_dir, params), seeds, desc="policy")
+    base = run_episodes(params, ZeroActionMethod(params), seeds, desc="zero action")
+    cfg = json.loads((policy_dir / "config.json").read_text())
+    res = {
+        "n_throws": n_throws,
+        "seed": VALIDATION_SEED,
+        "policy_dir": str(policy_dir.relative_to(REPO_ROOT))
+        if policy_dir.is_relative_to(REPO_ROOT)
+        else str(policy_dir),
+        "policy_num_timesteps": cfg.get("num_timesteps"),
+        "policy_config_hash": cfg.get("config_hash"),
+        "policy": summary(policy),
+        "zero_action": summary(base),
+        "margin": paired_margin(policy, base),
+        "goal": {"success_points": 6.0, "force_fraction": -0.10},
+    }
+    print(json.dumps(res, indent=1))
+    results = REPO_ROOT / "benchmarks" / "results"
+    if policy_dir.resolve() == (REPO_ROOT / "models" / "policy").resolve():
+        write_json(results / "policy_margin.json", res)
+    elif label:
+        write_json(results / f"policy_margin_{label}.json", {**res, "label": label})
+    return res
+
+
+if __name__ == "__main__":
+    n_arg = int(sys.argv[1]) if len(sys.argv) > 1 else 2000
+    dir_arg = Path(sys.argv[2]).resolve() if len(sys.argv) > 2 else REPO_ROOT / "models" / "policy"
+    main(n_arg, dir_arg, sys.argv[3] if len(sys.argv) > 3 else None)
