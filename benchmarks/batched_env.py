@@ -194,7 +194,7 @@ def step_costs(params, n_steps: int) -> dict[str, float]:
         a = rng.uniform(-1.0, 1.0, env.action_space.shape).astype(np.float32)
         t0 = time.perf_counter()
         _, _, term, trunc, _ = env.step(a)
-        replanned = env._k in env.replan_steps and env.unwrapped.rec.first_contact_t is None
+        replanned = env.replanned
         if term or trunc:
             env.reset()
         dt = 1e3 * (time.perf_counter() - t0)

@@ -227,3 +227,19 @@ def test_checkpoint_selection_by_success_breaks_ties_by_score():
     assert training.improves("score", 0.80, 0.71, 0.95, 0.70)
     with pytest.raises(ValueError, match="select_by"):
         training.improves("force", 0.9, 0.7, 0.8, 0.6)
+
+
+def test_residual_base_says_when_it_replanned(params):
+    from kinocatch.learn.actions import wrap_action_mode
+    from kinocatch.world.env import CatchEnv
+
+    env = wrap_action_mode(CatchEnv(params, variants=["sphere_larger"]), "residual", params.train)
+    env.reset(seed=3)
+    assert env.replanned is False
+    steps = []
+    for k in range(1, max(params.train.replan_steps) + 3):
+        env.step(np.zeros(env.action_space.shape, dtype=np.float32))
+        assert env.unwrapped.rec.first_contact_t is None  # contact comes later in the throw
+        if env.replanned:
+            steps.append(k)
+    assert steps == list(params.train.replan_steps)

@@ -122,6 +122,7 @@ class ResidualScripted(gym.Wrapper):
         obs, info = self.env.reset(**kwargs)
         self._t, self._obs = [0.0], [obs[:6].astype(float)]
         self._k, self._x0 = 0, None
+        self.replanned = False  # whether the last step re-planned the base
         self._replan()
         return self._observe(obs), info
 
@@ -144,7 +145,8 @@ class ResidualScripted(gym.Wrapper):
         self._t.append(base.data.time)
         self._obs.append(obs[:6].astype(float))
         self._x0 = None
-        if self._k in self.replan_steps and base.rec.first_contact_t is None:
+        self.replanned = self._k in self.replan_steps and base.rec.first_contact_t is None
+        if self.replanned:
             cushion, speed = self.catcher.t_start_cushion, self.catcher.speed
             # cold-started IK: the same target always gives the same joint solution (no path
             # dependence through the redundant 7th DoF), so the recorded catches form one
