@@ -86,6 +86,8 @@ stages:
     cmd: python -m kinocatch.notebook notebooks/01_train_rl.ipynb
     deps:
       - src/kinocatch/__init__.py
+      - src/kinocatch/evaluation/__init__.py
+      - src/kinocatch/evaluation/statistics.py
       - src/kinocatch/io.py
       - src/kinocatch/learn/__init__.py
       - src/kinocatch/learn/actions.py
@@ -127,6 +129,8 @@ stages:
       - success
       - scripted
       - train
+      - evaluate.n_bootstrap     # the paired margin over the zero-action base
+      - evaluate.bootstrap_seed
     outs:
       - models/policy:
           cache: false

@@ -24,6 +24,7 @@ import numpy as np
 import torch
 from validation import VALIDATION_SEED
 
+from kinocatch.evaluation.statistics import paired_difference
 from kinocatch.io import write_json
 from kinocatch.learn.policy import PolicyMethod, ZeroActionMethod
 from kinocatch.params import REPO_ROOT, load_params
@@ -34,30 +35,24 @@ BOOT_SEED = 7
 
 
 def paired_margin(policy, base, n_boot: int = N_BOOT, seed: int = BOOT_SEED) -> dict:
-    """Policy minus base over the same throws: success (points) and mean peak force (N, %),
-    each with a 95 % bootstrap interval that resamples throws (both methods' rows together)."""
+    """Policy minus base over the same throws: success (points), mean peak force over the
+    episodes with contact (N, and as a fraction of the base's), each with a 95 % bootstrap
+    interval that resamples the throws (both methods' rows together)."""
+    if not (policy["seed"].to_numpy() == base["seed"].to_numpy()).all():
+        raise ValueError("policy and base rows are not the same throws")
     s_p, s_b = (d["success"].to_numpy(dtype=float) for d in (policy, base))
-    f_p, f_b = (d["peak_contact_force_n"].to_numpy(dtype=float) for d in (policy, base))
-    if len(s_p) != len(s_b):
-        raise ValueError(f"policy has {len(s_p)} rows, base {len(s_b)}: not the same throws")
-
-    def stats(i):
-        fp, fb = (
-            np.nanmean(np.where(f_p[i] > 0, f_p[i], np.nan)),
-            np.nanmean(np.where(f_b[i] > 0, f_b[i], np.nan)),
-        )
-        return s_p[i].mean() - s_b[i].mean(), fp - fb, fp / fb - 1.0
-
-    rng = np.random.default_rng(seed)
-    n = len(s_p)
-    boots = np.array([stats(rng.integers(0, n, n)) for _ in range(n_boot)])
-    point = stats(np.arange(n))
-    keys = ("success_points", "force_n", "force_fraction")
+    f_p, f_b = (
+        np.where(f > 0, f, np.nan)
+        for f in (d["peak_contact_force_n"].to_numpy(dtype=float) for d in (policy, base))
+    )
     out = {}
-    for j, k in enumerate(keys):
-        scale = 100.0 if k == "success_points" else 1.0
-        out[k] = float(point[j] * scale)
-        out[f"{k}_ci95"] = [float(np.quantile(boots[:, j], q) * scale) for q in (0.025, 0.975)]
+    for key, a, b, rel, scale in (
+        ("success_points", s_p, s_b, False, 100.0),
+        ("force_n", f_p, f_b, False, 1.0),
+        ("force_fraction", f_p, f_b, True, 1.0),
+    ):
+        d, lo, hi = paired_difference(a, b, n_boot, seed, relative=rel)
+        out[key], out[f"{key}_ci95"] = d * scale, [lo * scale, hi * scale]
     return out
 
 

@@ -9,7 +9,7 @@ import pytest
 from conftest import analytic_dataset
 
 from kinocatch.evaluation.sensitivity import PerturbedPerception
-from kinocatch.evaluation.statistics import bootstrap_ci, method_summary
+from kinocatch.evaluation.statistics import bootstrap_ci, method_summary, paired_difference
 from kinocatch.learn import training
 from kinocatch.manifold import dataset as kd
 from kinocatch.manifold.correction import interception_target
@@ -189,6 +189,24 @@ def test_bootstrap_interval_covers_the_true_mean_at_nominal_rate():
         _, lo, hi = bootstrap_ci(x, 400, seed=k)
         hits += lo <= 0.6 <= hi
     assert 0.88 <= hits / n_rep <= 0.99
+
+
+def test_paired_difference_is_narrower_than_unpaired_when_the_methods_share_throws():
+    rng = np.random.default_rng(1)
+    easy = rng.random(400) < 0.8  # a throw both methods catch or both miss, mostly
+    a = (easy | (rng.random(400) < 0.3)).astype(float)  # the better method catches a few more
+    b = easy.astype(float)
+    d, lo, hi = paired_difference(a, b, 1000, seed=0)
+    assert d == pytest.approx(a.mean() - b.mean()) and lo <= d <= hi
+    _, lo_a, hi_a = bootstrap_ci(a, 1000, seed=0)
+    _, lo_b, hi_b = bootstrap_ci(b, 1000, seed=0)
+    assert (hi - lo) < 0.5 * ((hi_a - lo_a) + (hi_b - lo_b))  # pairing removes the shared noise
+    assert lo > 0  # the better method is separated although the two intervals overlap
+    f_a, f_b = np.array([30.0, np.nan, 36.0]), np.array([27.0, 30.0, 33.0])
+    r, *_ = paired_difference(f_a, f_b, 200, seed=0, relative=True)
+    assert r == pytest.approx(33.0 / 30.0 - 1.0)  # a NaN leaves only its own mean
+    with pytest.raises(ValueError, match="paired rows"):
+        paired_difference(np.ones(3), np.ones(4), 10, seed=0)
 
 
 def test_tables_from_episode_frame():

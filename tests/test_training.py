@@ -243,3 +243,27 @@ def test_residual_base_says_when_it_replanned(params):
         if env.replanned:
             steps.append(k)
     assert steps == list(params.train.replan_steps)
+
+
+def test_validation_leaves_the_training_random_streams_alone(tiny, tmp_path):
+    """Validation runs between rollouts; drawing from torch's or numpy's global generator there
+    (e.g. by building a PPO model to load the candidate) would change the training itself."""
+    from kinocatch.learn.envs import make_vec_env
+
+    dummy = tiny.model_copy(update={"train": tiny.train.model_copy(update={"vec_env": "dummy"})})
+    venv = training.normalized(dummy, make_vec_env(dummy, seed=1))
+    model = training.build_model(tiny, venv, seed=1)
+    cb = training.TrainingCallback(tiny, tmp_path / "ckpt", training.History(), "hash")
+    cb.init_callback(model)
+    cb.verbose = 0
+    # as after some training: away from the state right after the model was built (loading a
+    # PPO model re-seeds torch with the stored seed and draws initial weights, which from
+    # there would give the same state again)
+    torch.rand(3), np.random.rand(3)
+    torch_state, np_state = torch.get_rng_state(), np.random.get_state()
+    cb._validate()
+    assert torch.equal(torch.get_rng_state(), torch_state)
+    assert all(np.array_equal(a, b) for a, b in zip(np.random.get_state(), np_state, strict=True))
+    assert (tmp_path / "ckpt" / "best" / training.POLICY_FILE).is_file()  # the first is kept
+    assert not list((tmp_path / "ckpt").glob("val_*"))  # candidates do not pile up
+    venv.close()

@@ -7,6 +7,8 @@ reported values (:data:`PAPER_TABLE1`), shown beside ours.
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import pandas as pd
 
@@ -48,6 +50,38 @@ def bootstrap_ci(
     boots = stat(x[idx], axis=1)
     a = (1 - level) / 2
     return float(stat(x)), float(np.quantile(boots, a)), float(np.quantile(boots, 1 - a))
+
+
+def paired_difference(
+    a: np.ndarray,
+    b: np.ndarray,
+    n_boot: int,
+    seed: int,
+    relative: bool = False,
+    level: float = 0.95,
+) -> tuple[float, float, float]:
+    """``mean(a) - mean(b)`` over paired rows (two methods on the same throws), or with
+    ``relative`` ``mean(a) / mean(b) - 1``, with a percentile bootstrap interval that resamples
+    the pairs together.  A NaN is left out of its own method's mean only."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    if a.shape != b.shape or a.ndim != 1:
+        raise ValueError(
+            f"paired rows must be two 1-D arrays of one length, got {a.shape} and {b.shape}"
+        )
+    if a.size == 0:
+        return float("nan"), float("nan"), float("nan")
+
+    def stat(ia, ib):
+        with warnings.catch_warnings():  # a resample of only NaNs has no mean: NaN, left out
+            warnings.simplefilter("ignore", RuntimeWarning)
+            ma, mb = np.nanmean(ia, axis=-1), np.nanmean(ib, axis=-1)
+        return ma / mb - 1.0 if relative else ma - mb
+
+    rng = np.random.default_rng(seed)
+    idx = rng.integers(0, a.size, size=(n_boot, a.size))
+    boots = stat(a[idx], b[idx])
+    q = (1 - level) / 2
+    return float(stat(a, b)), float(np.nanquantile(boots, q)), float(np.nanquantile(boots, 1 - q))
 
 
 def method_summary(df: pd.DataFrame, n_boot: int, seed: int) -> dict:

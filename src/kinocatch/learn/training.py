@@ -45,6 +45,7 @@ from kinocatch.learn.envs import (
 )
 from kinocatch.learn.policy import PolicyMethod, save_policy
 from kinocatch.params import Params
+from kinocatch.world.fanout import Recipe
 from kinocatch.world.reward import gentle_fraction
 
 REWARD_GROUPS = ("s1", "s2", "s3", "pen", "success")  # prefixes of the reward term names
@@ -190,12 +191,14 @@ class TrainingCallback(BaseCallback):
     def _validate(self) -> None:
         from kinocatch.world.episodes import episode_seeds, run_episodes  # noqa: PLC0415
 
-        # the candidate goes to disk and is loaded back, so it carries a recipe and its
-        # episodes fan out to the workers (the env processes wait meanwhile); a folder per
-        # step, so no worker reuses a candidate it built earlier
+        # the candidate goes to disk and its recipe points there, so its episodes fan out to
+        # the workers (the env processes wait meanwhile).  Only the workers load it: loading
+        # a PPO model here would re-seed torch's global generator, which the training samples
+        # its actions from.  A folder per step, so no worker reuses an earlier candidate.
         cand = self.ckpt_dir / f"val_{int(self.num_timesteps):09d}"
         save_policy(self.model, self.model.get_env(), cand, self.params)
-        method = PolicyMethod.load(cand, self.params)
+        method = PolicyMethod(self.model, self.model.get_env(), self.params)
+        method.recipe = Recipe(PolicyMethod.load, (str(cand.resolve()), self.params))
         seeds = episode_seeds(self.cfg.n_val_throws, self.cfg.val_seed)
         df = run_episodes(self.params, method, seeds, progress=False)
         sr = float(df["success"].mean())

@@ -58,6 +58,13 @@ def _num(v, digits: int = 2) -> str:
     return "-" if v is None else f"{v:.{digits}f}"
 
 
+def _paired_ci(train: dict) -> str:
+    """`` (paired 95 % interval lo to hi)`` of the policy's success margin over its base on the
+    test throws, when metrics/train.json has it."""
+    ci = train.get("margin_success_points_ci95")
+    return "" if not ci else f", paired 95 % interval {ci[0]:+.1f} to {ci[1]:+.1f}"
+
+
 def _verdict(ok: bool | None) -> str:
     return {True: "reproduced", False: "**not reproduced**", None: "n/a"}[ok]
 
@@ -172,7 +179,7 @@ def build_report(root: Path = REPO_ROOT) -> str:
                 "(>= 6 points success or >= 10 % less mean peak force)",
                 "(issue target)",
                 f"policy {pol:.1%} / {fpol:.1f} N vs its zero-action base {zero:.1%} / "
-                f"{fzero:.1f} N ({d_sr * 100:+.1f} points of success, "
+                f"{fzero:.1f} N ({d_sr * 100:+.1f} points of success{_paired_ci(train)}, "
                 f"{abs(d_f):.1%} {'less' if d_f >= 0 else 'more'} force)",
                 _verdict(bool(d_sr >= 0.06 or d_f >= 0.10)),
             )
