@@ -136,6 +136,10 @@ def test_design_claim_the_policy_margin_is_below_six_points_and_selection_by_suc
     alt = json.loads((res / "policy_margin_select_by_success.json").read_text())
     assert kept["n_throws"] == alt["n_throws"] and kept["seed"] == alt["seed"]
     assert kept["zero_action"] == alt["zero_action"]  # the same throws and base
-    assert kept["margin"]["success_points_ci95"][1] < kept["goal"]["success_points"]
+    lo, hi = kept["margin"]["success_points_ci95"]
+    assert hi < kept["goal"]["success_points"]
+    train = json.loads((REPO_ROOT / "metrics/train.json").read_text())
+    test_margin = train["margin_success_points"]
+    assert (lo + hi) / 2 < test_margin < kept["goal"]["success_points"]
     assert alt["margin"]["success_points"] < kept["margin"]["success_points"]
     assert alt["margin"]["force_fraction"] > kept["margin"]["force_fraction"] > 0
