@@ -143,3 +143,13 @@ def test_design_claim_the_policy_margin_is_below_six_points_and_selection_by_suc
     assert (lo + hi) / 2 < test_margin < kept["goal"]["success_points"]
     assert alt["margin"]["success_points"] < kept["margin"]["success_points"]
     assert alt["margin"]["force_fraction"] > kept["margin"]["force_fraction"] > 0
+
+
+def test_design_claim_ours_is_softer_than_the_baseline_and_catches_less_on_many_throws():
+    """docs/design.md: on the paired validation throws `ours` hits softer and catches less than
+    the baseline (both intervals exclude zero), and the force intervals would need more throws
+    than the test has to come apart."""
+    res = json.loads((REPO_ROOT / "benchmarks/results/ours_vs_baseline.json").read_text())
+    d = res["ours_minus_baseline"]
+    assert d["force_n_ci95"][1] < 0 and d["success_points_ci95"][1] < 0
+    assert res["throws_for_force_intervals_apart"] > res["n_test_throws"]
