@@ -20,7 +20,7 @@ import numpy as np
 import torch
 from validation import VALIDATION_SEED
 
-from kinocatch.evaluation.statistics import paired_difference
+from kinocatch.evaluation.statistics import check_same_throws, contact_forces, paired_difference
 from kinocatch.io import write_json
 from kinocatch.manifold import dataset as kd
 from kinocatch.methods.registry import build_methods
@@ -30,12 +30,6 @@ from kinocatch.world.episodes import episode_seeds, run_episodes
 N_BOOT = 2000
 BOOT_SEED = 7
 Z95 = 1.96
-
-
-def contact_forces(df) -> np.ndarray:
-    """Peak force per throw, NaN where the object never touched anything (as in Table I)."""
-    f = df["peak_contact_force_n"].to_numpy(dtype=float)
-    return np.where(np.isfinite(df["first_contact_time_s"].to_numpy(dtype=float)), f, np.nan)
 
 
 def throws_to_separate(f_a: np.ndarray, f_b: np.ndarray) -> float:
@@ -54,8 +48,7 @@ def main(n_throws: int) -> dict:
     methods = build_methods(p, REPO_ROOT, ds, ["baseline", "ours"])
     rows = {n: run_episodes(p, m, seeds, desc=n) for n, m in methods.items()}
     base, ours = rows["baseline"], rows["ours"]
-    if not (base["seed"].to_numpy() == ours["seed"].to_numpy()).all():
-        raise RuntimeError("baseline and ours rows are not the same throws")
+    check_same_throws(ours, base)
     f_o, f_b = contact_forces(ours), contact_forces(base)
     s_o, s_b = (d["success"].to_numpy(dtype=float) for d in (ours, base))
     d_s = paired_difference(s_o, s_b, N_BOOT, BOOT_SEED)

@@ -24,7 +24,7 @@ import numpy as np
 import torch
 from validation import VALIDATION_SEED
 
-from kinocatch.evaluation.statistics import paired_difference
+from kinocatch.evaluation.statistics import check_same_throws, contact_forces, paired_difference
 from kinocatch.io import write_json
 from kinocatch.learn.policy import PolicyMethod, ZeroActionMethod
 from kinocatch.params import REPO_ROOT, load_params
@@ -38,13 +38,9 @@ def paired_margin(policy, base, n_boot: int = N_BOOT, seed: int = BOOT_SEED) -> 
     """Policy minus base over the same throws: success (points), mean peak force over the
     episodes with contact (N, and as a fraction of the base's), each with a 95 % bootstrap
     interval that resamples the throws (both methods' rows together)."""
-    if not (policy["seed"].to_numpy() == base["seed"].to_numpy()).all():
-        raise ValueError("policy and base rows are not the same throws")
+    check_same_throws(policy, base)
     s_p, s_b = (d["success"].to_numpy(dtype=float) for d in (policy, base))
-    f_p, f_b = (
-        np.where(f > 0, f, np.nan)
-        for f in (d["peak_contact_force_n"].to_numpy(dtype=float) for d in (policy, base))
-    )
+    f_p, f_b = contact_forces(policy), contact_forces(base)
     out = {}
     for key, a, b, rel, scale in (
         ("success_points", s_p, s_b, False, 100.0),
@@ -57,10 +53,9 @@ def paired_margin(policy, base, n_boot: int = N_BOOT, seed: int = BOOT_SEED) -> 
 
 
 def summary(df) -> dict:
-    f = df["peak_contact_force_n"].to_numpy(dtype=float)
     return {
         "success_rate": float(df["success"].mean()),
-        "peak_contact_force_n": float(np.mean(f[f > 0])),
+        "peak_contact_force_n": float(np.nanmean(contact_forces(df))),
     }
 
 

@@ -9,7 +9,13 @@ import pytest
 from conftest import analytic_dataset
 
 from kinocatch.evaluation.sensitivity import PerturbedPerception
-from kinocatch.evaluation.statistics import bootstrap_ci, method_summary, paired_difference
+from kinocatch.evaluation.statistics import (
+    bootstrap_ci,
+    check_same_throws,
+    contact_forces,
+    method_summary,
+    paired_difference,
+)
 from kinocatch.learn import training
 from kinocatch.manifold import dataset as kd
 from kinocatch.manifold.correction import interception_target
@@ -207,6 +213,23 @@ def test_paired_difference_is_narrower_than_unpaired_when_the_methods_share_thro
     assert r == pytest.approx(33.0 / 30.0 - 1.0)  # a NaN leaves only its own mean
     with pytest.raises(ValueError, match="paired rows"):
         paired_difference(np.ones(3), np.ones(4), 10, seed=0)
+
+
+def test_contact_forces_and_same_throws():
+    df = pd.DataFrame(
+        {
+            "seed": [1, 2, 3],
+            "first_contact_time_s": [0.5, np.nan, 0.6],
+            "peak_contact_force_n": [30.0, 0.0, 0.0],
+        }
+    )
+    f = contact_forces(df)
+    assert f[0] == 30.0 and np.isnan(f[1]) and f[2] == 0.0  # a touch without force still counts
+    check_same_throws(df, df.copy())
+    with pytest.raises(ValueError, match="same throws"):
+        check_same_throws(df, df.iloc[::-1])
+    with pytest.raises(ValueError, match="same throws"):
+        check_same_throws(df, df.iloc[:2])
 
 
 def test_tables_from_episode_frame():

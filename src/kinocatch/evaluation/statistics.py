@@ -52,6 +52,19 @@ def bootstrap_ci(
     return float(stat(x)), float(np.quantile(boots, a)), float(np.quantile(boots, 1 - a))
 
 
+def contact_forces(df: pd.DataFrame) -> np.ndarray:
+    """Peak contact force per episode, NaN where the object touched nothing (Table I's force
+    is over the episodes with contact)."""
+    touched = np.isfinite(df["first_contact_time_s"].to_numpy(dtype=float))
+    return np.where(touched, df["peak_contact_force_n"].to_numpy(dtype=float), np.nan)
+
+
+def check_same_throws(a: pd.DataFrame, b: pd.DataFrame) -> None:
+    """Raise unless two methods' episode rows are the same seeded throws in the same order."""
+    if len(a) != len(b) or not (a["seed"].to_numpy() == b["seed"].to_numpy()).all():
+        raise ValueError("the two methods' rows are not the same throws in the same order")
+
+
 def paired_difference(
     a: np.ndarray,
     b: np.ndarray,
