@@ -195,8 +195,10 @@ dataset:                     # build_dataset stage (SPEC 5)
   retime_tol_rad: 0.01
   interpolation: linear      # keeps the recorded reference inside the velocity/acceleration limits
   filter:                    # impact-aware filter of the successes (benchmarks/dataset_filter.py)
-    max_rel_contact_ratio: 0.75  # relative contact speed / incoming speed
-    max_peak_force_n: 44.0
+    max_rel_contact_ratio: null  # relative contact speed / incoming speed, one bound for all throws
+    max_peak_force_n: null
+    local_ratio_quantile: 0.6    # the ratio judged among the 40 most similar throws' successes
+    local_neighbours: 40         #   (benchmarks/filter_sweep.py: keeps the flat throws' gentler catches)
     min_trajectories: 2000       # fewer left: build_dataset stops
 
 manifold:                    # fit_manifold stage (SPEC 6): conditional autoencoder + geometry

@@ -6,8 +6,10 @@ relative contact speed over the incoming speed, and the peak contact force.  The
 quantile of each among the successes (the ratio's rounded up to 0.01, the force's up to 1 N);
 the pair of quantiles is the one ``benchmarks/filter_sweep.py`` chose by what ``ours`` does with
 the filtered data (without its results: the gentler three quarters by ratio, and the hardest
-tenth by force cut).  ``params.yaml``'s ``dataset.filter`` holds these values (a test checks
-it).  Usage:
+tenth by force cut).  A quantile the sweep left out turns its criterion off (``None``); the
+sweep's local quantile (the ratio judged among similar throws, ranked within the stage's own
+successes) is carried over as it is.  ``params.yaml``'s ``dataset.filter`` holds these values
+(a test checks it).  Usage:
 ``python benchmarks/dataset_filter.py [n_throws]``; writes
 ``benchmarks/results/dataset_filter.json``.
 """
@@ -32,17 +34,14 @@ DEFAULT_QUANTILES = {"ratio_quantile": 0.75, "force_quantile": 0.90}
 SWEEP = REPO_ROOT / "benchmarks" / "results" / "filter_sweep.json"
 
 
-NO_LIMIT = {"max_rel_contact_ratio": 1.0e3, "max_peak_force_n": 1.0e6}  # a quantile of None
-
-
 def thresholds(
     ratio: np.ndarray, force: np.ndarray, rq: float | None, fq: float | None
-) -> dict[str, float]:
+) -> dict[str, float | None]:
     """The filter's thresholds: quantile ``rq`` of the successes' ratios, ``fq`` of their forces.
 
-    A quantile of ``None`` leaves that criterion out (a threshold nothing reaches).
+    A quantile of ``None`` leaves that criterion out (its threshold is ``None``: off).
     """
-    out = dict(NO_LIMIT)
+    out: dict[str, float | None] = {"max_rel_contact_ratio": None, "max_peak_force_n": None}
     if rq is not None:
         out["max_rel_contact_ratio"] = math.ceil(np.nanquantile(ratio, rq) * 100) / 100
     if fq is not None:
@@ -61,7 +60,10 @@ def main(n: int = 300) -> dict:
     q = json.loads(SWEEP.read_text())["best"] if SWEEP.is_file() else DEFAULT_QUANTILES
     if q is None:
         raise SystemExit(f"{SWEEP} chose no pair of quantiles: extend the sweep (its docstring)")
-    chosen = thresholds(ratio, force, q["ratio_quantile"], q["force_quantile"])
+    chosen = {
+        **thresholds(ratio, force, q["ratio_quantile"], q["force_quantile"]),
+        "local_ratio_quantile": q.get("local_quantile"),
+    }
     cfg = params.dataset.filter.model_copy(update=chosen)
     res = impact_filter(df, cfg)
     out = {
@@ -70,6 +72,7 @@ def main(n: int = 300) -> dict:
         "policy_success_rate": float(ok.mean()),
         "ratio_quantile": q["ratio_quantile"],
         "force_quantile": q["force_quantile"],
+        "local_quantile": q.get("local_quantile"),
         "chosen": chosen,
         "kept_fraction_of_successes": res.n_kept / max(res.n_success, 1),
         "removed_by_criterion": res.removed,

@@ -2,18 +2,23 @@
 
 ``benchmarks/dataset_filter.py`` turns a pair of quantiles into the filter's thresholds: among
 the policy's successful catches on validation throws, the contact-speed ratio's and the peak
-force's quantiles.  This sweeps that pair.  For each, it filters the build_dataset stage's own
-rollouts (the committed policy on ``dataset.n_throws`` throws of ``dataset.seed``, rolled out
-again here), fits the ``ours`` manifold on what is kept (the fit_manifold stage's settings,
-split and seed), and runs ``ours`` (its committed query schedule) on validation throws (their
-own seed, never the test throws).  The choice: among the pairs whose kept data are impact-aware
+force's quantiles.  A setting may instead (or also) hold a local quantile: the ratio judged among
+the most similar throws (``dataset.filter.local_ratio_quantile``; the stage's own successes are
+ranked, no threshold is carried over).  This sweeps such settings.  For each, it filters the
+build_dataset stage's own rollouts (the committed policy on ``dataset.n_throws`` throws of
+``dataset.seed``, rolled out again here), fits the ``ours`` manifold on what is kept (the
+fit_manifold stage's settings, split and seed), and runs ``ours`` (its committed query
+schedule) on validation throws (their
+own seed, never the test throws).  The choice: among the settings whose kept data are impact-aware
 (median relative contact speed at most :data:`MAX_DATASET_RATIO` of the median incoming speed)
 and many enough (``dataset.filter.min_trajectories``), rolled out on the params'
-``dataset.n_throws``, the one with the highest validation success (the earliest listed on
-ties); the others are measured and reported.  Usage:
-``python benchmarks/filter_sweep.py [n_throws [pairs]]`` with ``pairs`` like ``0.75/0.9,none/0.75``
-(default: :data:`SETTINGS`); rows of other pairs or rollout counts already in
-``benchmarks/results/filter_sweep.json`` are kept, so the sweep can be extended.
+``dataset.n_throws`` and measured on as many validation throws as this run, the one with the
+highest validation success (the earliest listed on ties); the others are measured and
+reported.  Usage: ``python benchmarks/filter_sweep.py [n_throws [settings]]`` with
+``settings`` like ``0.75/0.9,none/0.75,none/none/0.6`` (ratio quantile / force quantile
+[/ local ratio quantile]; default: :data:`SETTINGS`); rows of other settings, rollout or
+validation counts already in ``benchmarks/results/filter_sweep.json`` are kept, so the sweep
+can be extended.
 """
 
 from __future__ import annotations
@@ -33,41 +38,74 @@ from kinocatch.io import write_json
 from kinocatch.learn.policy import PolicyMethod
 from kinocatch.manifold import dataset as kd
 from kinocatch.manifold.fit import fit, heldout_metrics, split_indices
-from kinocatch.manifold.impact_filter import contact_ratio, impact_filter, kept_speeds
+from kinocatch.manifold.impact_filter import (
+    contact_ratio,
+    impact_filter,
+    kept_by_quantile_bin,
+    kept_speeds,
+)
 from kinocatch.methods.registry import build_methods
 from kinocatch.params import REPO_ROOT, load_params
 from kinocatch.world.episodes import episode_seeds, run_episodes
 from kinocatch.world.objects import make_variants
 
 SEED = VALIDATION_SEED
-# (ratio quantile, force quantile), None: that criterion left out; no filter, then stricter
-SETTINGS = [(None, None), (0.9, 0.9), (0.75, 0.9), (None, 0.75), (0.75, 0.75)]
+# (ratio quantile, force quantile, local ratio quantile), None: that criterion left out
+SETTINGS = [(0.6, 0.9, None), (None, None, 0.5), (None, None, 0.6)]
 MAX_DATASET_RATIO = 0.7  # the dataset's median relative contact speed / median incoming speed
 OUT = REPO_ROOT / "benchmarks" / "results" / "filter_sweep.json"
 
 
-def allowed(row: dict, n_rollouts: int) -> bool:
-    """A pair may be chosen: enough impact-aware trajectories from the stage's rollout count."""
+def allowed(row: dict, n_rollouts: int, n_val: int) -> bool:
+    """A setting may be chosen: enough impact-aware trajectories from the stage's rollout
+    count, measured on ``n_val`` validation throws (rates on fewer throws do not compete)."""
     return (
         row["n_rollouts"] == n_rollouts
+        and row.get("n_val_throws") == n_val
         and row["enough"]
         and row["dataset_rel_over_incoming"] <= MAX_DATASET_RATIO
     )
 
 
-def best_setting(rows: list[dict], n_rollouts: int) -> dict | None:
-    """The allowed pair with the highest validation success (the earliest listed on ties)."""
-    ok = [r for r in rows if allowed(r, n_rollouts)]
+def best_setting(rows: list[dict], n_rollouts: int, n_val: int) -> dict | None:
+    """The allowed setting with the highest validation success (the earliest listed on ties)."""
+    ok = [r for r in rows if allowed(r, n_rollouts, n_val)]
     if not ok:
         return None
     row = max(ok, key=lambda r: (r["success_rate"], -rows.index(r)))
-    return {"ratio_quantile": row["ratio_quantile"], "force_quantile": row["force_quantile"]}
+    return {k: row.get(k) for k in ("ratio_quantile", "force_quantile", "local_quantile")}
 
 
-def parse_pairs(text: str) -> list[tuple[float | None, float | None]]:
-    """``"0.75/0.9,none/0.75"`` -> ``[(0.75, 0.9), (None, 0.75)]``."""
+def success_by_quartile(df, column: str) -> list[dict]:
+    """Success rate in each quartile of ``column`` over the episodes (flat to steep throws for
+    the launch's vertical speed ``x0_5``)."""
+    x = df[column].to_numpy(dtype=float)
+    edges = np.quantile(x, [0.0, 0.25, 0.5, 0.75, 1.0])
+    ok = df["success"].to_numpy(dtype=bool)
+    out = []
+    for i in range(4):
+        inside = (x >= edges[i]) & ((x < edges[i + 1]) if i < 3 else (x <= edges[i + 1]))
+        out.append(
+            {
+                "lo": float(edges[i]),
+                "hi": float(edges[i + 1]),
+                "n": int(inside.sum()),
+                "success_rate": float(ok[inside].mean()),
+            }
+        )
+    return out
+
+
+def parse_settings(text: str) -> list[tuple[float | None, float | None, float | None]]:
+    """``"0.75/0.9,none/none/0.6"`` -> ``[(0.75, 0.9, None), (None, None, 0.6)]``."""
     q = lambda v: None if v.strip().lower() == "none" else float(v)  # noqa: E731
-    return [tuple(q(v) for v in pair.split("/")) for pair in text.split(",")]
+    out = []
+    for item in text.split(","):
+        vals = [q(v) for v in item.split("/")]
+        if len(vals) not in (2, 3):
+            raise ValueError(f"a setting is ratio/force[/local] quantiles, got {item!r}")
+        out.append((*vals, None) if len(vals) == 2 else tuple(vals))
+    return out
 
 
 def main(n: int = 200, settings=None) -> dict:
@@ -88,8 +126,8 @@ def main(n: int = 200, settings=None) -> dict:
     seeds = episode_seeds(n, SEED)
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
-        for k, (rq, fq) in enumerate(settings):
-            chosen = thresholds(ratio_ok, force_ok, rq, fq)
+        for k, (rq, fq, lq) in enumerate(settings):
+            chosen = {**thresholds(ratio_ok, force_ok, rq, fq), "local_ratio_quantile": lq}
             flt = impact_filter(episodes, D.filter.model_copy(update=chosen))
             ds = kd.build(episodes, trajs, D, variants, keep=flt.keep)
             tr, va, te = split_indices(len(ds), m.val_fraction, m.test_fraction, m.split_seed)
@@ -100,16 +138,19 @@ def main(n: int = 200, settings=None) -> dict:
             model.save(root / "models" / "manifold" / "ours")
             torch.set_num_threads(1)
             meth = build_methods(p, root, ds, ["ours"])["ours"]
-            df = run_episodes(p, meth, seeds, desc=f"ours, filter quantiles {rq}/{fq}")
+            df = run_episodes(p, meth, seeds, desc=f"ours, filter quantiles {rq}/{fq}/{lq}")
             touched = df["first_contact_time_s"].notna()
             kept = episodes[flt.keep]
             rel, inc = kept_speeds(episodes, flt) or (np.nan, np.nan)
             row = {
                 "ratio_quantile": rq,
                 "force_quantile": fq,
+                "local_quantile": lq,
                 "n_rollouts": D.n_throws,
+                "n_val_throws": n,
                 "thresholds": chosen,
                 "n_trajectories": flt.n_kept,
+                "kept_by_launch_vz": kept_by_quantile_bin(episodes, flt),
                 "enough": flt.n_kept >= D.filter.min_trajectories,
                 "dataset_median_rel_contact_speed_m_s": rel,
                 "dataset_median_incoming_speed_m_s": inc,
@@ -118,6 +159,8 @@ def main(n: int = 200, settings=None) -> dict:
                 "gen_rmse_q_rad": held["gen_rmse_q_rad"],
                 "gen_palm_error_tc_m": held["gen_palm_error_tc_m"],
                 "success_rate": float(df["success"].mean()),
+                "missed_rate": float(1.0 - touched.mean()),
+                "success_by_launch_vz": success_by_quartile(df, "x0_5"),
                 "peak_contact_force_n": float(df.loc[touched, "peak_contact_force_n"].mean()),
                 "peak_contact_force_n_successes": float(
                     df.loc[df["success"].astype(bool), "peak_contact_force_n"].mean()
@@ -125,13 +168,21 @@ def main(n: int = 200, settings=None) -> dict:
             }
             print(row, flush=True)
             rows.append(row)
-    key = lambda r: (r["n_rollouts"], r["ratio_quantile"], r["force_quantile"])  # noqa: E731
+
+    def key(r):
+        q = (r["ratio_quantile"], r["force_quantile"], r.get("local_quantile"))
+        return (r["n_rollouts"], r["n_val_throws"], *q)
+
     new = {key(r) for r in rows}
-    old = json.loads(OUT.read_text())["settings"] if OUT.is_file() else []
-    rows = [r for r in old if "n_rollouts" in r and key(r) not in new] + rows
+    prev = json.loads(OUT.read_text()) if OUT.is_file() else {"settings": []}
+    old = [r for r in prev["settings"] if "n_rollouts" in r]
+    for r in old:  # rows from before the count was kept per row: the run's own count
+        r.setdefault("n_val_throws", prev.get("n_throws"))
+        r.setdefault("local_quantile", None)
+    rows = [r for r in old if key(r) not in new] + rows
     out = {"n_throws": n, "seed": SEED, "method": "ours", "settings": rows}
     out["max_dataset_rel_over_incoming"] = MAX_DATASET_RATIO
-    out["best"] = best_setting(rows, D.n_throws)
+    out["best"] = best_setting(rows, D.n_throws, n)
     print("best:", out["best"])
     write_json(OUT, out)
     return out
@@ -140,5 +191,5 @@ def main(n: int = 200, settings=None) -> dict:
 if __name__ == "__main__":
     main(
         int(sys.argv[1]) if len(sys.argv) > 1 else 200,
-        parse_pairs(sys.argv[2]) if len(sys.argv) > 2 else None,
+        parse_settings(sys.argv[2]) if len(sys.argv) > 2 else None,
     )

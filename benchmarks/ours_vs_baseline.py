@@ -18,6 +18,7 @@ import sys
 
 import numpy as np
 import torch
+from filter_sweep import success_by_quartile
 from validation import VALIDATION_SEED
 
 from kinocatch.evaluation.statistics import check_same_throws, contact_forces, paired_difference
@@ -68,6 +69,11 @@ def main(n_throws: int) -> dict:
             "force_n_ci95": list(d_f[1:]),
         },
         "throws_for_force_intervals_apart": throws_to_separate(f_o, f_b),
+        # where the two differ: flat (small launch v_z) to steep throws
+        "success_by_launch_vz": {
+            "ours": success_by_quartile(ours, "x0_5"),
+            "baseline": success_by_quartile(base, "x0_5"),
+        },
         "n_test_throws": p.evaluate.n_test_throws,
     }
     print(json.dumps(res, indent=1))

@@ -23,6 +23,7 @@ dataset:
   filter:
     max_rel_contact_ratio: 1.0
     max_peak_force_n: 200.0
+    local_ratio_quantile: 1.0   # ranked (the code path runs), nothing removed
     min_trajectories: 0
 manifold:
   enc_hidden: [32]

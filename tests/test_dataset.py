@@ -194,6 +194,67 @@ def test_impact_filter_counts_each_criterion():
         kf.impact_filter(_impact_rows().drop(columns="rel_contact_speed_m_s"), cfg)
 
 
+def test_local_rank_counts_smaller_neighbours():
+    # two clusters far apart: each point is ranked only against its own cluster
+    pts = np.array([[0.0, 0.0], [0.1, 0.0], [0.0, 0.1], [10.0, 10.0], [10.1, 10.0], [10.0, 10.1]])
+    vals = np.array([1.0, 2.0, 3.0, 30.0, 20.0, 10.0])
+    r = kf.local_rank(pts, vals, k=2)
+    assert r.tolist() == [0.0, 0.5, 1.0, 1.0, 0.5, 0.0]
+    assert kf.local_rank(pts, vals, k=50).tolist() == [0.0, 0.2, 0.4, 1.0, 0.8, 0.6]  # all others
+    assert kf.local_rank(pts, np.full(6, 2.0), k=3).tolist() == [0.0] * 6  # ties are not smaller
+    assert kf.local_rank(pts[:1], vals[:1], k=3).tolist() == [0.0]
+    with pytest.raises(ValueError, match="values"):
+        kf.local_rank(pts, vals[:3], k=2)
+
+
+def test_local_criterion_keeps_the_gentler_catches_of_every_kind_of_throw():
+    """One global ratio threshold keeps only the easy throws; the local rule keeps some of each."""
+    rng = np.random.default_rng(0)
+    n = 400
+    vz = rng.uniform(1.0, 4.0, n)
+    # flat throws (small v_z) give less: their ratios sit higher
+    ratio = 0.9 - 0.06 * vz + rng.normal(0, 0.02, n)
+    rows = pd.DataFrame(
+        {
+            "success": True,
+            "rel_contact_speed_m_s": 5.0 * ratio,
+            "incoming_speed_m_s": 5.0,
+            "peak_contact_force_n": 30.0,
+            **{f"x0_{i}": 0.0 for i in range(5)},
+            "x0_5": vz,
+        }
+    )
+    flat = vz < 1.6
+    off = {"max_rel_contact_ratio": None, "max_peak_force_n": None, "min_trajectories": 0}
+    glob = kf.impact_filter(rows, DatasetFilterParams(**{**off, "max_rel_contact_ratio": 0.7}))
+    local = kf.impact_filter(
+        rows, DatasetFilterParams(**off, local_ratio_quantile=0.5, local_neighbours=20)
+    )
+    assert glob.keep[flat].mean() < 0.05 < 0.3 < local.keep[flat].mean() < 0.7
+    assert 0.4 < local.keep.mean() < 0.6
+    assert local.removed == {"local_rel_contact_ratio": n - local.n_kept}
+    # among similar throws the kept ones are the gentler ones
+    assert ratio[flat & local.keep].mean() < ratio[flat & ~local.keep].mean()
+    none = kf.impact_filter(rows, DatasetFilterParams(**off))
+    assert none.n_kept == n and none.removed == {}
+    with pytest.raises(KeyError, match="x0_3"):
+        kf.impact_filter(
+            rows.drop(columns="x0_3"),
+            DatasetFilterParams(**off, local_ratio_quantile=0.5),
+        )
+
+
+def test_kept_by_quantile_bin_counts_each_bin():
+    rows = pd.DataFrame({"success": [True] * 8 + [False], "x0_5": [1, 2, 3, 4, 5, 6, 7, 8, 9.0]})
+    keep = np.array([True, False, False, False, True, True, True, True, False])
+    res = kf.FilterResult(keep=keep, n_success=8, removed={}, n_removed=3)
+    bins = kf.kept_by_quantile_bin(rows, res, "x0_5", n_bins=2)
+    assert [(b["n_success"], b["n_kept"]) for b in bins] == [(4, 1), (4, 4)]
+    assert bins[0]["lo"] == 1.0 and bins[-1]["hi"] == 8.0  # the successes' range
+    with pytest.raises(ValueError, match="n_bins"):
+        kf.kept_by_quantile_bin(rows, res, "x0_5", n_bins=0)
+
+
 def test_build_keeps_only_the_filtered_successes():
     df, trajs = _episodes()
     keep = df["success"].to_numpy().copy()
@@ -216,18 +277,32 @@ def test_filter_thresholds_are_the_ones_chosen_on_validation_throws():
     f = load_params(profile="paper").dataset.filter
     assert f.max_rel_contact_ratio == chosen["max_rel_contact_ratio"]
     assert f.max_peak_force_n == chosen["max_peak_force_n"]
+    assert f.local_ratio_quantile == chosen.get("local_ratio_quantile")
 
 
 def test_filter_quantiles_are_the_ones_the_filter_sweep_chose():
-    """benchmarks/dataset_filter.py used the quantile pair benchmarks/filter_sweep.py chose."""
+    """benchmarks/dataset_filter.py used the quantiles benchmarks/filter_sweep.py chose, and the
+    sweep's choice is its best allowed setting on the stage's rollout count."""
     import json
 
-    from kinocatch.params import REPO_ROOT
+    from kinocatch.params import REPO_ROOT, load_params
 
     res = REPO_ROOT / "benchmarks" / "results"
     used = json.loads((res / "dataset_filter.json").read_text())
-    best = json.loads((res / "filter_sweep.json").read_text())["best"]
-    assert {k: used[k] for k in ("ratio_quantile", "force_quantile")} == best
+    sweep = json.loads((res / "filter_sweep.json").read_text())
+    keys = ("ratio_quantile", "force_quantile", "local_quantile")
+    assert {k: used.get(k) for k in keys} == sweep["best"]
+    n_rollouts = load_params(profile="paper").dataset.n_throws
+    rivals = [
+        r
+        for r in sweep["settings"]
+        if r["n_rollouts"] == n_rollouts
+        and r["n_val_throws"] == sweep["n_throws"]
+        and r["enough"]
+        and r["dataset_rel_over_incoming"] <= sweep["max_dataset_rel_over_incoming"]
+    ]
+    best = max(rivals, key=lambda r: r["success_rate"])
+    assert {k: best[k] for k in keys} == sweep["best"]
 
 
 def test_kept_speeds_are_the_medians_over_the_kept_episodes():

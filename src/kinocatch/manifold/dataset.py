@@ -356,6 +356,15 @@ def dataset_card(ds: Dataset, metrics: dict, per_variant: pd.DataFrame) -> str:
     for key, label in _FILTER_ROWS:
         b, a = metrics["filter_before"].get(key), metrics["filter_after"].get(key)
         lines.append(f"| {label} | {_q(b)} | {_q(a)} |")
+    bins = metrics.get("kept_by_launch_vz")
+    if bins:
+        head = "Where the kept trajectories come from (launch v_z, quartiles of the successes):"
+        lines += ["", head, ""]
+        lines += ["| launch v_z (m/s) | successes | kept | kept share |", "|---|---|---|---|"]
+        for b in bins:
+            share = b["n_kept"] / b["n_success"] if b["n_success"] else float("nan")
+            span = f"{b['lo']:.2f} - {b['hi']:.2f}"
+            lines.append(f"| {span} | {b['n_success']} | {b['n_kept']} | {share:.0%} |")
     lines += ["", "![filter](../figures/dataset_filter.png)"]
     lines += ["", "## Condition space coverage (kept trajectories)", ""]
     if len(ds):

@@ -6,10 +6,17 @@ pass every criterion of ``dataset.filter``:
 
 * ``max_rel_contact_ratio``: relative contact speed (object to palm, at the substep before first
   contact) at most this fraction of the object's own speed then (the palm gives);
-* ``max_peak_force_n``: peak contact force at most this.
+* ``max_peak_force_n``: peak contact force at most this;
+* ``local_ratio_quantile``: the ratio judged among similar throws. How much a palm can give
+  depends on the throw (a flat, fast throw leaves less room than a lob), so one threshold for
+  all throws removes the hard throws' catches wholesale and leaves the manifold without data
+  where it needs them most. This criterion keeps a success when at most this fraction of its
+  ``local_neighbours`` nearest successes in launch-state space gave more (a smaller ratio):
+  the gentler catches of every kind of throw.
 
-The thresholds are chosen on validation throws (``benchmarks/dataset_filter.py``), never on the
-test throws.  :func:`impact_filter` returns the mask and how many episodes each criterion
+Each criterion is off when its param is ``None``.  The thresholds are chosen on validation
+throws (``benchmarks/dataset_filter.py``, ``benchmarks/filter_sweep.py``), never on the test
+throws.  :func:`impact_filter` returns the mask and how many episodes each criterion
 removed; :func:`check_enough` stops the stage when too few remain for the manifold.
 """
 
@@ -19,8 +26,11 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
+from scipy.spatial import cKDTree
 
 from kinocatch.params import DatasetFilterParams
+
+LAUNCH_COLUMNS = [f"x0_{i}" for i in range(6)]  # the launch state [p, v] of an episode row
 
 
 @dataclass
@@ -45,19 +55,59 @@ def contact_ratio(episodes: pd.DataFrame) -> np.ndarray:
         return rel / inc
 
 
+def local_rank(points: np.ndarray, values: np.ndarray, k: int) -> np.ndarray:
+    """Per point, the fraction of its ``k`` nearest other points with a smaller value.
+
+    Distances are Euclidean after scaling each coordinate by its standard deviation over the
+    points (a coordinate that does not vary is left as it is); with fewer than ``k + 1``
+    points, all the others are the neighbours.  Ties do not count as smaller.
+    """
+    x = np.asarray(points, dtype=float)
+    v = np.asarray(values, dtype=float)
+    n = len(x)
+    if x.ndim != 2 or v.shape != (n,):
+        raise ValueError(f"need points (n, d) and values (n,), got {x.shape} and {v.shape}")
+    if n < 2:
+        return np.zeros(n)
+    sd = x.std(axis=0)
+    x = (x - x.mean(axis=0)) / np.where(sd > 0, sd, 1.0)
+    k = min(k, n - 1)
+    _, nb = cKDTree(x).query(x, k=k + 1)
+    own = nb == np.arange(n)[:, None]
+    # drop each point itself (the first hit, or the last column when duplicates came first)
+    drop = np.where(own.any(axis=1), own.argmax(axis=1), k)
+    others = np.array([np.delete(row, j) for row, j in zip(nb, drop, strict=True)])
+    return (v[others] < v[:, None]).mean(axis=1)
+
+
 def impact_filter(episodes: pd.DataFrame, cfg: DatasetFilterParams) -> FilterResult:
-    """Successful episodes that meet every impact criterion of ``cfg`` (NaN fails a criterion)."""
-    for col in ("success", "rel_contact_speed_m_s", "incoming_speed_m_s", "peak_contact_force_n"):
+    """Successful episodes that meet every impact criterion of ``cfg`` (NaN fails a criterion).
+
+    The local criterion ranks each success among the other successes with a contact ratio.
+    """
+    need = ["success", "rel_contact_speed_m_s", "incoming_speed_m_s", "peak_contact_force_n"]
+    if cfg.local_ratio_quantile is not None:
+        need += LAUNCH_COLUMNS
+    for col in need:
         if col not in episodes:
             raise KeyError(f"episode rows lack the column '{col}' the dataset filter needs")
     success = episodes["success"].to_numpy(dtype=bool)
     ratio = contact_ratio(episodes)
     force = episodes["peak_contact_force_n"].to_numpy(dtype=float)
+    passes = {}
     with np.errstate(invalid="ignore"):
-        passes = {
-            "rel_contact_ratio": ratio <= cfg.max_rel_contact_ratio,
-            "peak_force": force <= cfg.max_peak_force_n,
-        }
+        if cfg.max_rel_contact_ratio is not None:
+            passes["rel_contact_ratio"] = ratio <= cfg.max_rel_contact_ratio
+        if cfg.max_peak_force_n is not None:
+            passes["peak_force"] = force <= cfg.max_peak_force_n
+    if cfg.local_ratio_quantile is not None:
+        ranked = np.flatnonzero(success & np.isfinite(ratio))
+        launch = episodes[LAUNCH_COLUMNS].to_numpy(dtype=float)[ranked]
+        local = np.zeros(len(episodes), dtype=bool)
+        local[ranked] = local_rank(launch, ratio[ranked], cfg.local_neighbours) <= (
+            cfg.local_ratio_quantile
+        )
+        passes["local_rel_contact_ratio"] = local
     ok = np.ones(len(episodes), dtype=bool)
     for p in passes.values():
         ok &= p
@@ -90,3 +140,31 @@ def check_enough(result: FilterResult, cfg: DatasetFilterParams) -> None:
             f"dataset.filter (removed: {result.removed}) or roll out more throws "
             "(dataset.n_throws)"
         )
+
+
+def kept_by_quantile_bin(
+    episodes: pd.DataFrame, result: FilterResult, column: str = "x0_5", n_bins: int = 4
+) -> list[dict]:
+    """How many successes and kept episodes fall in each quantile bin of ``column`` (bins of
+    equal counts of successes; default: the launch's vertical speed, flat to steep throws):
+    where in the throw space the filter takes its trajectories from."""
+    if n_bins < 1:
+        raise ValueError(f"n_bins must be >= 1, got {n_bins}")
+    success = episodes["success"].to_numpy(dtype=bool)
+    x = episodes[column].to_numpy(dtype=float)
+    if not success.any():
+        return []
+    edges = np.quantile(x[success], np.linspace(0.0, 1.0, n_bins + 1))
+    out = []
+    for i in range(n_bins):
+        lo, hi = edges[i], edges[i + 1]
+        inside = (x >= lo) & ((x < hi) if i < n_bins - 1 else (x <= hi))
+        out.append(
+            {
+                "lo": float(lo),
+                "hi": float(hi),
+                "n_success": int((success & inside).sum()),
+                "n_kept": int((result.keep & inside).sum()),
+            }
+        )
+    return out

@@ -70,8 +70,12 @@ class TrainParams(_Strict):
 
 
 class DatasetFilterParams(_Strict):
-    max_rel_contact_ratio: PosFloat  # relative contact speed / incoming speed
-    max_peak_force_n: PosFloat
+    max_rel_contact_ratio: PosFloat | None  # relative contact speed / incoming speed; None: off
+    max_peak_force_n: PosFloat | None  # None: off
+    # the ratio judged among similar throws: a success is kept when at most this fraction of
+    # its `local_neighbours` nearest successful throws (launch state) gave more; None: off
+    local_ratio_quantile: Annotated[float, Field(gt=0, le=1)] | None = None
+    local_neighbours: PosInt = 40
     min_trajectories: NonNegInt  # fewer left: the stage stops
 
 
