@@ -278,8 +278,8 @@ evaluate:                    # evaluate stage (SPEC 8): Table I on the test thro
   plan_steps_per_method:      # the best schedule per method in the same sweep; others: plan_steps
     ours_replan: [0]          # (and then every step until contact)
     ours_replan_corrected: [0]
-    nearest: [0, 4, 8, 12, 16, 20, 24]
-    promp: [0, 4, 8, 12, 16, 20, 24]
+    nearest: [0, 8]
+    promp: [0, 8, 16, 24]
     online_opt: [12]          # one IPOPT solve after a 12-step window
   methods: [baseline, ours, ours_refined, ours_stiff, ours_no_geo, ours_replan, ours_corrected,
             ours_replan_corrected, nearest, promp, online_opt]
