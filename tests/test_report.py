@@ -145,11 +145,43 @@ def test_design_claim_the_policy_margin_is_below_six_points_and_selection_by_suc
     assert alt["margin"]["force_fraction"] > kept["margin"]["force_fraction"] > 0
 
 
-def test_design_claim_ours_is_softer_than_the_baseline_and_catches_less_on_many_throws():
-    """docs/design.md: on the paired validation throws `ours` hits softer and catches less than
-    the baseline (both intervals exclude zero), and the force intervals would need more throws
-    than the test has to come apart."""
+def test_design_claim_ours_is_softer_than_the_baseline_and_catches_as_often_on_many_throws():
+    """docs/design.md: on the paired validation throws `ours` hits softer than the baseline (the
+    interval excludes zero) and catches about as often (it holds zero), worse on the flattest
+    quarter of the throws and not worse on the steepest; the force intervals would need more
+    throws than the test has to come apart."""
     res = json.loads((REPO_ROOT / "benchmarks/results/ours_vs_baseline.json").read_text())
     d = res["ours_minus_baseline"]
-    assert d["force_n_ci95"][1] < 0 and d["success_points_ci95"][1] < 0
+    assert d["force_n_ci95"][1] < 0
+    assert d["success_points_ci95"][0] < 0 < d["success_points_ci95"][1]
+    by = res["success_by_launch_vz"]
+    assert by["ours"][0]["success_rate"] < by["baseline"][0]["success_rate"]
+    assert by["ours"][3]["success_rate"] >= by["baseline"][3]["success_rate"]
     assert res["throws_for_force_intervals_apart"] > res["n_test_throws"]
+
+
+def test_design_claim_the_local_filter_catches_more_and_keeps_the_flat_throws():
+    """docs/design.md (impact-aware filter): against the one-bound filter on the same rollouts
+    and validation throws, the chosen local rule keeps more of the flattest quarter's
+    successes, keeps the data about as gentle (median ratio within 0.01), and `ours` catches
+    more on the flattest and the steepest quarter, misses less and hits slightly harder, as its
+    data do; the stricter local quantile is below the ratio limit and catches less."""
+    res = json.loads((REPO_ROOT / "benchmarks/results/filter_sweep.json").read_text())
+    one, strict, chosen = (res["settings"][i] for i in (8, 9, 10))
+    assert one["local_quantile"] is None and one["ratio_quantile"] == 0.6
+    assert strict["local_quantile"] == 0.5 and chosen["local_quantile"] == 0.6
+    assert {k: chosen[k] for k in res["best"]} == res["best"]
+    assert all(r["n_val_throws"] == 1000 for r in (one, strict, chosen))
+    flat = lambda r: r["kept_by_launch_vz"][0]["n_kept"]  # noqa: E731
+    assert flat(chosen) > flat(one)
+    assert abs(chosen["dataset_rel_over_incoming"] - one["dataset_rel_over_incoming"]) < 0.01
+    for q in (0, 3):
+        rates = [r["success_by_launch_vz"][q]["success_rate"] for r in (chosen, one)]
+        assert rates[0] > rates[1]
+    assert (
+        chosen["success_rate"] > one["success_rate"] and chosen["missed_rate"] < one["missed_rate"]
+    )
+    assert chosen["peak_contact_force_n"] > one["peak_contact_force_n"]
+    assert chosen["dataset_median_peak_force_n"] > one["dataset_median_peak_force_n"]
+    assert strict["dataset_rel_over_incoming"] < res["max_dataset_rel_over_incoming"]
+    assert strict["success_rate"] < chosen["success_rate"]
