@@ -1,33 +1,14 @@
-import mujoco
 import numpy as np
 import pytest
-from conftest import palm_up_scene
 
 from kinocatch.world import metrics as M
-from kinocatch.world.metrics import ContactMonitor, EpisodeRecorder, episode_metrics, is_success
+from kinocatch.world.metrics import EpisodeRecorder, episode_metrics, is_success
+from kinocatch.world.probes import settle_in_palm
 
 
 def _settle(params, variant, closed: bool, steps=1500, drop_height=None):
-    m, d, ix = palm_up_scene(params, variant)
-    mon = ContactMonitor(m, ix.geom_class, ix.object_geom)
-    palm = d.site_xpos[ix.palm_site].copy()
-    R = d.site_xmat[ix.palm_site].reshape(3, 3)
-    qa = ix.object_qpos
-    h = variant.bounding_radius + (0.002 if drop_height is None else drop_height)
-    d.qpos[qa : qa + 3] = palm + R[:, 2] * h - R[:, 1] * 0.02  # a bit towards the fingers
-    d.qpos[qa + 3 : qa + 7] = [1, 0, 0, 0]
-    mujoco.mj_forward(m, d)
-    forces, pens = [], []
-    for k in range(steps):
-        if closed and k == 150:
-            d.ctrl[ix.hand_act] = params.env.hand.closed_synergy
-        mujoco.mj_step(m, d)
-        s = mon.sample(d)
-        forces.append(s.force_robot.copy())
-        og = ix.object_geom
-        ds = [d.contact.dist[i] for i in range(d.ncon) if og in d.contact.geom[i]]
-        pens.append(-min(ds) if ds else 0.0)
-    return m, d, ix, np.array(forces), np.array(pens)
+    r = settle_in_palm(params, variant, closed, steps=steps, drop_height=drop_height)
+    return r.model, r.data, r.ix, r.force, r.penetration
 
 
 def test_object_resting_in_palm_feels_its_weight(params, variants):

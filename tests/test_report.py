@@ -185,3 +185,38 @@ def test_design_claim_the_local_filter_catches_more_and_keeps_the_flat_throws():
     assert chosen["dataset_median_peak_force_n"] > one["dataset_median_peak_force_n"]
     assert strict["dataset_rel_over_incoming"] < res["max_dataset_rel_over_incoming"]
     assert strict["success_rate"] < chosen["success_rate"]
+
+
+def test_design_claim_the_contact_damping_sets_the_first_peak():
+    """docs/design.md (what the contact model sets): the damping law's peak for 50 g at 3.6 m/s
+    on the committed pad is about 36 N, and the measured peaks follow the law; the softer pads
+    lower the drop peak, only the underdamped ones hold the object within SPEC 3.4, and on them
+    the base catches less and the committed policy falls further."""
+    import pytest
+
+    from kinocatch.params import load_params
+
+    c = load_params(profile="paper").env.contact
+    assert 2 * 0.05 * 3.6 / (c.hand_solimp[1] * c.hand_solref[0]) == pytest.approx(36, abs=0.5)
+    res = json.loads((REPO_ROOT / "benchmarks/results/contact_pad.json").read_text())
+    ref, soft15, soft20, stiff15 = res["pads"]
+    assert [ref["timeconst_s"], ref["dampratio"]] == list(c.hand_solref) == res["committed"]
+    assert (soft15["timeconst_s"], soft20["timeconst_s"], stiff15["timeconst_s"]) == (
+        0.015,
+        0.02,
+        0.015,
+    )
+    assert stiff15["dampratio"] == ref["dampratio"]
+    for pad in (ref, soft15, soft20):
+        assert 0.85 < pad["throws"]["zero_action"]["peak_over_damping_law_quartiles"][1] < 1.15
+    assert 1 > soft15["drop_force_over_committed"] > soft20["drop_force_over_committed"]
+    assert ref["holds_within_spec"] and soft15["holds_within_spec"] and soft20["holds_within_spec"]
+    assert not stiff15["holds_within_spec"]
+    assert all(len(pad["sink_m"]) == 4 for pad in res["pads"])  # "four held objects"
+    assert res["sink_limit_m"] == 0.002
+    for soft in (soft15, soft20):
+        base, pol = soft["throws"]["zero_action"], soft["throws"]["policy"]
+        assert base["success_rate"] < ref["throws"]["zero_action"]["success_rate"]
+        assert base["peak_contact_force_n"] < ref["throws"]["zero_action"]["peak_contact_force_n"]
+        pol_drop = ref["throws"]["policy"]["success_rate"] - pol["success_rate"]
+        assert pol_drop > ref["throws"]["zero_action"]["success_rate"] - base["success_rate"]
