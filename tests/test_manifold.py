@@ -257,7 +257,9 @@ def test_batched_synthesis_matches_single_queries(fitted):
         if precision == "bfloat16":  # coarser, but not by much
             assert 0 < np.abs(got.q - ref.q).max()
             assert np.sqrt(np.mean((got.q - ref.q) ** 2)) < 0.01
-        np.testing.assert_array_equal(syn.synthesize(cond[:3]).q, ref.q[:3])  # small: numpy
+        # small batches take the numpy path: the same bits as the numpy path on the same rows
+        # (not as rows of a larger numpy batch: BLAS may round a 3-row product differently)
+        np.testing.assert_array_equal(syn.synthesize(cond[:3]).q, one.synthesize(cond[:3]).q)
     with pytest.raises(ValueError, match="batch_precision"):
         Synthesizer(model, ood_threshold=4.5, batch_precision="float16")
 
