@@ -28,6 +28,7 @@ from kinocatch.evaluation.statistics import check_same_throws, contact_forces, p
 from kinocatch.io import write_json
 from kinocatch.learn.policy import PolicyMethod, ZeroActionMethod
 from kinocatch.params import REPO_ROOT, load_params
+from kinocatch.report.document import MARGIN_FORCE_FRACTION, MARGIN_SUCCESS_POINTS
 from kinocatch.world.episodes import episode_seeds, run_episodes
 
 N_BOOT = 2000
@@ -77,7 +78,7 @@ def main(n_throws: int, policy_dir: Path, label: str | None = None) -> dict:
         "policy": summary(policy),
         "zero_action": summary(base),
         "margin": paired_margin(policy, base),
-        "goal": {"success_points": 6.0, "force_fraction": -0.10},
+        "goal": {"success_points": MARGIN_SUCCESS_POINTS, "force_fraction": -MARGIN_FORCE_FRACTION},
     }
     print(json.dumps(res, indent=1))
     results = REPO_ROOT / "benchmarks" / "results"

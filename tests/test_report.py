@@ -138,6 +138,12 @@ def test_design_claim_the_policy_margin_is_below_six_points_and_selection_by_suc
     assert kept["zero_action"] == alt["zero_action"]  # the same throws and base
     lo, hi = kept["margin"]["success_points_ci95"]
     assert hi < kept["goal"]["success_points"]
+    from kinocatch.report.document import MARGIN_FORCE_FRACTION, MARGIN_SUCCESS_POINTS
+
+    assert kept["goal"] == {
+        "success_points": MARGIN_SUCCESS_POINTS,
+        "force_fraction": -MARGIN_FORCE_FRACTION,
+    }
     train = json.loads((REPO_ROOT / "metrics/train.json").read_text())
     test_margin = train["margin_success_points"]
     assert (lo + hi) / 2 < test_margin < kept["goal"]["success_points"]

@@ -16,6 +16,12 @@ from kinocatch.params import REPO_ROOT
 from kinocatch.report.diagnostics import build_diagnostics
 from kinocatch.report.docsync import sync_block, sync_values
 
+# "the RL stage beats its non-learned part beyond the noise" (the issue on impact-aware
+# catching): at least this many more points of test success, or this fraction less mean peak
+# force, than the zero-action base
+MARGIN_SUCCESS_POINTS = 6.0
+MARGIN_FORCE_FRACTION = 0.10
+
 STAGES = [
     ("env_check", "00_env_check"),
     ("train_rl", "01_train_rl"),
@@ -176,12 +182,13 @@ def build_report(root: Path = REPO_ROOT) -> str:
         claims.append(
             (
                 "The RL stage beats its non-learned part beyond the noise "
-                "(>= 6 points success or >= 10 % less mean peak force)",
+                f"(>= {MARGIN_SUCCESS_POINTS:g} points success or "
+                f">= {MARGIN_FORCE_FRACTION * 100:g} % less mean peak force)",
                 "(issue target)",
                 f"policy {pol:.1%} / {fpol:.1f} N vs its zero-action base {zero:.1%} / "
                 f"{fzero:.1f} N ({d_sr * 100:+.1f} points of success{_paired_ci(train)}, "
                 f"{abs(d_f):.1%} {'less' if d_f >= 0 else 'more'} force)",
-                _verdict(bool(d_sr >= 0.06 or d_f >= 0.10)),
+                _verdict(bool(d_sr * 100 >= MARGIN_SUCCESS_POINTS or d_f >= MARGIN_FORCE_FRACTION)),
             )
         )
     top = sens["methods"].get("ours", {}).get("success_mean", [None])[-1]
