@@ -44,11 +44,13 @@ HELD = ("box_larger", "sphere_smaller", "capsule_smaller", "ellipsoid_larger")
 SINK_LIMIT_M = 0.002  # SPEC 3.4
 
 
-def with_pad(params: Params, timeconst: float, dampratio: float) -> Params:
-    c = params.env.contact.model_copy(
-        update={"hand_solref": (timeconst, dampratio), "object_solref": (timeconst, dampratio)}
+def with_pad(timeconst: float, dampratio: float) -> Params:
+    """The paper profile with the hand's and the object's ``solref`` set to this pad."""
+    pad = [timeconst, dampratio]
+    return load_params(
+        profile="paper",
+        overrides={"env.contact.hand_solref": pad, "env.contact.object_solref": pad},
     )
-    return params.model_copy(update={"env": params.env.model_copy(update={"contact": c})})
 
 
 def probe(params: Params, variants: dict) -> dict:
@@ -102,7 +104,7 @@ def main(n_throws: int = 200) -> dict:
     seeds = episode_seeds(n_throws, VALIDATION_SEED)
     rows = []
     for tc, dr in PADS:
-        p = with_pad(p0, tc, dr)
+        p = with_pad(tc, dr)
         row = {"timeconst_s": tc, "dampratio": dr, **probe(p, variants)}
         if row["holds_within_spec"] or (tc, dr) == PADS[0]:
             row["throws"] = throws(p, seeds)

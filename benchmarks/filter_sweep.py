@@ -43,6 +43,7 @@ from kinocatch.manifold.impact_filter import (
     impact_filter,
     kept_by_quantile_bin,
     kept_speeds,
+    quantile_bins,
 )
 from kinocatch.methods.registry import build_methods
 from kinocatch.params import REPO_ROOT, load_params
@@ -80,20 +81,11 @@ def success_by_quartile(df, column: str) -> list[dict]:
     """Success rate in each quartile of ``column`` over the episodes (flat to steep throws for
     the launch's vertical speed ``x0_5``)."""
     x = df[column].to_numpy(dtype=float)
-    edges = np.quantile(x, [0.0, 0.25, 0.5, 0.75, 1.0])
     ok = df["success"].to_numpy(dtype=bool)
-    out = []
-    for i in range(4):
-        inside = (x >= edges[i]) & ((x < edges[i + 1]) if i < 3 else (x <= edges[i + 1]))
-        out.append(
-            {
-                "lo": float(edges[i]),
-                "hi": float(edges[i + 1]),
-                "n": int(inside.sum()),
-                "success_rate": float(ok[inside].mean()),
-            }
-        )
-    return out
+    return [
+        {"lo": lo, "hi": hi, "n": int(inside.sum()), "success_rate": float(ok[inside].mean())}
+        for lo, hi, inside in quantile_bins(x, x, 4)
+    ]
 
 
 def parse_settings(text: str) -> list[tuple[float | None, float | None, float | None]]:

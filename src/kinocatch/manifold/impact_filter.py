@@ -73,10 +73,10 @@ def local_rank(points: np.ndarray, values: np.ndarray, k: int) -> np.ndarray:
     x = (x - x.mean(axis=0)) / np.where(sd > 0, sd, 1.0)
     k = min(k, n - 1)
     _, nb = cKDTree(x).query(x, k=k + 1)
-    own = nb == np.arange(n)[:, None]
-    # drop each point itself (the first hit, or the last column when duplicates came first)
-    drop = np.where(own.any(axis=1), own.argmax(axis=1), k)
-    others = np.array([np.delete(row, j) for row, j in zip(nb, drop, strict=True)])
+    # drop each point itself (or the farthest hit when duplicates pushed it out of the k + 1)
+    keep = nb != np.arange(n)[:, None]
+    keep[keep.all(axis=1), -1] = False
+    others = nb[keep].reshape(n, k)
     return (v[others] < v[:, None]).mean(axis=1)
 
 
@@ -142,6 +142,19 @@ def check_enough(result: FilterResult, cfg: DatasetFilterParams) -> None:
         )
 
 
+def quantile_bins(reference: np.ndarray, x: np.ndarray, n_bins: int = 4):
+    """Bins of equal counts of ``reference`` (its quantiles; the last bin closed), as
+    ``(lo, hi, mask over x)`` per bin."""
+    if n_bins < 1:
+        raise ValueError(f"n_bins must be >= 1, got {n_bins}")
+    edges = np.quantile(reference, np.linspace(0.0, 1.0, n_bins + 1))
+    out = []
+    for i in range(n_bins):
+        lo, hi = edges[i], edges[i + 1]
+        out.append((float(lo), float(hi), (x >= lo) & ((x < hi) if i < n_bins - 1 else (x <= hi))))
+    return out
+
+
 def kept_by_quantile_bin(
     episodes: pd.DataFrame, result: FilterResult, column: str = "x0_5", n_bins: int = 4
 ) -> list[dict]:
@@ -154,17 +167,12 @@ def kept_by_quantile_bin(
     x = episodes[column].to_numpy(dtype=float)
     if not success.any():
         return []
-    edges = np.quantile(x[success], np.linspace(0.0, 1.0, n_bins + 1))
-    out = []
-    for i in range(n_bins):
-        lo, hi = edges[i], edges[i + 1]
-        inside = (x >= lo) & ((x < hi) if i < n_bins - 1 else (x <= hi))
-        out.append(
-            {
-                "lo": float(lo),
-                "hi": float(hi),
-                "n_success": int((success & inside).sum()),
-                "n_kept": int((result.keep & inside).sum()),
-            }
-        )
-    return out
+    return [
+        {
+            "lo": lo,
+            "hi": hi,
+            "n_success": int((success & inside).sum()),
+            "n_kept": int((result.keep & inside).sum()),
+        }
+        for lo, hi, inside in quantile_bins(x[success], x, n_bins)
+    ]
