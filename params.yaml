@@ -155,6 +155,7 @@ train:                       # train_rl stage (SPEC 4): PPO, MlpPolicy, VecNorma
   total_timesteps: 1000000
   n_envs: 8
   vec_env: block              # one process per core, each stepping a block of the envs (docs/design.md)
+  vec_local_envs: 4           #   this many of them stepped by the trainer's own process, one worker fewer
   learning_rate: 1.0e-4
   lr_final_fraction: 0.1     # linear annealing to lr * this
   n_steps: 256

@@ -10,6 +10,7 @@ env_check:
 train:
   total_timesteps: 1024
   n_envs: 2
+  vec_local_envs: 1
   n_steps: 256
   batch_size: 256
   n_epochs: 1

@@ -31,6 +31,8 @@ def test_env_variable_selects_profile(monkeypatch):
         ("evaluate.plan_steps", [], "evaluate.plan_steps"),
         ("evaluate.plan_steps", [0, 8, 8], "evaluate.plan_steps"),
         ("train.select_by", "force", "train.select_by"),
+        ("train.vec_local_envs", 8, "vec_local_envs 8 must be below n_envs 8"),
+        ("train.vec_local_envs", -1, "train.vec_local_envs"),
         ("reward.gentle_force_n", [50.0, 25.0], "reward.gentle_force_n"),
         ("reward.success_impact_share", 1.5, "reward.success_impact_share"),
         ("reward.weights.contact_speed", -1.0, "reward.weights.contact_speed"),

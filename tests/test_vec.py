@@ -36,13 +36,16 @@ def test_blocks_split_evenly():
         blocks(4, 0)
 
 
-def test_block_vec_env_equals_dummy_vec_env(params):
+@pytest.mark.parametrize("local_envs", [0, 1])
+def test_block_vec_env_equals_dummy_vec_env(params, local_envs):
     cfg = params.train.model_copy(update={"n_envs": 3})
     p_dummy = params.model_copy(update={"train": cfg.model_copy(update={"vec_env": "dummy"})})
     dummy = make_vec_env(p_dummy, seed=11)
     from kinocatch.learn.envs import _env_factory  # noqa: PLC0415
 
-    block = BlockVecEnv([_env_factory(params, i) for i in range(3)], n_workers=2)
+    fns = [_env_factory(params, i) for i in range(3)]
+    block = BlockVecEnv(fns, n_workers=2 - (local_envs > 0), local_envs=local_envs)
+    assert [len(b) for b in block.blocks] == ([1, 2] if local_envs else [2, 1])
     block.seed(11)
     assert isinstance(dummy, DummyVecEnv)
     try:
@@ -56,10 +59,12 @@ def test_block_vec_env_equals_dummy_vec_env(params):
     assert len(a) == len(b) and all(np.array_equal(x, y) for x, y in zip(a, b, strict=True))
 
 
-def test_block_vec_env_attrs_and_env_errors(params):
+@pytest.mark.parametrize("local_envs", [0, 1])
+def test_block_vec_env_attrs_and_env_errors(params, local_envs):
     from kinocatch.learn.envs import _env_factory  # noqa: PLC0415
 
-    block = BlockVecEnv([_env_factory(params, i) for i in range(3)], n_workers=2)
+    fns = [_env_factory(params, i) for i in range(3)]
+    block = BlockVecEnv(fns, n_workers=2 - (local_envs > 0), local_envs=local_envs)
     try:
         assert block.get_attr("max_steps") == [80, 80, 80]
         assert block.get_attr("max_steps", indices=[2]) == [80]
@@ -68,7 +73,20 @@ def test_block_vec_env_attrs_and_env_errors(params):
         block.reset()
         bad = np.zeros((3, *block.action_space.shape), dtype=np.float32)
         bad[2, 0] = np.nan
-        with pytest.raises(RuntimeError, match=r"envs \[2\]\).*NaN"):
+        with pytest.raises(RuntimeError, match=r"envs \[(1, )?2\]\).*NaN"):
             block.step(bad)
+        bad = np.zeros((3, *block.action_space.shape), dtype=np.float32)
+        bad[0, 0] = np.inf  # the first block: stepped here when local_envs > 0
+        where = "local block" if local_envs else "env worker 0"
+        with pytest.raises(RuntimeError, match=rf"{where} \(envs \[0.*NaN/inf"):
+            block.step(bad)
+        assert block.get_attr("max_steps", indices=[0, 2]) == [80, 80]  # no answer left behind
     finally:
         block.close()
+
+
+def test_block_vec_env_rejects_a_local_block_of_every_env(params):
+    from kinocatch.learn.envs import _env_factory  # noqa: PLC0415
+
+    with pytest.raises(ValueError, match="local_envs must be in"):
+        BlockVecEnv([_env_factory(params, i) for i in range(2)], n_workers=1, local_envs=2)

@@ -35,6 +35,7 @@ def train_config_hash(params: Params) -> str:
     dump = {k: params.model_dump()[k] for k in keys}
     # how the envs are spread over processes changes no number (tests/test_vec.py)
     dump["train"].pop("vec_env")
+    dump["train"].pop("vec_local_envs")
     blob = json.dumps(dump, sort_keys=True, default=str)
     if params.train.action_mode == "residual":
         blob += json.dumps(params.scripted.model_dump(), sort_keys=True)
@@ -94,7 +95,10 @@ def make_vec_env(params: Params, seed: int, n_envs: int | None = None) -> VecEnv
     if cfg.vec_env == "subproc" and n > 1:
         venv = SubprocVecEnv(fns, start_method="fork")
     elif cfg.vec_env == "block" and n > 1 and local_cores() > 1:
-        venv = BlockVecEnv(fns, n_workers=local_cores())
+        # the trainer's process steps a block of its own when asked: one worker fewer (an
+        # n_envs below the params' keeps at least one env for the workers)
+        local = min(cfg.vec_local_envs, n - 1)
+        venv = BlockVecEnv(fns, n_workers=local_cores() - (local > 0), local_envs=local)
     else:
         venv = DummyVecEnv(fns)
     venv.seed(seed)

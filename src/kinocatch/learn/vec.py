@@ -4,9 +4,12 @@ SB3's ``SubprocVecEnv`` runs one env per process and pays a pipe round trip per 
 with a sub-millisecond catching env that costs more than it saves on two cores. Here each worker
 process holds a :class:`~stable_baselines3.common.vec_env.DummyVecEnv` over a contiguous block of
 the envs, so one round trip carries a whole block, and the blocks step at the same time on
-different cores. Every env sees exactly what it would see in one ``DummyVecEnv`` over all of
-them (same seeds, same auto-reset, same ``terminal_observation`` and ``TimeLimit.truncated``
-infos), so training is the same whichever of the two runs it.
+different cores. The first block may instead be stepped by the calling process itself
+(``local_envs``), while the workers step theirs: the trainer's own process then works during the
+vec step instead of waiting, and waits less between vec steps, when the policy and PPO run and
+the workers have nothing to do. Every env sees exactly what it would see in one ``DummyVecEnv``
+over all of them (same seeds, same auto-reset, same ``terminal_observation`` and
+``TimeLimit.truncated`` infos), so training is the same whichever of them runs it.
 """
 
 from __future__ import annotations
@@ -30,44 +33,74 @@ def _worker(remote, parent_remote, fns_wrapper: CloudpickleWrapper) -> None:
         _serve(remote, DummyVecEnv(fns_wrapper.var))
 
 
+def _handle(venv: DummyVecEnv, cmd: str, data) -> Any:
+    """Carry out one command on a block's ``DummyVecEnv``; its answer's payload."""
+    if cmd == "step":
+        venv.step_async(data)
+        return (*venv.step_wait(), venv.reset_infos)
+    if cmd == "reset":
+        venv._seeds, venv._options = list(data[0]), list(data[1])
+        obs = venv.reset()
+        return obs, venv.reset_infos
+    if cmd == "spaces":
+        return venv.observation_space, venv.action_space
+    if cmd == "get_attr":
+        return venv.get_attr(data[0], data[1])
+    if cmd == "set_attr":
+        return venv.set_attr(data[0], data[1], data[2])
+    if cmd == "env_method":
+        name, idx, args, kwargs = data
+        return venv.env_method(name, *args, indices=idx, **kwargs)
+    if cmd == "is_wrapped":
+        return venv.env_is_wrapped(data[0], data[1])
+    if cmd == "render":
+        return venv.get_images()
+    if cmd == "close":
+        return venv.close()
+    raise NotImplementedError(f"unknown command '{cmd}'")
+
+
+def _answer(venv: DummyVecEnv, cmd: str, data) -> tuple[str, Any]:
+    """``("ok", payload)``, or ``("error", message)`` that the parent re-raises."""
+    try:
+        return "ok", _handle(venv, cmd, data)
+    except Exception as e:  # noqa: BLE001  (the parent re-raises it with the env's message)
+        import traceback  # noqa: PLC0415
+
+        return "error", f"{type(e).__name__}: {e}\n{traceback.format_exc()}"
+
+
 def _serve(remote, venv: DummyVecEnv) -> None:
     while True:
         try:
             cmd, data = remote.recv()
         except (EOFError, KeyboardInterrupt):
             break
-        try:
-            if cmd == "step":
-                venv.step_async(data)
-                remote.send(("ok", (*venv.step_wait(), venv.reset_infos)))
-            elif cmd == "reset":
-                venv._seeds, venv._options = list(data[0]), list(data[1])
-                obs = venv.reset()
-                remote.send(("ok", (obs, venv.reset_infos)))
-            elif cmd == "spaces":
-                remote.send(("ok", (venv.observation_space, venv.action_space)))
-            elif cmd == "get_attr":
-                remote.send(("ok", venv.get_attr(data[0], data[1])))
-            elif cmd == "set_attr":
-                remote.send(("ok", venv.set_attr(data[0], data[1], data[2])))
-            elif cmd == "env_method":
-                name, idx, args, kwargs = data
-                remote.send(("ok", venv.env_method(name, *args, indices=idx, **kwargs)))
-            elif cmd == "is_wrapped":
-                remote.send(("ok", venv.env_is_wrapped(data[0], data[1])))
-            elif cmd == "render":
-                remote.send(("ok", venv.get_images()))
-            elif cmd == "close":
-                venv.close()
-                remote.send(("ok", None))
-                remote.close()
-                break
-            else:
-                raise NotImplementedError(f"unknown command '{cmd}'")
-        except Exception as e:  # noqa: BLE001  (the parent re-raises it with the env's message)
-            import traceback  # noqa: PLC0415
+        remote.send(_answer(venv, cmd, data))
+        if cmd == "close":
+            remote.close()
+            break
 
-            remote.send(("error", f"{type(e).__name__}: {e}\n{traceback.format_exc()}"))
+
+class _LocalBlock:
+    """A block stepped by the calling process, behind a worker's pipe protocol.
+
+    ``send`` only keeps the command; ``recv`` carries it out. The vec env sends to every block
+    before it reads any answer, so this block steps while the workers step theirs.
+    """
+
+    def __init__(self, env_fns: Sequence[Callable[[], gym.Env]]):
+        self.venv = DummyVecEnv(list(env_fns))
+        self._pending: tuple[str, Any] | None = None
+
+    def send(self, message: tuple[str, Any]) -> None:
+        self._pending = message
+
+    def recv(self) -> tuple[str, Any]:
+        if self._pending is None:
+            raise RuntimeError("the local block was read before it was sent a command")
+        (cmd, data), self._pending = self._pending, None
+        return _answer(self.venv, cmd, data)
 
 
 def blocks(n_envs: int, n_workers: int) -> list[range]:
@@ -80,18 +113,33 @@ def blocks(n_envs: int, n_workers: int) -> list[range]:
 
 
 class BlockVecEnv(VecEnv):
-    """``n_workers`` processes, each stepping a contiguous block of the envs in a DummyVecEnv."""
+    """``n_workers`` processes, each stepping a contiguous block of the envs in a DummyVecEnv.
+
+    With ``local_envs`` > 0 the first ``local_envs`` envs form one more block, stepped by this
+    process while the workers step the rest (split evenly among them).
+    """
 
     def __init__(
         self,
         env_fns: Sequence[Callable[[], gym.Env]],
         n_workers: int,
         start_method: str = "fork",
+        local_envs: int = 0,
     ):
-        self.blocks = blocks(len(env_fns), n_workers)
+        n = len(env_fns)
+        if not 0 <= local_envs < n:
+            raise ValueError(f"local_envs must be in [0, {n - 1}] for {n} envs, got {local_envs}")
+        rest = [
+            range(b.start + local_envs, b.stop + local_envs)
+            for b in blocks(n - local_envs, n_workers)
+        ]
+        self.blocks = ([range(0, local_envs)] if local_envs else []) + rest
         ctx = mp.get_context(start_method)
         self.remotes, self.processes = [], []
         for blk in self.blocks:
+            if blk.start == 0 and local_envs:
+                self.remotes.append(_LocalBlock([env_fns[i] for i in blk]))
+                continue
             remote, work_remote = ctx.Pipe()
             fns = CloudpickleWrapper([env_fns[i] for i in blk])
             proc = ctx.Process(target=_worker, args=(work_remote, remote, fns), daemon=True)
@@ -110,10 +158,12 @@ class BlockVecEnv(VecEnv):
         answers = [(w, *self.remotes[w].recv()) for w in workers]
         for w, status, payload in answers:
             if status == "error":
-                raise RuntimeError(
-                    f"env worker {w} (envs {list(self.blocks[w])}) failed: {payload}"
-                )
+                where = "local block" if self._is_local(w) else f"env worker {w}"
+                raise RuntimeError(f"{where} (envs {list(self.blocks[w])}) failed: {payload}")
         return [payload for _, _, payload in answers]
+
+    def _is_local(self, w: int) -> bool:
+        return isinstance(self.remotes[w], _LocalBlock)
 
     def _call(self, w: int, cmd: str, data):
         self.remotes[w].send((cmd, data))

@@ -26,6 +26,7 @@ class TrainParams(_Strict):
     total_timesteps: PosInt
     n_envs: PosInt
     vec_env: Literal["dummy", "subproc", "block"]
+    vec_local_envs: NonNegInt = 0  # block: this many envs stepped by the trainer's own process
     learning_rate: PosFloat
     lr_final_fraction: Annotated[float, Field(gt=0, le=1)]
     n_steps: PosInt
@@ -59,6 +60,11 @@ class TrainParams(_Strict):
 
     @model_validator(mode="after")
     def _check(self):
+        if self.vec_local_envs >= self.n_envs:
+            raise ValueError(
+                f"vec_local_envs {self.vec_local_envs} must be below n_envs {self.n_envs} "
+                "(the workers step the rest)"
+            )
         if self.batch_size > self.n_steps * self.n_envs:
             raise ValueError(
                 f"batch_size {self.batch_size} exceeds the rollout size n_steps*n_envs "
