@@ -5,20 +5,21 @@
 In one run, on the training settings of the ``paper`` profile (``train.n_envs`` envs, residual
 action interface, randomization on, random actions, so the throws are caught and contact-rich):
 
-* **env stepping**: vec-env steps/s of ``train.vec_env`` (``block``: one process per core,
-  each stepping a block of the envs) against the same envs in one process (``DummyVecEnv``),
-  for ``--env-steps`` vec steps of identical seeded actions;
+* **env stepping**: vec-env steps/s of ``train.vec_env`` (``block``: the envs in blocks, one per
+  core; ``train.vec_local_envs`` of them stepped by the main process itself, the rest by
+  worker processes) against the same block env with every block in a worker (``workers``) and
+  the same envs in one process (``DummyVecEnv``), for ``--env-steps`` vec steps of identical
+  seeded actions;
 * **raw physics**: the states those envs visited (full physics state and controls of every
   world before every control step, recorded in a separate untimed pass) rolled forward one
   control period (``env.frame_skip`` substeps) by ``mujoco.rollout`` over all worlds at once,
   on as many threads as cores: the cost of the physics alone, with no Python per world;
-* **PPO**: ``model.learn`` steps/s with the training settings, the block env and the
-  one-process env alternating ``--repeats`` times (medians), and the process-plus-workers CPU
-  time over wall time of the block runs;
+* **PPO**: ``model.learn`` steps/s with the training settings, the three vec envs alternating
+  ``--repeats`` times (medians), and the process-plus-workers CPU time over wall time;
 * the split of one training step into physics, the rest of the env and SB3 (Python), the policy's
-  forward pass and the PPO update, and the main process's own CPU time per env step (SB3's
-  side, during which the block env's workers wait) with the bound it sets on PPO even for an env
-  that cost nothing but its physics;
+  forward pass and the PPO update, and the main process's own CPU time per env step when every
+  block is in a worker (SB3's side, during which the workers wait) with the bound it sets on
+  PPO even for an env that cost nothing but its physics;
 * PPO on the block env with ``--more-envs`` x the envs (``n_steps`` divided by it, so each
   update sees as many samples): how far more worlds per vec step amortize SB3's side;
 * the median cost of one training env's steps that re-plan the base, that end the episode
@@ -58,8 +59,16 @@ SPEC = mujoco.mjtState.mjSTATE_FULLPHYSICS
 TODAY_PPO = 913.0  # the issue's reference: PPO env steps/s of the one-process path
 
 
+WORKERS = "workers"  # the block env with every block in a worker process
+
+
 def _with_vec(params, kind: str):
-    return params.model_copy(update={"train": params.train.model_copy(update={"vec_env": kind})})
+    """``params`` with vec env ``kind``: ``train.vec_env``, or :data:`WORKERS`."""
+    if kind == WORKERS:
+        update = {"vec_env": "block", "vec_local_envs": 0}
+    else:
+        update = {"vec_env": kind}
+    return params.model_copy(update={"train": params.train.model_copy(update=update)})
 
 
 def _actions(venv, n_steps: int) -> np.ndarray:
@@ -229,12 +238,13 @@ def main() -> None:
     kind = cfg.vec_env
     cores = local_cores()
 
-    env_sps: dict[str, list[float]] = {kind: [], "dummy": []}
-    ppo_sps: dict[str, list[float]] = {kind: [], "dummy": []}
-    cpu_wall: dict[str, list[float]] = {kind: [], "dummy": []}
-    phases: dict[str, list[dict]] = {kind: [], "dummy": []}
+    kinds = (kind, WORKERS, "dummy")
+    env_sps: dict[str, list[float]] = {k: [] for k in kinds}
+    ppo_sps: dict[str, list[float]] = {k: [] for k in kinds}
+    cpu_wall: dict[str, list[float]] = {k: [] for k in kinds}
+    phases: dict[str, list[dict]] = {k: [] for k in kinds}
     for rep in range(args.repeats):
-        for k in (kind, "dummy"):
+        for k in kinds:
             env_sps[k].append(time_vec_env(params, k, args.env_steps))
             print(f"env stepping, run {rep + 1}, {k}: {env_sps[k][-1]:.0f} env steps/s", flush=True)
     recorded = record_states(params, args.env_steps)
@@ -242,7 +252,7 @@ def main() -> None:
     raw_1 = time_raw_physics(recorded, params.env.frame_skip, 1)
     print(f"raw rollout physics: {np.median(raw):.0f} world steps/s ({cores} threads)", flush=True)
     for rep in range(args.repeats):
-        for k in (kind, "dummy"):
+        for k in kinds:
             sps, cw, ph = time_ppo(params, k, args.steps)
             ppo_sps[k].append(sps)
             cpu_wall[k].append(cw)
@@ -254,6 +264,7 @@ def main() -> None:
                 update={
                     "n_envs": cfg.n_envs * args.more_envs,
                     "n_steps": cfg.n_steps // args.more_envs,
+                    "vec_local_envs": cfg.vec_local_envs * args.more_envs,
                 }
             )
         }
@@ -285,27 +296,33 @@ def main() -> None:
 
     split = split_of(kind)
     # What the block env leaves on the table: SB3's side of a step (policy, VecNormalize,
-    # buffer, pipes, update) runs in the main process while the workers wait, and the workers
-    # step while it waits. Even an env that cost nothing but its physics (spread over the
-    # cores) would then train at most at this speed with these settings:
-    main_ms = float(np.median([ph["main"] for ph in phases[kind]]))
+    # buffer, pipes, update) runs in the main process while the workers wait (measured with
+    # every block in a worker, so the main process does nothing else). Even an env that cost
+    # nothing but its physics (spread over the cores) would then train at most at this speed
+    # with these settings:
+    main_ms = float(np.median([ph["main"] for ph in phases[WORKERS]]))
     bound = 1e3 / (main_ms + split["physics"])
     result = {
         "vec_env": kind,
         "n_envs": cfg.n_envs,
-        "n_workers": min(cores, cfg.n_envs),
+        "vec_local_envs": cfg.vec_local_envs,
+        "n_workers": min(cores - (cfg.vec_local_envs > 0), cfg.n_envs - cfg.vec_local_envs),
         "ppo_env_steps_per_s": med["ppo"][kind],
+        "ppo_env_steps_per_s_workers_only": med["ppo"][WORKERS],
         "ppo_env_steps_per_s_single": med["ppo"]["dummy"],
         "ppo_speedup": med["ppo"][kind] / med["ppo"]["dummy"],
         "cpu_over_wall": med["cpu"][kind],
+        "cpu_over_wall_workers_only": med["cpu"][WORKERS],
         "cpu_over_wall_single": med["cpu"]["dummy"],
         "env_steps_per_s": med["env"][kind],
+        "env_steps_per_s_workers_only": med["env"][WORKERS],
         "env_steps_per_s_single": med["env"]["dummy"],
         "raw_physics_steps_per_s": float(np.median(raw)),
         "raw_physics_steps_per_s_1_thread": raw_1,
         "env_over_raw": med["env"][kind] / float(np.median(raw)),
         "env_over_raw_single": med["env"]["dummy"] / float(np.median(raw)),
         "ms_per_env_step": split,
+        "ms_per_env_step_workers_only": split_of(WORKERS),
         "ms_per_env_step_single": split_of("dummy"),
         "main_process_ms_per_env_step": main_ms,
         "step_cost_ms": costs,
@@ -339,8 +356,10 @@ def main() -> None:
     }
     for key in (
         "ppo_env_steps_per_s",
+        "ppo_env_steps_per_s_workers_only",
         "ppo_env_steps_per_s_single",
         "cpu_over_wall",
+        "cpu_over_wall_workers_only",
         "env_steps_per_s",
         "env_steps_per_s_single",
         "raw_physics_steps_per_s",

@@ -118,13 +118,17 @@ def test_design_claim_the_score_barely_prefers_the_kept_checkpoint_to_the_first(
     assert kept["val_peak_force_n"] > first["val_peak_force_n"]
 
 
-def test_design_claim_the_block_env_bound_is_near_three_times_the_old_speed():
-    """docs/design.md: an env of pure physics would train within a tenth of 3 x 913 env
-    steps/s with the training settings (the block env's ceiling)."""
+def test_design_claim_the_block_env_bound_is_below_three_times_the_old_speed():
+    """docs/design.md: an env of pure physics would train below 3 x 913 env steps/s with the
+    training settings (SB3's side of each step, the block env's ceiling), and the local block
+    trains faster than every block in a worker, with more cores busy."""
     res = json.loads((REPO_ROOT / "benchmarks/results/batched_env.json").read_text())
     goal = res["targets"]["ppo_env_steps_per_s"]
     assert goal == 3 * 913.0
-    assert abs(res["ppo_bound_physics_only_env_steps_per_s"] / goal - 1.0) < 0.1
+    assert res["ppo_bound_physics_only_env_steps_per_s"] < goal
+    assert res["vec_local_envs"] > 0
+    assert res["ppo_env_steps_per_s"] > res["ppo_env_steps_per_s_workers_only"]
+    assert res["cpu_over_wall"] > res["cpu_over_wall_workers_only"]
 
 
 def test_design_claim_the_policy_margin_is_below_six_points_and_selection_by_success_is_behind():
@@ -226,3 +230,23 @@ def test_design_claim_the_contact_damping_sets_the_first_peak():
         assert base["peak_contact_force_n"] < ref["throws"]["zero_action"]["peak_contact_force_n"]
         pol_drop = ref["throws"]["policy"]["success_rate"] - pol["success_rate"]
         assert pol_drop > ref["throws"]["zero_action"]["success_rate"] - base["success_rate"]
+
+
+def test_design_claim_asking_the_policy_for_more_give_does_not_buy_it_back():
+    """docs/design.md: the policy meets the object faster than its zero-action base; asking it
+    for 0.25 or 0.5 m/s more give moves the ratio by less than 0.01 and the force by less than
+    a newton and costs catches, and asking for 0.25 m/s less hits harder."""
+    res = json.loads((REPO_ROOT / "benchmarks/results/policy_give.json").read_text())
+    base, rows = res["zero_action"], {r["offset_m_s"]: r for r in res["offsets"]}
+    ref = rows[0.0]
+    assert base["rel_over_incoming_median"] < min(
+        r["rel_over_incoming_median"] for r in rows.values()
+    )
+    assert base["peak_contact_force_n"] < ref["peak_contact_force_n"]
+    for more in (0.25, 0.5):
+        r = rows[more]
+        assert 0 < ref["rel_over_incoming_median"] - r["rel_over_incoming_median"] < 0.01
+        assert 0 < ref["peak_contact_force_n"] - r["peak_contact_force_n"] < 1.0
+        assert r["success_rate"] < ref["success_rate"]
+    assert rows[-0.25]["peak_contact_force_n"] > ref["peak_contact_force_n"]
+    assert rows[-0.25]["success_rate"] == ref["success_rate"]

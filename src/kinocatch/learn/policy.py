@@ -57,10 +57,13 @@ class PolicyMethod:
     name = "baseline"
     log_attrs = ("plan_ms",)  # per-episode logs (world.fanout)
 
-    def __init__(self, model: PPO, vecnorm: VecNormalize, params: Params):
+    def __init__(
+        self, model: PPO, vecnorm: VecNormalize, params: Params, recipe: Recipe | None = None
+    ):
         self.model, self.vecnorm, self.params = model, vecnorm, params
         self.plan_ms: list[float] = []  # the policy plans nothing (latency reported as NaN)
-        self.recipe: Recipe | None = None  # set by load: a worker loads the same folder
+        # how a worker rebuilds it (loads the same folder); None: its episodes run here
+        self.recipe = recipe
 
     @classmethod
     def load(cls, policy_dir: str | Path, params: Params) -> PolicyMethod:
@@ -80,9 +83,7 @@ class PolicyMethod:
                 vecnorm = pickle.load(fh)
         except Exception as err:  # truncated/corrupted files
             raise ValueError(f"cannot load the policy in {d}: {err}") from err
-        out = cls(model, vecnorm, params)
-        out.recipe = Recipe(cls.load, (str(d.resolve()), params))
-        return out
+        return cls(model, vecnorm, params, recipe=Recipe(cls.load, (str(d.resolve()), params)))
 
     def make_env(self, params: Params, randomize: bool = True, render_mode: str | None = None):
         return make_env(params, randomize=randomize, render_mode=render_mode)

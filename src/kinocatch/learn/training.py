@@ -197,8 +197,8 @@ class TrainingCallback(BaseCallback):
         # its actions from.  A folder per step, so no worker reuses an earlier candidate.
         cand = self.ckpt_dir / f"val_{int(self.num_timesteps):09d}"
         save_policy(self.model, self.model.get_env(), cand, self.params)
-        method = PolicyMethod(self.model, self.model.get_env(), self.params)
-        method.recipe = Recipe(PolicyMethod.load, (str(cand.resolve()), self.params))
+        recipe = Recipe(PolicyMethod.load, (str(cand.resolve()), self.params))
+        method = PolicyMethod(self.model, self.model.get_env(), self.params, recipe=recipe)
         seeds = episode_seeds(self.cfg.n_val_throws, self.cfg.val_seed)
         df = run_episodes(self.params, method, seeds, progress=False)
         sr = float(df["success"].mean())

@@ -51,7 +51,7 @@ def grid_params(
         interpolation=interpolation,
         # unused by the grid functions; the filter that keeps every success
         filter=DatasetFilterParams(
-            max_rel_contact_ratio=1e9, max_peak_force_n=1e9, min_trajectories=0
+            max_rel_contact_ratio=None, max_peak_force_n=None, min_trajectories=0
         ),
     )
 
