@@ -486,6 +486,7 @@ stages:
       - metrics/eval.json
       - metrics/sensitivity.json
       - benchmarks/results/synthesis.json  # read for the latency claim (written by make bench)
+      - benchmarks/results/train_rerun.json  # other train_rl runs, for the policy-margin claim
       - tables/table1.md
       - notebooks/executed/00_env_check.ipynb
       - notebooks/executed/01_train_rl.ipynb

@@ -1,12 +1,13 @@
-"""How much does a rerun of train_rl move the policy?  A second run against the committed one.
+"""How much does a rerun of train_rl move the policy?  Other runs against the committed one.
 
-    python benchmarks/train_rerun.py RUN_DIR [--note TEXT]
+    python benchmarks/train_rerun.py LABEL=RUN_DIR [LABEL=RUN_DIR ...] [--note LABEL=TEXT ...]
 
-``RUN_DIR`` holds what a second ``dvc repro train_rl`` wrote (its ``metrics/train.json`` as
-``train.json`` and its ``plots/train/validation.csv``), for instance on another machine: the
-training is chaotic, so floating-point differences between machines (the committed policy's
-own test episodes reproduce only to about 1e-4 N here) grow into a different policy. This puts
-its measures beside the committed run's and writes ``benchmarks/results/train_rerun.json``.
+Each ``RUN_DIR`` holds what another train_rl run wrote (its ``metrics/train.json`` as
+``train.json`` and its ``plots/train/validation.csv``): on another machine, where the training's
+chaos grows floating-point differences (the committed policy's own test episodes reproduce only
+to about 1e-4 N there) into a different policy, or with another ``seed``. This puts their
+measures beside the committed run's and writes ``benchmarks/results/train_rerun.json``
+(``reruns.LABEL``), rows of earlier labels kept.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ import pandas as pd
 from kinocatch.io import write_json
 from kinocatch.params import REPO_ROOT
 
+OUT = REPO_ROOT / "benchmarks" / "results" / "train_rerun.json"
 KEYS = (
     "test_success_rate",
     "test_peak_contact_force_n",
@@ -49,22 +51,28 @@ def run_summary(train_json: Path, validation_csv: Path) -> dict:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("run_dir", type=Path)
-    ap.add_argument("--note", default="")
+    ap.add_argument("runs", nargs="+", help="LABEL=RUN_DIR")
+    ap.add_argument("--note", action="append", default=[], help="LABEL=TEXT")
     args = ap.parse_args()
+    notes = dict(n.split("=", 1) for n in args.note)
     committed = run_summary(
         REPO_ROOT / "metrics" / "train.json", REPO_ROOT / "plots" / "train" / "validation.csv"
     )
-    rerun = run_summary(args.run_dir / "train.json", args.run_dir / "validation.csv")
-    out = {
-        "committed": committed,
-        "rerun": rerun,
-        "rerun_machine": {"platform": platform.platform(), "processor": platform.processor()},
-        "note": args.note,
-    }
-    for k in ("test_success_rate", "margin_success_points", "best_step", "env_steps_per_s"):
-        print(f"{k:>24}: committed {committed[k]:.4g}, rerun {rerun[k]:.4g}")
-    write_json(REPO_ROOT / "benchmarks" / "results" / "train_rerun.json", out)
+    prev = json.loads(OUT.read_text()) if OUT.is_file() else {}
+    reruns = prev.get("reruns", {})
+    machine = {"platform": platform.platform(), "processor": platform.processor()}
+    for item in args.runs:
+        label, _, path = item.partition("=")
+        if not path:
+            raise SystemExit(f"a run is LABEL=RUN_DIR, got {item!r}")
+        d = Path(path)
+        row = run_summary(d / "train.json", d / "validation.csv")
+        reruns[label] = {**row, "machine": machine, "note": notes.get(label, "")}
+    out = {"committed": committed, "reruns": reruns}
+    keys = ("test_success_rate", "margin_success_points", "best_step", "env_steps_per_s")
+    for label, row in reruns.items():
+        print(label, ", ".join(f"{k} {committed[k]:.4g} -> {row[k]:.4g}" for k in keys))
+    write_json(OUT, out)
 
 
 if __name__ == "__main__":

@@ -250,3 +250,27 @@ def test_design_claim_asking_the_policy_for_more_give_does_not_buy_it_back():
         assert r["success_rate"] < ref["success_rate"]
     assert rows[-0.25]["peak_contact_force_n"] > ref["peak_contact_force_n"]
     assert rows[-0.25]["success_rate"] == ref["success_rate"]
+
+
+def test_other_train_runs_are_quoted_beside_the_policy_margin():
+    from kinocatch.report.document import _other_runs  # noqa: PLC0415
+
+    assert _other_runs({}) == ""
+    text = _other_runs(
+        {"seed_1": {"margin_success_points": 2.345}, "x": {"margin_success_points": -1}}
+    )
+    assert text.endswith("seed 1 +2.3, x -1.0 points")
+    assert "train_rerun.json" in text
+
+
+def test_design_claim_other_train_runs_keep_early_checkpoints_that_do_not_beat_the_base():
+    """docs/design.md: the other train_rl runs keep a checkpoint below 300k steps whose success
+    margin over the base has a paired interval around zero, below the committed run's margin."""
+    res = json.loads((REPO_ROOT / "benchmarks/results/train_rerun.json").read_text())
+    committed, reruns = res["committed"], res["reruns"]
+    assert set(reruns) == {"other_machine", "seed_1"}
+    for r in reruns.values():
+        assert r["best_step"] < 300_000 < committed["best_step"]
+        lo, hi = r["margin_success_points_ci95"]
+        assert lo < 0 < hi
+        assert r["margin_success_points"] < committed["margin_success_points"]

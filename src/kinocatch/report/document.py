@@ -71,6 +71,20 @@ def _paired_ci(train: dict) -> str:
     return "" if not ci else f", paired 95 % interval {ci[0]:+.1f} to {ci[1]:+.1f}"
 
 
+def _other_runs(reruns: dict) -> str:
+    """``; other train_rl runs: LABEL +x.x points, ...`` (the policy's success margin over its
+    base on the test throws in each run of ``benchmarks/results/train_rerun.json``)."""
+    if not reruns:
+        return ""
+    runs = ", ".join(
+        f"{label.replace('_', ' ')} {r['margin_success_points']:+.1f}"
+        for label, r in reruns.items()
+    )
+    return (
+        f"; the margin in other train_rl runs (benchmarks/results/train_rerun.json): {runs} points"
+    )
+
+
 def _verdict(ok: bool | None) -> str:
     return {True: "reproduced", False: "**not reproduced**", None: "n/a"}[ok]
 
@@ -111,6 +125,8 @@ def build_report(root: Path = REPO_ROOT) -> str:
     sens = _load(root, "metrics/sensitivity.json")
     syn_path = root / "benchmarks" / "results" / "synthesis.json"
     syn = json.loads(syn_path.read_text()) if syn_path.is_file() else {}
+    rerun_path = root / "benchmarks" / "results" / "train_rerun.json"
+    reruns = json.loads(rerun_path.read_text()).get("reruns", {}) if rerun_path.is_file() else {}
     M = ev["methods"]
     ours, base = M.get("ours", {}), M.get("baseline", {})
     paper = ev.get("paper", {})
@@ -187,7 +203,7 @@ def build_report(root: Path = REPO_ROOT) -> str:
                 "(issue target)",
                 f"policy {pol:.1%} / {fpol:.1f} N vs its zero-action base {zero:.1%} / "
                 f"{fzero:.1f} N ({d_sr * 100:+.1f} points of success{_paired_ci(train)}, "
-                f"{abs(d_f):.1%} {'less' if d_f >= 0 else 'more'} force)",
+                f"{abs(d_f):.1%} {'less' if d_f >= 0 else 'more'} force{_other_runs(reruns)})",
                 _verdict(bool(d_sr * 100 >= MARGIN_SUCCESS_POINTS or d_f >= MARGIN_FORCE_FRACTION)),
             )
         )
