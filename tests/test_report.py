@@ -268,7 +268,7 @@ def test_design_claim_other_train_runs_keep_early_checkpoints_that_do_not_beat_t
     margin over the base has a paired interval around zero, below the committed run's margin."""
     res = json.loads((REPO_ROOT / "benchmarks/results/train_rerun.json").read_text())
     committed, reruns = res["committed"], res["reruns"]
-    assert set(reruns) == {"other_machine", "seed_1"}
+    assert set(reruns) == {"other_machine", "seed_1", "seed_2"}
     for r in reruns.values():
         assert r["best_step"] < 300_000 < committed["best_step"]
         lo, hi = r["margin_success_points_ci95"]
