@@ -135,11 +135,9 @@ class BlockVecEnv(VecEnv):
         ]
         self.blocks = ([range(0, local_envs)] if local_envs else []) + rest
         ctx = mp.get_context(start_method)
-        self.remotes, self.processes = [], []
-        for blk in self.blocks:
-            if blk.start == 0 and local_envs:
-                self.remotes.append(_LocalBlock([env_fns[i] for i in blk]))
-                continue
+        self.remotes = [_LocalBlock(env_fns[:local_envs])] if local_envs else []
+        self.processes = []
+        for blk in rest:
             remote, work_remote = ctx.Pipe()
             fns = CloudpickleWrapper([env_fns[i] for i in blk])
             proc = ctx.Process(target=_worker, args=(work_remote, remote, fns), daemon=True)

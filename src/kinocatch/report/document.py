@@ -32,6 +32,11 @@ STAGES = [
 ]
 
 
+def _load_if_present(root: Path, rel: str) -> dict:
+    """A results file that may not exist yet (benchmarks): its JSON, or ``{}``."""
+    return _load(root, rel) if (root / rel).is_file() else {}
+
+
 def _load(root: Path, rel: str) -> dict:
     path = root / rel
     if not path.is_file():
@@ -123,10 +128,8 @@ def build_report(root: Path = REPO_ROOT) -> str:
     man = _load(root, "metrics/manifold.json")
     ev = _load(root, "metrics/eval.json")
     sens = _load(root, "metrics/sensitivity.json")
-    syn_path = root / "benchmarks" / "results" / "synthesis.json"
-    syn = json.loads(syn_path.read_text()) if syn_path.is_file() else {}
-    rerun_path = root / "benchmarks" / "results" / "train_rerun.json"
-    reruns = json.loads(rerun_path.read_text()).get("reruns", {}) if rerun_path.is_file() else {}
+    syn = _load_if_present(root, "benchmarks/results/synthesis.json")
+    reruns = _load_if_present(root, "benchmarks/results/train_rerun.json").get("reruns", {})
     M = ev["methods"]
     ours, base = M.get("ours", {}), M.get("baseline", {})
     paper = ev.get("paper", {})
