@@ -38,11 +38,10 @@ class OffsetGive(PolicyMethod):
         self.give_actions: list[float] = []
 
     def step(self, env, obs: np.ndarray):
-        o = self.vecnorm.normalize_obs(obs[None].astype(np.float32))
-        action, _ = self.model.predict(o, deterministic=True)
-        a = action[0].copy()
-        self.give_actions.append(float(a[8]))
-        a[8] += self.offset
+        a = self.act(obs)
+        give = env.layout.give
+        self.give_actions.append(float(a[give]))
+        a[give] += self.offset
         return env.step(a)  # the action interface clips to [-1, 1]
 
 

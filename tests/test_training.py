@@ -154,17 +154,44 @@ def test_action_modes_step(params):
     from kinocatch.world.env import CatchEnv
 
     no_give = params.train.model_copy(update={"residual_give_m_s": 0.0})
+    no_joint = params.train.model_copy(update={"residual_scale_rad": 0.0})
+    no_joint_no_give = no_give.model_copy(update={"residual_scale_rad": 0.0})
     for mode, dim, cfg in (
         ("joint", 8, params.train),
         ("cartesian", 7, params.train),
         ("residual", 9, params.train),  # with the give action
         ("residual", 8, no_give),
+        ("residual", 2, no_joint),  # grasp and give only
+        ("residual", 1, no_joint_no_give),
     ):
         env = wrap_action_mode(CatchEnv(params, variants=["sphere_larger"]), mode, cfg)
         obs, _ = env.reset(seed=1)
         assert env.action_space.shape == (dim,)
         obs, r, *_ = env.step(np.zeros(dim, dtype=np.float32))
         assert np.all(np.isfinite(obs)) and np.isfinite(r)
+        if mode == "residual":
+            assert env.layout.size == dim
+
+
+def test_residual_without_joint_corrections_is_the_base_with_its_grasp_and_give(params):
+    """With residual_scale_rad 0 the action is [synergy, give]; it steers the same episode as
+    the 9-D action with the same synergy and give and zero joint corrections."""
+    from kinocatch.learn.actions import wrap_action_mode
+    from kinocatch.world.env import CatchEnv
+
+    no_joint = params.train.model_copy(update={"residual_scale_rad": 0.0})
+    rng = np.random.default_rng(0)
+    acts = rng.uniform(-1, 1, (15, 2)).astype(np.float32)
+    seqs = []
+    for cfg, widen in ((no_joint, lambda a: a), (params.train, lambda a: np.r_[np.zeros(7), a])):
+        env = wrap_action_mode(CatchEnv(params, variants=["sphere_larger"]), "residual", cfg)
+        obs, _ = env.reset(seed=5)
+        seq = [obs]
+        for a in acts:
+            obs, *_ = env.step(widen(a).astype(np.float32))
+            seq.append(obs)
+        seqs.append(np.array(seq))
+    assert np.array_equal(seqs[0], seqs[1])
 
 
 def test_fit_features_extend_the_observation_and_leave_the_catch_alone(params):
@@ -204,6 +231,7 @@ def test_give_action_sets_the_base_palm_speed(params):
     env.reset(seed=1)
     default, scale = params.scripted.contact_palm_speed_m_s, params.train.residual_give_m_s
     a = np.zeros(9, dtype=np.float32)
+    assert env.layout.give == 8
     a[8] = -0.5
     env.step(a)
     assert env.catcher.speed == pytest.approx(default - 0.5 * scale)

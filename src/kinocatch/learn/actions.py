@@ -9,10 +9,12 @@ alternatives are compared on a short training budget (docs/design.md):
 * ``residual``: a scripted interceptor (:mod:`kinocatch.world.scripted`) planned from a
   least-squares ballistic fit of the *observed* object states so far gives a base joint target
   and synergy;
-  the policy adds a bounded correction ``action[:7] * residual_scale_rad`` and
-  ``action[7] * residual_synergy``; with ``residual_give_m_s`` > 0 a ninth action changes
-  the palm speed of the base's give by ``action[8] * residual_give_m_s`` around its default
+  the policy adds a bounded correction to the joint targets (seven entries times
+  ``residual_scale_rad``; none when it is 0) and one to the synergy (times
+  ``residual_synergy``); with ``residual_give_m_s`` > 0 one more entry changes the palm speed
+  of the base's give by that many m/s per unit around its default
   (``scripted.contact_palm_speed_m_s``), so the policy decides how much to give per throw.
+  :class:`ResidualLayout` says where each part sits in the action.
   The base sees only what the policy sees (noisy, delayed object estimates), never the true
   state.  With ``residual_fit_obs`` the policy also sees what the base plans from: the
   least-squares launch fit of every reading so far, as the fitted object state now minus the
@@ -24,6 +26,7 @@ Whatever the mode, the environment records joint-space ``q`` and ``qdot``.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 import gymnasium as gym
@@ -66,8 +69,27 @@ class CartesianAction(gym.ActionWrapper):
         return np.concatenate([np.clip(qd / vmax, -1.0, 1.0), [a[6]]]).astype(np.float32)
 
 
+@dataclass(frozen=True)
+class ResidualLayout:
+    """Where the parts of the residual action sit: joint corrections, synergy, give."""
+
+    joint: slice  # empty without joint corrections (residual_scale_rad 0)
+    synergy: int
+    give: int | None  # None without a give action (residual_give_m_s 0)
+
+    @classmethod
+    def of(cls, residual_scale_rad: float, residual_give_m_s: float) -> ResidualLayout:
+        n_joint = 7 if residual_scale_rad > 0 else 0
+        give = n_joint + 1 if residual_give_m_s > 0 else None
+        return cls(slice(0, n_joint), n_joint, give)
+
+    @property
+    def size(self) -> int:
+        return self.synergy + 1 + (self.give is not None)
+
+
 class ResidualScripted(gym.Wrapper):
-    """Scripted interceptor from observed states + a bounded learned correction (8-D or 9-D)."""
+    """Scripted interceptor from observed states + a bounded learned correction (see the layout)."""
 
     def __init__(
         self,
@@ -87,9 +109,8 @@ class ResidualScripted(gym.Wrapper):
         self.syn_scale = residual_synergy
         self.replan_steps = set(replan_steps)
         self.give_scale = residual_give_m_s
-        # a 9th action changes the palm speed of the give when residual_give_m_s > 0
-        n = 9 if residual_give_m_s > 0 else 8
-        self.action_space = spaces.Box(-1.0, 1.0, shape=(n,), dtype=np.float32)
+        self.layout = ResidualLayout.of(residual_scale_rad, residual_give_m_s)
+        self.action_space = spaces.Box(-1.0, 1.0, shape=(self.layout.size,), dtype=np.float32)
         self.fit_obs = fit_obs
         if fit_obs:
             inf = np.full(N_FIT_FEATURES, np.inf, dtype=np.float32)
@@ -134,13 +155,17 @@ class ResidualScripted(gym.Wrapper):
             raise ValueError(f"action contains NaN/inf: {a}")
         a = np.clip(a, -1.0, 1.0)
         base: CatchEnv = self.env.unwrapped
-        if self.give_scale > 0:
+        lay = self.layout
+        if lay.give is not None:
             default = self.catcher.cfg.contact_palm_speed_m_s
-            self.catcher.speed = max(0.0, default + a[8] * self.give_scale)
+            self.catcher.speed = max(0.0, default + a[lay.give] * self.give_scale)
         q, syn, qd = self.catcher.command(base, obj=self._obs[-1])
         h = base.params.env.hand
-        syn = float(np.clip(syn + a[7] * self.syn_scale, h.open_synergy, h.closed_synergy))
-        obs, r, term, trunc, info = base.step_command(q + a[:7] * self.scale, syn, qd)
+        syn = syn + a[lay.synergy] * self.syn_scale
+        syn = float(np.clip(syn, h.open_synergy, h.closed_synergy))
+        if lay.synergy:  # joint corrections
+            q = q + a[lay.joint] * self.scale
+        obs, r, term, trunc, info = base.step_command(q, syn, qd)
         self._k += 1
         self._t.append(base.data.time)
         self._obs.append(obs[:6].astype(float))

@@ -91,10 +91,14 @@ class PolicyMethod:
     def reset(self, env, obs: np.ndarray, info: dict) -> None:
         pass
 
-    def step(self, env, obs: np.ndarray):
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        """The policy's deterministic action for one observation (a new array)."""
         o = self.vecnorm.normalize_obs(obs[None].astype(np.float32))
         action, _ = self.model.predict(o, deterministic=True)
-        return env.step(action[0])
+        return action[0]
+
+    def step(self, env, obs: np.ndarray):
+        return env.step(self.act(obs))
 
 
 class ZeroActionMethod(PolicyMethod):

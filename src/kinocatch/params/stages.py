@@ -52,7 +52,7 @@ class TrainParams(_Strict):
     cartesian_lin_m_s: PosFloat
     cartesian_ang_rad_s: PosFloat
     dls_damping: PosFloat
-    residual_scale_rad: PosFloat
+    residual_scale_rad: NonNegFloat  # 0: no joint correction (grasp and give only)
     residual_synergy: NonNegFloat
     residual_give_m_s: NonNegFloat  # 0: no give action (8-D residual)
     replan_steps: list[NonNegInt]

@@ -1,0 +1,123 @@
+"""Which part of the residual correction buys the policy's catches, and which its force?
+
+Two measurements on validation throws (their own seed, never the test throws):
+
+* ``masked``: the committed policy run with one part of its action zeroed (the joint
+  corrections, the grasp-synergy correction or the give action), beside the whole policy and
+  the zero-action base: success, mean peak force over the episodes with contact and the
+  median relative contact speed over the incoming speed.
+* ``trials``: PPO trained for the same short budget (paper-profile settings otherwise) with
+  the joint correction's scale ``train.residual_scale_rad`` at the committed value, smaller,
+  and zero (the policy then corrects only the grasp and the give), each best-by-validation
+  policy run on the same throws.  A short budget shows which way the interface moves the trade
+  between capture and force, not the level a full run reaches.
+
+Usage: ``python benchmarks/residual_trials.py [n_throws [steps]]`` (``steps`` 0 skips the
+trials); writes ``benchmarks/results/residual_trials.json``.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+from policy_give import summary
+from reward_trials import N_SELECT
+from validation import VALIDATION_SEED
+
+from kinocatch.io import write_json
+from kinocatch.learn.policy import PolicyMethod, ZeroActionMethod
+from kinocatch.learn.training import train
+from kinocatch.params import REPO_ROOT, load_params
+from kinocatch.world.episodes import episode_seeds, run_episodes
+
+SEED = VALIDATION_SEED
+OUT = REPO_ROOT / "benchmarks" / "results" / "residual_trials.json"
+# which part of the action each mask zeroes (kinocatch.learn.actions.ResidualLayout)
+MASKS = {"whole": None, "joint_off": "joint", "synergy_off": "synergy", "give_off": "give"}
+SCALES_RAD = (0.0, 0.03, 0.1)
+
+
+class MaskedPolicy(PolicyMethod):
+    """The policy with one part of its action (``part``, or none) zeroed: the base's own value."""
+
+    def __init__(self, model, vecnorm, params, part: str | None):
+        super().__init__(model, vecnorm, params)
+        self.part = part
+
+    def step(self, env, obs: np.ndarray):
+        a = self.act(obs)
+        if self.part is not None:
+            a[getattr(env.layout, self.part)] = 0.0
+        return env.step(a)
+
+
+def run_masked(args: tuple[str | None, int]) -> dict:
+    mask, n = args
+    torch.set_num_threads(1)
+    p = load_params(profile="paper")
+    seeds = episode_seeds(n, SEED)
+    if mask is None:
+        return summary(run_episodes(p, ZeroActionMethod(p), seeds, progress=False, workers=1))
+    pol = PolicyMethod.load(REPO_ROOT / "models" / "policy", p)
+    meth = MaskedPolicy(pol.model, pol.vecnorm, p, MASKS[mask])
+    return summary(run_episodes(p, meth, seeds, progress=False, workers=1))
+
+
+def run_trial(scale: float, steps: int, n: int) -> dict:
+    torch.set_num_threads(1)
+    p = load_params(
+        profile="paper",
+        overrides={
+            "train.residual_scale_rad": scale,
+            "train.eval_every": 50_000,
+            "train.checkpoint_every": steps,
+            "train.n_val_throws": N_SELECT,
+        },
+    )
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        hist, _ = train(p, Path(tmp) / "ckpt", Path(tmp) / "policy", steps, progress=False)
+        policy = PolicyMethod.load(Path(tmp) / "policy", p)
+        res = summary(run_episodes(p, policy, episode_seeds(n, SEED), progress=False))
+    return res | {
+        "residual_scale_rad": scale,
+        "best_step": int(hist.best_step),
+        "wall_s": time.perf_counter() - t0,
+    }
+
+
+def main(n: int = 400, steps: int = 200_000) -> dict:
+    p = load_params(profile="paper")
+    if p.train.action_mode != "residual" or p.train.residual_give_m_s <= 0:
+        raise SystemExit("this benchmark reads the 9-D residual (train.residual_give_m_s > 0)")
+    jobs = [(None, n)] + [(m, n) for m in MASKS]
+    with mp.get_context("fork").Pool(2) as pool:
+        rows = pool.map(run_masked, jobs, chunksize=1)
+    out = {
+        "n_throws": n,
+        "seed": SEED,
+        "steps": steps,
+        "zero_action": rows[0],
+        "masked": dict(zip(MASKS, rows[1:], strict=True)),
+        "trials": [],
+    }
+    for name, r in ({"zero-action base": out["zero_action"]} | out["masked"]).items():
+        print(f"{name:<18} {r['success_rate']:6.1%} {r['peak_contact_force_n']:6.1f} N")
+    write_json(OUT, out)
+    for scale in SCALES_RAD if steps > 0 else ():
+        r = run_trial(scale, steps, n)
+        out["trials"].append(r)
+        print(f"scale {scale:<5} {r['success_rate']:6.1%} {r['peak_contact_force_n']:6.1f} N")
+        write_json(OUT, out)  # each trial lands as it ends
+    return out
+
+
+if __name__ == "__main__":
+    args = [int(a) for a in sys.argv[1:3]]
+    main(*args)
