@@ -181,7 +181,7 @@ train:                       # train_rl stage (SPEC 4): PPO, MlpPolicy, VecNorma
   cartesian_lin_m_s: 1.5
   cartesian_ang_rad_s: 3.0
   dls_damping: 0.05
-  residual_scale_rad: 0.1
+  residual_scale_rad: 0.1    # joint corrections, rad per unit of action (benchmarks/residual_trials.py, docs/design.md)
   residual_synergy: 1.0
   residual_give_m_s: 1.0     # 9th action: palm speed of the give, +-1 m/s around the base's
   replan_steps: [3, 6, 10, 15, 20, 25]

@@ -2,10 +2,11 @@
 
 Two measurements on validation throws (their own seed, never the test throws):
 
-* ``masked``: the committed policy run with one part of its action zeroed (the joint
+* ``policies``: the committed policy run with one part of its action zeroed (the joint
   corrections, the grasp-synergy correction or the give action), beside the whole policy and
   the zero-action base: success, mean peak force over the episodes with contact and the
-  median relative contact speed over the incoming speed.
+  median relative contact speed over the incoming speed.  Each policy is kept under its label
+  (joint scale and kept step), so the rows of an earlier committed policy stay.
 * ``trials``: PPO trained for the same short budget (paper-profile settings otherwise) with
   the joint correction's scale ``train.residual_scale_rad`` at the committed value, smaller,
   and zero (the policy then corrects only the grasp and the give), each best-by-validation
@@ -18,21 +19,19 @@ trials); writes ``benchmarks/results/residual_trials.json``.
 
 from __future__ import annotations
 
+import json
 import multiprocessing as mp
 import sys
-import tempfile
-import time
-from pathlib import Path
 
 import numpy as np
 import torch
 from policy_give import summary
-from reward_trials import N_SELECT
+from reward_trials import short_trial
 from validation import VALIDATION_SEED
 
 from kinocatch.io import write_json
+from kinocatch.learn.envs import CONFIG_FILE
 from kinocatch.learn.policy import PolicyMethod, ZeroActionMethod
-from kinocatch.learn.training import train
 from kinocatch.params import REPO_ROOT, load_params
 from kinocatch.world.episodes import episode_seeds, run_episodes
 
@@ -69,45 +68,51 @@ def run_masked(args: tuple[str | None, int]) -> dict:
     return summary(run_episodes(p, meth, seeds, progress=False, workers=1))
 
 
+def policy_label(p) -> tuple[str, dict]:
+    """The committed policy's label (its joint scale and kept step) and what it says."""
+    cfg = json.loads((REPO_ROOT / "models" / "policy" / CONFIG_FILE).read_text())
+    scale = p.train.residual_scale_rad
+    step = int(cfg["num_timesteps"])
+    label = f"joint_{round(scale * 1000)}_mrad_step_{step}"  # no dot: doc markers' key paths
+    return label, {"residual_scale_rad": scale, "num_timesteps": step}
+
+
 def run_trial(scale: float, steps: int, n: int) -> dict:
     torch.set_num_threads(1)
-    p = load_params(
-        profile="paper",
-        overrides={
-            "train.residual_scale_rad": scale,
-            "train.eval_every": 50_000,
-            "train.checkpoint_every": steps,
-            "train.n_val_throws": N_SELECT,
-        },
-    )
-    with tempfile.TemporaryDirectory() as tmp:
-        t0 = time.perf_counter()
-        hist, _ = train(p, Path(tmp) / "ckpt", Path(tmp) / "policy", steps, progress=False)
-        policy = PolicyMethod.load(Path(tmp) / "policy", p)
-        res = summary(run_episodes(p, policy, episode_seeds(n, SEED), progress=False))
-    return res | {
-        "residual_scale_rad": scale,
-        "best_step": int(hist.best_step),
-        "wall_s": time.perf_counter() - t0,
-    }
+    overrides = {"train.residual_scale_rad": scale}
+    res = short_trial(overrides, steps, episode_seeds(n, SEED), summary)
+    return res | {"residual_scale_rad": scale}
 
 
 def main(n: int = 400, steps: int = 200_000) -> dict:
+    """Masks on the committed policy, then the trials (``steps`` 0: none, earlier ones kept).
+
+    Rows of other policies (the committed policy's label: its joint scale and kept step) and
+    earlier trials on the same throws stay in the results file.
+    """
     p = load_params(profile="paper")
     if p.train.action_mode != "residual" or p.train.residual_give_m_s <= 0:
-        raise SystemExit("this benchmark reads the 9-D residual (train.residual_give_m_s > 0)")
-    jobs = [(None, n)] + [(m, n) for m in MASKS]
+        raise SystemExit(
+            "this benchmark reads the residual with a give (train.residual_give_m_s > 0)"
+        )
+    old = json.loads(OUT.read_text()) if OUT.is_file() else {}
+    if (old.get("n_throws"), old.get("seed")) != (n, SEED):
+        old = {}
+    masks = [m for m in MASKS if m != "joint_off" or p.train.residual_scale_rad > 0]
+    jobs = [(None, n)] + [(m, n) for m in masks]
     with mp.get_context("fork").Pool(2) as pool:
         rows = pool.map(run_masked, jobs, chunksize=1)
+    label, about = policy_label(p)
     out = {
         "n_throws": n,
         "seed": SEED,
-        "steps": steps,
+        "steps": steps if steps > 0 else old.get("steps"),
         "zero_action": rows[0],
-        "masked": dict(zip(MASKS, rows[1:], strict=True)),
-        "trials": [],
+        "policies": old.get("policies", {})
+        | {label: about | {"masked": dict(zip(masks, rows[1:], strict=True))}},
+        "trials": [] if steps > 0 else old.get("trials", []),
     }
-    for name, r in ({"zero-action base": out["zero_action"]} | out["masked"]).items():
+    for name, r in ({"zero-action base": rows[0]} | out["policies"][label]["masked"]).items():
         print(f"{name:<18} {r['success_rate']:6.1%} {r['peak_contact_force_n']:6.1f} N")
     write_json(OUT, out)
     for scale in SCALES_RAD if steps > 0 else ():

@@ -55,6 +55,26 @@ def summarize(df) -> dict:
 N_SELECT = 150
 
 
+def short_trial(overrides: dict, steps: int, seeds, summarize_fn) -> dict:
+    """Train PPO for ``steps`` with ``overrides`` (paper profile otherwise), checkpoint kept on
+    :data:`N_SELECT` validation throws, and summarize the kept policy on ``seeds``."""
+    p = load_params(
+        profile="paper",
+        overrides={
+            **overrides,
+            "train.eval_every": 50_000,
+            "train.checkpoint_every": steps,
+            "train.n_val_throws": N_SELECT,
+        },
+    )
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        hist, _ = train(p, Path(tmp) / "ckpt", Path(tmp) / "policy", steps, progress=False)
+        policy = PolicyMethod.load(Path(tmp) / "policy", p)
+        res = summarize_fn(run_episodes(p, policy, seeds, progress=False))
+    return res | {"best_step": int(hist.best_step), "wall_s": time.perf_counter() - t0}
+
+
 def main(steps: int = 200_000, n: int = 150) -> dict:
     torch.set_num_threads(1)
     seeds = episode_seeds(n, VALIDATION_SEED)
@@ -62,26 +82,8 @@ def main(steps: int = 200_000, n: int = 150) -> dict:
     out = {"steps": steps, "n_throws": n, "seed": VALIDATION_SEED, "variants": {}}
     out["zero_action"] = summarize(run_episodes(p0, ZeroActionMethod(p0), seeds, progress=False))
     for name, overrides in VARIANTS.items():
-        p = load_params(
-            profile="paper",
-            overrides={
-                **overrides,
-                "train.eval_every": 50_000,
-                "train.checkpoint_every": steps,
-                "train.n_val_throws": N_SELECT,
-            },
-        )
-        with tempfile.TemporaryDirectory() as tmp:
-            t0 = time.perf_counter()
-            hist, _ = train(p, Path(tmp) / "ckpt", Path(tmp) / "policy", steps, progress=False)
-            policy = PolicyMethod.load(Path(tmp) / "policy", p)
-            res = summarize(run_episodes(p, policy, seeds, progress=False))
-        res |= {
-            "overrides": overrides,
-            "best_step": int(hist.best_step),
-            "wall_s": time.perf_counter() - t0,
-        }
-        out["variants"][name] = res
+        res = short_trial(overrides, steps, seeds, summarize)
+        out["variants"][name] = res | {"overrides": overrides}
     print(f"{'':<30} success  peak force (N)  ({n} validation throws, {steps} steps)")
     rows = {"zero-action base": out["zero_action"]} | out["variants"]
     for name, r in rows.items():

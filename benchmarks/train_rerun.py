@@ -1,13 +1,14 @@
 """How much does a rerun of train_rl move the policy?  Other runs against the committed one.
 
-    python benchmarks/train_rerun.py LABEL=RUN_DIR [LABEL=RUN_DIR ...] [--note LABEL=TEXT ...]
+    python benchmarks/train_rerun.py [LABEL=RUN_DIR ...] [--note LABEL=TEXT] [--scale LABEL=RAD]
 
 Each ``RUN_DIR`` holds what another train_rl run wrote (its ``metrics/train.json`` as
 ``train.json`` and its ``plots/train/validation.csv``): on another machine, where the training's
 chaos grows floating-point differences (the committed policy's own test episodes reproduce only
 to about 1e-4 N there) into a different policy, or with another ``seed``. This puts their
 measures beside the committed run's and writes ``benchmarks/results/train_rerun.json``
-(``reruns.LABEL``), rows of earlier labels kept.
+(``reruns.LABEL``), rows of earlier labels kept; ``--scale LABEL=RAD`` records a run's
+``train.residual_scale_rad`` (the joint corrections' scale; default: params.yaml's).
 """
 
 from __future__ import annotations
@@ -20,7 +21,7 @@ from pathlib import Path
 import pandas as pd
 
 from kinocatch.io import write_json
-from kinocatch.params import REPO_ROOT
+from kinocatch.params import REPO_ROOT, load_params
 
 OUT = REPO_ROOT / "benchmarks" / "results" / "train_rerun.json"
 KEYS = (
@@ -51,13 +52,23 @@ def run_summary(train_json: Path, validation_csv: Path) -> dict:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("runs", nargs="+", help="LABEL=RUN_DIR")
+    ap.add_argument("runs", nargs="*", help="LABEL=RUN_DIR")
     ap.add_argument("--note", action="append", default=[], help="LABEL=TEXT")
+    ap.add_argument(
+        "--scale",
+        action="append",
+        default=[],
+        help="LABEL=RAD: the run's train.residual_scale_rad (default: params.yaml's); "
+        "also sets it on a kept row",
+    )
     args = ap.parse_args()
     notes = dict(n.split("=", 1) for n in args.note)
+    scales = {k: float(v) for k, v in (s.split("=", 1) for s in args.scale)}
+    own_scale = load_params(profile="paper").train.residual_scale_rad
     committed = run_summary(
         REPO_ROOT / "metrics" / "train.json", REPO_ROOT / "plots" / "train" / "validation.csv"
     )
+    committed["residual_scale_rad"] = own_scale
     prev = json.loads(OUT.read_text()) if OUT.is_file() else {}
     reruns = prev.get("reruns", {})
     machine = {"platform": platform.platform(), "processor": platform.processor()}
@@ -68,6 +79,11 @@ def main() -> None:
         d = Path(path)
         row = run_summary(d / "train.json", d / "validation.csv")
         reruns[label] = {**row, "machine": machine, "note": notes.get(label, "")}
+        reruns[label]["residual_scale_rad"] = scales.get(label, own_scale)
+    for label, scale in scales.items():  # the setting of a kept row
+        if label not in reruns:
+            raise SystemExit(f"--scale names {label!r}, which is neither given nor kept")
+        reruns[label]["residual_scale_rad"] = scale
     out = {"committed": committed, "reruns": reruns}
     keys = ("test_success_rate", "margin_success_points", "best_step", "env_steps_per_s")
     for label, row in reruns.items():

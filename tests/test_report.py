@@ -2,7 +2,7 @@ import json
 
 import pytest
 
-from kinocatch.params import REPO_ROOT
+from kinocatch.params import REPO_ROOT, load_params
 from kinocatch.report import document as report
 from kinocatch.report.document import TABLE1_END, TABLE1_START, sync_readme_table
 
@@ -261,6 +261,11 @@ def test_other_train_runs_are_quoted_beside_the_policy_margin():
     )
     assert text.endswith("seed 1 +2.3, x -1.0 points")
     assert "train_rerun.json" in text
+    runs = {
+        "a": {"margin_success_points": 1.0, "residual_scale_rad": 0.1},
+        "b": {"margin_success_points": 2.0, "residual_scale_rad": 0.03},
+    }
+    assert _other_runs(runs, 0.1).endswith("a +1.0; with 0.03 rad joint corrections: b +2.0 points")
 
 
 def test_design_claim_other_train_runs_keep_early_checkpoints_that_do_not_beat_the_base():
@@ -268,9 +273,46 @@ def test_design_claim_other_train_runs_keep_early_checkpoints_that_do_not_beat_t
     margin over the base has a paired interval around zero, below the committed run's margin."""
     res = json.loads((REPO_ROOT / "benchmarks/results/train_rerun.json").read_text())
     committed, reruns = res["committed"], res["reruns"]
-    assert set(reruns) == {"other_machine", "seed_1", "seed_2"}
-    for r in reruns.values():
+    scale = load_params(profile="paper").train.residual_scale_rad
+    assert committed["residual_scale_rad"] == scale
+    same = {k: r for k, r in reruns.items() if r["residual_scale_rad"] == scale}
+    assert set(same) == {"other_machine", "seed_1", "seed_2"}
+    for r in same.values():
         assert r["best_step"] < 300_000 < committed["best_step"]
         lo, hi = r["margin_success_points_ci95"]
         assert lo < 0 < hi
         assert r["margin_success_points"] < committed["margin_success_points"]
+
+
+def test_design_claim_smaller_joint_corrections_give_a_gentler_policy_and_a_worse_manifold():
+    """docs/design.md: zeroing the committed policy's joint corrections removes most of its extra
+    force over the base and few of its extra catches; on the short budget no joint corrections
+    catch little more than the base and 0.03 rad catch more than 0.1 rad at less force; the full
+    0.03 rad run catches as often as the committed policy on the same validation throws and
+    softer, its data are gentler, and its pipeline's `ours` and `ours_replan` catch less on the
+    validation sweep's throws, so the committed scale stays."""
+    res = json.loads((REPO_ROOT / "benchmarks/results/residual_trials.json").read_text())
+    f, s = "peak_contact_force_n", "success_rate"
+    base = res["zero_action"]
+    committed = res["policies"]["joint_100_mrad_step_950272"]["masked"]
+    whole, joint_off = committed["whole"], committed["joint_off"]
+    assert whole[f] - joint_off[f] > 0.5 * (whole[f] - base[f]) > 0
+    assert whole[s] - joint_off[s] < 0.5 * (whole[s] - base[s])
+    trials = {t["residual_scale_rad"]: t for t in res["trials"]}
+    assert set(trials) == {0.0, 0.03, 0.1}
+    assert abs(trials[0.0][s] - base[s]) < 0.02
+    assert trials[0.03][s] > trials[0.1][s] and trials[0.03][f] < trials[0.1][f]
+    small = res["policies"]["joint_30_mrad_step_901120"]["masked"]["whole"]
+    assert abs(small[s] - whole[s]) < 0.01 and small[f] < whole[f] - 2
+    var = json.loads((REPO_ROOT / "benchmarks/results/pipeline_variants.json").read_text())
+    ref, v = var["committed"], var["variants"]["joint_30_mrad"]
+    assert v["train"]["best_step"] == 901120
+    key = "median_rel_contact_speed_m_s"
+    assert v["dataset"][key] < ref["dataset"][key]
+    for m in ("ours", "ours_replan"):
+        assert v["validation_best_success"][m] < ref["validation_best_success"][m] - 0.05
+    assert (
+        ref["train"]["best_step"]
+        == json.loads((REPO_ROOT / "metrics/train.json").read_text())["best_step"]
+    )
+    assert load_params(profile="paper").train.residual_scale_rad == 0.1

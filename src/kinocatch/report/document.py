@@ -76,18 +76,18 @@ def _paired_ci(train: dict) -> str:
     return "" if not ci else f", paired 95 % interval {ci[0]:+.1f} to {ci[1]:+.1f}"
 
 
-def _other_runs(reruns: dict) -> str:
-    """``; other train_rl runs: LABEL +x.x points, ...`` (the policy's success margin over its
-    base on the test throws in each run of ``benchmarks/results/train_rerun.json``)."""
-    if not reruns:
-        return ""
-    runs = ", ".join(
-        f"{label.replace('_', ' ')} {r['margin_success_points']:+.1f}"
-        for label, r in reruns.items()
-    )
-    return (
-        f"; the margin in other train_rl runs (benchmarks/results/train_rerun.json): {runs} points"
-    )
+def _other_runs(reruns: dict, scale: float | None = None) -> str:
+    """Other train_rl runs' test success margins, by joint-correction scale (``scale`` first)."""
+    groups: dict[float | None, list[str]] = {}
+    for label, r in reruns.items():
+        run = f"{label.replace('_', ' ')} {r['margin_success_points']:+.1f}"
+        groups.setdefault(r.get("residual_scale_rad", scale), []).append(run)
+    parts = [
+        ("" if s == scale else f"with {s:g} rad joint corrections: ") + ", ".join(runs)
+        for s, runs in sorted(groups.items(), key=lambda g: g[0] != scale)
+    ]
+    where = "; the margin in other train_rl runs (benchmarks/results/train_rerun.json): "
+    return where + "; ".join(parts) + " points" if parts else ""
 
 
 def _verdict(ok: bool | None) -> str:
@@ -129,7 +129,8 @@ def build_report(root: Path = REPO_ROOT) -> str:
     ev = _load(root, "metrics/eval.json")
     sens = _load(root, "metrics/sensitivity.json")
     syn = _load_if_present(root, "benchmarks/results/synthesis.json")
-    reruns = _load_if_present(root, "benchmarks/results/train_rerun.json").get("reruns", {})
+    runs = _load_if_present(root, "benchmarks/results/train_rerun.json")
+    reruns, own_scale = runs.get("reruns", {}), runs.get("committed", {}).get("residual_scale_rad")
     M = ev["methods"]
     ours, base = M.get("ours", {}), M.get("baseline", {})
     paper = ev.get("paper", {})
@@ -206,7 +207,8 @@ def build_report(root: Path = REPO_ROOT) -> str:
                 "(issue target)",
                 f"policy {pol:.1%} / {fpol:.1f} N vs its zero-action base {zero:.1%} / "
                 f"{fzero:.1f} N ({d_sr * 100:+.1f} points of success{_paired_ci(train)}, "
-                f"{abs(d_f):.1%} {'less' if d_f >= 0 else 'more'} force{_other_runs(reruns)})",
+                f"{abs(d_f):.1%} {'less' if d_f >= 0 else 'more'} force"
+                f"{_other_runs(reruns, own_scale)})",
                 _verdict(bool(d_sr * 100 >= MARGIN_SUCCESS_POINTS or d_f >= MARGIN_FORCE_FRACTION)),
             )
         )
