@@ -27,20 +27,23 @@ METHODS = ("baseline", "ours", "ours_replan")
 EVAL = ("success_rate", "peak_contact_force_n", "rel_contact_speed_m_s")
 
 
-def summary(train: Path, dataset: Path, manifold: Path, ev: Path, sweep: Path) -> dict:
-    t, d, m = (json.loads(p.read_text()) for p in (train, dataset, manifold))
-    e, s = json.loads(ev.read_text())["methods"], json.loads(sweep.read_text())
-    best = {}
-    for name, rows in s["success_rate"].items():
-        if name in METHODS:
-            best[name] = max(r["success_rate"] for r in rows)
+NAMES = ("train", "dataset", "manifold", "eval", "validation_sweep")
+
+
+def summary(files: dict[str, Path]) -> dict:
+    """The headline numbers of one pipeline's files (:data:`NAMES` -> path)."""
+    t, d, m, e, s = (json.loads(files[n].read_text()) for n in NAMES)
     return {
         "train": {k: t[k] for k in TRAIN},
         "dataset": {k: d[k] for k in DATASET},
         "manifold": {k: m[k] for k in MANIFOLD},
-        "validation_best_success": best,
+        "validation_best_success": {
+            name: max(r["success_rate"] for r in rows)
+            for name, rows in s["success_rate"].items()
+            if name in METHODS
+        },
         "validation_n_throws": s["n_throws"],
-        "test": {n: {k: e[n][k] for k in EVAL} for n in METHODS},
+        "test": {n: {k: e["methods"][n][k] for k in EVAL} for n in METHODS},
     }
 
 
@@ -50,17 +53,10 @@ def main() -> None:
     ap.add_argument("dir", type=Path)
     ap.add_argument("--note", default="")
     a = ap.parse_args()
-    d = a.dir
-    names = ("train", "dataset", "manifold", "eval", "validation_sweep")
-    row = summary(*(d / f"{n}.json" for n in names)) | {"note": a.note}
-    m, r = REPO_ROOT / "metrics", REPO_ROOT / "benchmarks" / "results"
-    committed = summary(
-        m / "train.json",
-        m / "dataset.json",
-        m / "manifold.json",
-        m / "eval.json",
-        r / "validation_sweep.json",
-    )
+    row = summary({n: a.dir / f"{n}.json" for n in NAMES}) | {"note": a.note}
+    own = {n: REPO_ROOT / "metrics" / f"{n}.json" for n in NAMES[:4]}
+    own["validation_sweep"] = REPO_ROOT / "benchmarks" / "results" / "validation_sweep.json"
+    committed = summary(own)
     prev = json.loads(OUT.read_text()) if OUT.is_file() else {}
     out = {"committed": committed, "variants": prev.get("variants", {}) | {a.label: row}}
     for label, v in out["variants"].items():

@@ -58,17 +58,28 @@ def summary(df) -> dict:
     }
 
 
-def run_one(args: tuple[float | None, int]) -> dict:
-    offset_m_s, n = args
+def on_validation(n: int, wrap=None):
+    """The zero-action base (``wrap`` None), or ``wrap(committed policy, params)``, on ``n``
+    validation throws in this process (one thread): the method and its episode rows."""
     torch.set_num_threads(1)
     p = load_params(profile="paper")
-    seeds = episode_seeds(n, SEED)
+    if wrap is None:
+        meth = ZeroActionMethod(p)
+    else:
+        meth = wrap(PolicyMethod.load(REPO_ROOT / "models" / "policy", p), p)
+    return meth, run_episodes(p, meth, episode_seeds(n, SEED), progress=False, workers=1)
+
+
+def run_one(args: tuple[float | None, int]) -> dict:
+    offset_m_s, n = args
     if offset_m_s is None:
-        df = run_episodes(p, ZeroActionMethod(p), seeds, progress=False, workers=1)
-        return {"zero_action": summary(df)}
-    pol = PolicyMethod.load(REPO_ROOT / "models" / "policy", p)
-    meth = OffsetGive(pol.model, pol.vecnorm, p, offset_m_s / p.train.residual_give_m_s)
-    df = run_episodes(p, meth, seeds, progress=False, workers=1)
+        return {"zero_action": summary(on_validation(n)[1])}
+    meth, df = on_validation(
+        n,
+        lambda pol, p: OffsetGive(
+            pol.model, pol.vecnorm, p, offset_m_s / p.train.residual_give_m_s
+        ),
+    )
     give = np.asarray(meth.give_actions)
     row = {"offset_m_s": offset_m_s, **summary(df)}
     row["give_action_quartiles"] = np.quantile(give, [0.25, 0.5, 0.75]).tolist()

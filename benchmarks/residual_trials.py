@@ -25,15 +25,15 @@ import sys
 
 import numpy as np
 import torch
-from policy_give import summary
+from policy_give import on_validation, summary
 from reward_trials import short_trial
 from validation import VALIDATION_SEED
 
 from kinocatch.io import write_json
 from kinocatch.learn.envs import CONFIG_FILE
-from kinocatch.learn.policy import PolicyMethod, ZeroActionMethod
+from kinocatch.learn.policy import PolicyMethod
 from kinocatch.params import REPO_ROOT, load_params
-from kinocatch.world.episodes import episode_seeds, run_episodes
+from kinocatch.world.episodes import episode_seeds
 
 SEED = VALIDATION_SEED
 OUT = REPO_ROOT / "benchmarks" / "results" / "residual_trials.json"
@@ -58,14 +58,12 @@ class MaskedPolicy(PolicyMethod):
 
 def run_masked(args: tuple[str | None, int]) -> dict:
     mask, n = args
-    torch.set_num_threads(1)
-    p = load_params(profile="paper")
-    seeds = episode_seeds(n, SEED)
     if mask is None:
-        return summary(run_episodes(p, ZeroActionMethod(p), seeds, progress=False, workers=1))
-    pol = PolicyMethod.load(REPO_ROOT / "models" / "policy", p)
-    meth = MaskedPolicy(pol.model, pol.vecnorm, p, MASKS[mask])
-    return summary(run_episodes(p, meth, seeds, progress=False, workers=1))
+        return summary(on_validation(n)[1])
+    part = MASKS[mask]
+    return summary(
+        on_validation(n, lambda pol, p: MaskedPolicy(pol.model, pol.vecnorm, p, part))[1]
+    )
 
 
 def policy_label(p) -> tuple[str, dict]:

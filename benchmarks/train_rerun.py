@@ -78,9 +78,9 @@ def main() -> None:
             raise SystemExit(f"a run is LABEL=RUN_DIR, got {item!r}")
         d = Path(path)
         row = run_summary(d / "train.json", d / "validation.csv")
-        reruns[label] = {**row, "machine": machine, "note": notes.get(label, "")}
-        reruns[label]["residual_scale_rad"] = scales.get(label, own_scale)
-    for label, scale in scales.items():  # the setting of a kept row
+        note = notes.get(label, "")
+        reruns[label] = {**row, "machine": machine, "note": note, "residual_scale_rad": own_scale}
+    for label, scale in scales.items():  # a given run's or a kept row's setting
         if label not in reruns:
             raise SystemExit(f"--scale names {label!r}, which is neither given nor kept")
         reruns[label]["residual_scale_rad"] = scale

@@ -163,7 +163,7 @@ class ResidualScripted(gym.Wrapper):
         h = base.params.env.hand
         syn = syn + a[lay.synergy] * self.syn_scale
         syn = float(np.clip(syn, h.open_synergy, h.closed_synergy))
-        if lay.synergy:  # joint corrections
+        if self.scale > 0:  # joint corrections (none in the layout at scale 0)
             q = q + a[lay.joint] * self.scale
         obs, r, term, trunc, info = base.step_command(q, syn, qd)
         self._k += 1

@@ -92,7 +92,7 @@ class PolicyMethod:
         pass
 
     def act(self, obs: np.ndarray) -> np.ndarray:
-        """The policy's deterministic action for one observation (a new array)."""
+        """The policy's deterministic action for one observation (a fresh array, free to change)."""
         o = self.vecnorm.normalize_obs(obs[None].astype(np.float32))
         action, _ = self.model.predict(o, deterministic=True)
         return action[0]
