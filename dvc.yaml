@@ -476,6 +476,7 @@ stages:
       - src/kinocatch/params/world.py
       - src/kinocatch/report/__init__.py
       - src/kinocatch/report/__main__.py
+      - src/kinocatch/report/claims.py
       - src/kinocatch/report/diagnostics.py
       - src/kinocatch/report/docsync.py
       - src/kinocatch/report/document.py

@@ -238,11 +238,12 @@ manifold:                    # fit_manifold stage (SPEC 6): conditional autoenco
   geodesic_iters: 150
   n_geodesic_pairs: 40
   ood_threshold: 4.5         # Mahalanobis distance of x_o0 beyond which a query is flagged
-  refine_steps: 3            # optional latent refinement (natural gradient)
+  refine_steps: 6            # latent refinement of ours_refined (natural gradient)
   refine_rho: 0.5
   refine_lambda: 1.0e-2
   refine_beta: 0.1
   refine_fd_eps: 1.0e-3
+  refine_impact_weight: 3.0e-3  # its relative-contact-speed^2 term at t_c (benchmarks/refine_impact.py)
   correct_ik_iters: 20       # interception correction of the *_corrected methods (IK at t_c)
   correct_ik_damping: 0.05
   correct_rest_weight: 0.02  # pull towards the decoded catch pose

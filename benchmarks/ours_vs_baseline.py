@@ -7,7 +7,10 @@ test throws; `ours` with its committed query schedule) and gives the paired diff
 bootstrap intervals, and, from the measured force difference and spreads, about how many throws
 per method the two force intervals would need to come apart.
 
-Usage: ``python benchmarks/ours_vs_baseline.py [n_throws]``; writes
+The same comparison is made for the other methods named (default ``ours_refined``, the latent
+search with the impact term), keyed ``<method>_minus_baseline``.
+
+Usage: ``python benchmarks/ours_vs_baseline.py [n_throws [methods]]``; writes
 ``benchmarks/results/ours_vs_baseline.json``.  Uses the committed paper-profile artifacts.
 """
 
@@ -41,45 +44,51 @@ def throws_to_separate(f_a: np.ndarray, f_b: np.ndarray) -> float:
     return float("inf") if d == 0 else float((Z95 * s / d) ** 2)
 
 
-def main(n_throws: int) -> dict:
+def main(n_throws: int, others: list[str]) -> dict:
     torch.set_num_threads(1)
     p = load_params(profile="paper")
     ds = kd.load(REPO_ROOT / "data" / "dataset.npz")
     seeds = episode_seeds(n_throws, VALIDATION_SEED)
-    methods = build_methods(p, REPO_ROOT, ds, ["baseline", "ours"])
+    methods = build_methods(p, REPO_ROOT, ds, ["baseline", "ours", *others])
     rows = {n: run_episodes(p, m, seeds, desc=n) for n, m in methods.items()}
-    base, ours = rows["baseline"], rows["ours"]
-    check_same_throws(ours, base)
-    f_o, f_b = contact_forces(ours), contact_forces(base)
-    s_o, s_b = (d["success"].to_numpy(dtype=float) for d in (ours, base))
-    d_s = paired_difference(s_o, s_b, N_BOOT, BOOT_SEED)
-    d_f = paired_difference(f_o, f_b, N_BOOT, BOOT_SEED)
+    base = rows["baseline"]
+    f_b = contact_forces(base)
+    s_b = base["success"].to_numpy(dtype=float)
     res = {
         "n_throws": n_throws,
         "seed": VALIDATION_SEED,
-        "success_rate": {"ours": float(s_o.mean()), "baseline": float(s_b.mean())},
-        "peak_contact_force_n": {
-            "ours": float(np.nanmean(f_o)),
-            "baseline": float(np.nanmean(f_b)),
-        },
-        "ours_minus_baseline": {
+        "success_rate": {"baseline": float(s_b.mean())},
+        "peak_contact_force_n": {"baseline": float(np.nanmean(f_b))},
+        "success_by_launch_vz": {"baseline": success_by_quartile(base, "x0_5")},
+        "n_test_throws": p.evaluate.n_test_throws,
+    }
+    for name in ["ours", *others]:
+        df = rows[name]
+        check_same_throws(df, base)
+        f, s = contact_forces(df), df["success"].to_numpy(dtype=float)
+        d_s = paired_difference(s, s_b, N_BOOT, BOOT_SEED)
+        d_f = paired_difference(f, f_b, N_BOOT, BOOT_SEED)
+        res["success_rate"][name] = float(s.mean())
+        res["peak_contact_force_n"][name] = float(np.nanmean(f))
+        res[f"{name}_minus_baseline"] = {
             "success_points": 100 * d_s[0],
             "success_points_ci95": [100 * d_s[1], 100 * d_s[2]],
             "force_n": d_f[0],
             "force_n_ci95": list(d_f[1:]),
-        },
-        "throws_for_force_intervals_apart": throws_to_separate(f_o, f_b),
+            "throws_for_force_intervals_apart": throws_to_separate(f, f_b),
+        }
         # where the two differ: flat (small launch v_z) to steep throws
-        "success_by_launch_vz": {
-            "ours": success_by_quartile(ours, "x0_5"),
-            "baseline": success_by_quartile(base, "x0_5"),
-        },
-        "n_test_throws": p.evaluate.n_test_throws,
-    }
+        res["success_by_launch_vz"][name] = success_by_quartile(df, "x0_5")
+    res["throws_for_force_intervals_apart"] = res["ours_minus_baseline"][
+        "throws_for_force_intervals_apart"
+    ]
     print(json.dumps(res, indent=1))
     write_json(REPO_ROOT / "benchmarks" / "results" / "ours_vs_baseline.json", res)
     return res
 
 
 if __name__ == "__main__":
-    main(int(sys.argv[1]) if len(sys.argv) > 1 else 2000)
+    main(
+        int(sys.argv[1]) if len(sys.argv) > 1 else 2000,
+        sys.argv[2].split(",") if len(sys.argv) > 2 else ["ours_refined"],
+    )

@@ -28,7 +28,7 @@ from kinocatch.evaluation.statistics import check_same_throws, contact_forces, p
 from kinocatch.io import write_json
 from kinocatch.learn.policy import PolicyMethod, ZeroActionMethod
 from kinocatch.params import REPO_ROOT, load_params
-from kinocatch.report.document import MARGIN_FORCE_FRACTION, MARGIN_SUCCESS_POINTS
+from kinocatch.report.claims import MARGIN_FORCE_FRACTION, MARGIN_SUCCESS_POINTS
 from kinocatch.world.episodes import episode_seeds, run_episodes
 
 N_BOOT = 2000

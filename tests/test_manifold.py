@@ -366,3 +366,49 @@ def test_limits_of_the_arm_come_from_its_range_and_the_params():
     assert (lim.qd_max, lim.qdd_max) == (p.env.arm.vel_limit_rad_s, p.manifold.acc_limit_rad_s2)
     lim.q_lo[0] = 99.0  # a copy: the scene's range is untouched
     assert ix.arm_range[0, 0] != 99.0
+
+
+def test_refinement_impact_term_measures_and_lowers_the_contact_speed(fitted):
+    """The impact term is the predicted object's speed relative to the reference's palm at t_c
+    (the palm velocity from the FK along the decoded joint velocity); weighting it moves the
+    refined latent towards a smaller one."""
+    ds, model, _, _ = fitted
+    syn = Synthesizer(model, ood_threshold=4.5, dtype=np.float64)
+    g = np.array([0.0, 0.0, -9.81])
+    x0 = ds.cond[0]
+    xi, tc, _ = syn.decode_raw(x0[None])
+    d = syn.H * 7
+    q = xi[:, :d].reshape(1, syn.H, 7)
+    qd = xi[:, d:].reshape(1, syn.H, 7)
+    k = model.h_pre - 1
+    got = syn._contact_speed_sq(q[:, k], qd, tc, x0, toy_fk, g)
+    qc, qdc = q[0, k], qd[0, k]  # toy palm velocity by hand: its Jacobian times qdot
+    v_palm = np.array([qdc[0] + np.cos(qc[1]) * qdc[1], qdc[2] * qc[3] + qc[2] * qdc[3], qdc[4]])
+    v_obj = x0[3:] + g * tc[0]
+    np.testing.assert_allclose(got, [np.sum((v_obj - v_palm) ** 2)], rtol=1e-5)
+
+    def refined_speed(w):
+        ref = syn.refine(x0, toy_fk, g, np.zeros(3), 4, 0.5, 1e-2, 0.1, 1e-3, impact_weight=w)
+        return syn._contact_speed_sq(ref.q[:, k], ref.qd, ref.t_c, x0, toy_fk, g)[0]
+
+    assert refined_speed(1.0) < refined_speed(0.0)
+
+
+def test_refinement_impact_setting_is_the_validation_choice():
+    """params.yaml's impact-aware refinement equals benchmarks/refine_impact.py's choice."""
+    res = json.loads((REPO_ROOT / "benchmarks/results/refine_impact.json").read_text())
+    m = load_params(profile="paper").manifold
+    best = res["best"]
+    assert (m.refine_impact_weight, m.refine_steps) == (
+        best["refine_impact_weight"],
+        best["refine_steps"],
+    )
+    # the kept setting catches at least as often as ours on the same throws, and softer
+    row = next(
+        r
+        for r in res["settings"]
+        if (r["refine_impact_weight"], r["refine_steps"])
+        == (m.refine_impact_weight, m.refine_steps)
+    )
+    assert row["success_rate"] >= res["ours"]["success_rate"]
+    assert row["peak_contact_force_n"] < res["ours"]["peak_contact_force_n"]

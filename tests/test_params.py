@@ -47,6 +47,7 @@ def test_env_variable_selects_profile(monkeypatch):
         ("manifold.palm_window", [1, 3], "manifold.palm_window"),
         ("manifold.w_palm", -0.1, "manifold.w_palm"),
         ("manifold.palm_scale_m", 0.0, "manifold.palm_scale_m"),
+        ("manifold.refine_impact_weight", -1e-3, "manifold.refine_impact_weight"),
     ],
 )
 def test_bad_values_name_the_key(key, value, fragment):

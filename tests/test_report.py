@@ -4,6 +4,8 @@ import pytest
 
 from kinocatch.params import REPO_ROOT, load_params
 from kinocatch.report import document as report
+from kinocatch.report.claims import ci_above as _ci_above
+from kinocatch.report.claims import matches, refined_claim
 from kinocatch.report.document import TABLE1_END, TABLE1_START, sync_readme_table
 
 
@@ -25,8 +27,6 @@ def test_readme_table1_is_the_committed_table():
 
 
 def test_interval_above_needs_the_whole_interval_above():
-    from kinocatch.report.document import _ci_above
-
     base = {"success_rate_ci95": [0.57, 0.68]}
     assert _ci_above({"success_rate_ci95": [0.69, 0.79]}, base, "success_rate") is True
     assert _ci_above({"success_rate_ci95": [0.62, 0.72]}, base, "success_rate") is False
@@ -36,10 +36,42 @@ def test_interval_above_needs_the_whole_interval_above():
 
 def test_a_reference_number_far_off_either_way_is_not_reproduced():
     r = {"success_rate_ci95": [0.81, 0.89]}
-    assert report._matches(r, "success_rate", 0.85) == "reproduced"
-    assert report._matches(r, "success_rate", 0.547).startswith("**not reproduced**")
-    assert "higher" in report._matches(r, "success_rate", 0.547)
-    assert "lower" in report._matches(r, "success_rate", 0.95)
+    assert matches(r, "success_rate", 0.85) == "reproduced"
+    assert matches(r, "success_rate", 0.547).startswith("**not reproduced**")
+    assert "higher" in matches(r, "success_rate", 0.547)
+    assert "lower" in matches(r, "success_rate", 0.95)
+
+
+def test_the_refined_comparison_needs_the_force_apart_and_the_success_held():
+    base = {"peak_contact_force_n_ci95": [35.8, 37.2], "success_rate_ci95": [0.857, 0.927]}
+
+    def row(force_ci, success):
+        return {
+            "peak_contact_force_n": 34.5,
+            "peak_contact_force_n_ci95": force_ci,
+            "success_rate": success,
+            "success_rate_ci95": [success - 0.04, success + 0.04],
+        }
+
+    assert refined_claim(row([33.8, 35.1], 0.86), base)[3] == "reproduced"
+    assert refined_claim(row([33.8, 35.9], 0.86), base)[3] == "**not reproduced**"
+    assert refined_claim(row([33.8, 35.1], 0.85), base)[3] == "**not reproduced**"
+    assert refined_claim({}, base)[3] == "n/a"
+
+
+def test_design_claims_on_the_impact_aware_search():
+    """docs/design.md's "Impact-aware latent search": on the test throws ours_refined's force
+    interval lies below the baseline's with its success inside the baseline's interval, its
+    mean force stays above the paper's 32.1 N, a query costs more than ours', and the bare
+    synthesis ours does not meet the comparison."""
+    m = json.loads((REPO_ROOT / "metrics/eval.json").read_text())["methods"]
+    r, b, o = m["ours_refined"], m["baseline"], m["ours"]
+    assert r["peak_contact_force_n_ci95"][1] < b["peak_contact_force_n_ci95"][0]
+    lo, hi = b["success_rate_ci95"]
+    assert lo <= r["success_rate"] <= hi
+    assert r["peak_contact_force_n"] > 32.1
+    assert r["plan_latency_ms"] > o["plan_latency_ms"]
+    assert o["peak_contact_force_n_ci95"][1] >= b["peak_contact_force_n_ci95"][0]
 
 
 def test_diagnostics_page_is_generated_from_the_results():
@@ -142,7 +174,7 @@ def test_design_claim_the_policy_margin_is_below_six_points_and_selection_by_suc
     assert kept["zero_action"] == alt["zero_action"]  # the same throws and base
     lo, hi = kept["margin"]["success_points_ci95"]
     assert hi < kept["goal"]["success_points"]
-    from kinocatch.report.document import MARGIN_FORCE_FRACTION, MARGIN_SUCCESS_POINTS
+    from kinocatch.report.claims import MARGIN_FORCE_FRACTION, MARGIN_SUCCESS_POINTS
 
     assert kept["goal"] == {
         "success_points": MARGIN_SUCCESS_POINTS,
@@ -253,7 +285,7 @@ def test_design_claim_asking_the_policy_for_more_give_does_not_buy_it_back():
 
 
 def test_other_train_runs_are_quoted_beside_the_policy_margin():
-    from kinocatch.report.document import _other_runs  # noqa: PLC0415
+    from kinocatch.report.claims import other_runs as _other_runs  # noqa: PLC0415
 
     assert _other_runs({}) == ""
     text = _other_runs(
@@ -316,3 +348,17 @@ def test_design_claim_smaller_joint_corrections_give_a_gentler_policy_and_a_wors
         == json.loads((REPO_ROOT / "metrics/train.json").read_text())["best_step"]
     )
     assert load_params(profile="paper").train.residual_scale_rad == 0.1
+
+
+def test_design_claims_on_the_ppo_ceiling():
+    """docs/design.md ("What a batched world could reach here"): with the training settings
+    PPO on a world that costs only its physics stays below the issue's PPO target and
+    train_rl's 2000, the free world is faster, more worlds lift the ceiling, and the
+    physics-only ceiling is about twice the block env's PPO speed."""
+    res = json.loads((REPO_ROOT / "benchmarks/results/ppo_ceiling.json").read_text())
+    today = json.loads((REPO_ROOT / "benchmarks/results/batched_env.json").read_text())
+    phys, null = res["ppo_env_steps_per_s"]["physics"], res["ppo_env_steps_per_s"]["null"]
+    n = str(res["n_envs"])
+    assert phys[n] < 2000 < res["target_ppo_env_steps_per_s"] < null[n]
+    assert phys[n] < phys["32"] < phys["128"]
+    assert 1.5 < phys[n] / today["ppo_env_steps_per_s"] < 2.5

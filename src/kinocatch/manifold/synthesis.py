@@ -359,15 +359,19 @@ class Synthesizer:
         lam: float,
         beta: float,
         eps: float,
+        impact_weight: float = 0.0,
     ) -> Reference:
         """Latent refinement z <- z - rho (G(z; c) + lam I)^-1 grad J, one state at a time.
 
-        ``J(z) = ||palm(q(t_c)) - (p_obj(t_c) + F(v_obj) target_offset)||^2 + beta * C_dyn``
-        with the palm from the torch FK ``fk``, ``p_obj`` / ``v_obj`` the ballistic prediction
-        from ``x0`` and ``F`` the frame of :func:`velocity_frame` (``target_offset``: the
-        dataset's mean palm offset from the object at t_c in that frame);
-        ``C_dyn`` the squared excess over the velocity limit.  The gradient and the decoder
-        Jacobian (for G = J^T W J) come from one batched forward over 2d central differences.
+        ``J(z) = ||palm(q(t_c)) - (p_obj(t_c) + F(v_obj) target_offset)||^2 + beta * C_dyn
+        + impact_weight * ||v_obj(t_c) - v_palm(t_c)||^2`` with the palm from the torch FK
+        ``fk``, ``p_obj`` / ``v_obj`` the ballistic prediction from ``x0`` and ``F`` the frame
+        of :func:`velocity_frame` (``target_offset``: the dataset's mean palm offset from the
+        object at t_c in that frame); ``C_dyn`` the squared excess over the velocity limit; the
+        last term the reference's relative contact speed (the palm's velocity at t_c from the
+        decoded joint velocity, by a central difference of the FK along it), which is what sets
+        the first impact's peak.  The gradient and the decoder Jacobian (for G = J^T W J) come
+        from one batched forward over 2d central differences.
         """
         x = self._check(x0)
         refs = []
@@ -387,7 +391,7 @@ class Synthesizer:
                 E = np.concatenate([np.zeros((1, d)), np.eye(d) * eps, -np.eye(d) * eps])
                 zs = z + E  # (2d+1, d)
                 xi, tc, _ = self.decode_raw(np.repeat(xr, len(zs), 0), zs)
-                cost = self._cost(xi, tc, row, fk, g, target_offset, beta, qd_max)
+                cost = self._cost(xi, tc, row, fk, g, target_offset, beta, qd_max, impact_weight)
                 grad = (cost[1 : d + 1] - cost[d + 1 :]) / (2 * eps)
                 xin = (xi - self.xi_mean) / self.xi_scale
                 Jd = (xin[1 : d + 1] - xin[d + 1 :]).T / (2 * eps)  # (D, d)
@@ -402,7 +406,7 @@ class Synthesizer:
             )
         )
 
-    def _cost(self, xi, tc, x0, fk, g, offset, beta, qd_max) -> np.ndarray:
+    def _cost(self, xi, tc, x0, fk, g, offset, beta, qd_max, impact_weight=0.0) -> np.ndarray:
         B = xi.shape[0]
         d = self.H * N_JOINTS
         q = xi[:, :d].reshape(B, self.H, N_JOINTS)
@@ -413,7 +417,20 @@ class Synthesizer:
         target = [interception_target(x0, t, g, offset) for t in tc]
         err = np.sum((palm - np.asarray(target)) ** 2, axis=1)
         dyn = (np.maximum(np.abs(qd) - qd_max, 0.0) ** 2).mean(axis=(1, 2))
-        return err + beta * dyn
+        cost = err + beta * dyn
+        if impact_weight > 0:
+            cost += impact_weight * self._contact_speed_sq(q_c, qd, tc, x0, fk, g)
+        return cost
+
+    def _contact_speed_sq(self, q_c, qd, tc, x0, fk, g, h: float = 1e-3) -> np.ndarray:
+        """Squared speed of the predicted object relative to the reference's palm at t_c (B,)."""
+        qd_c = qd[:, self.model.h_pre - 1].astype(np.float64)
+        with torch.no_grad():
+            ahead = fk(torch.as_tensor(q_c + h * qd_c))[0].numpy()
+            behind = fk(torch.as_tensor(q_c - h * qd_c))[0].numpy()
+        v_palm = (ahead - behind) / (2 * h)
+        v_obj = np.asarray([ballistic_state(x0, float(t), g)[3:] for t in tc])
+        return np.sum((v_obj - v_palm) ** 2, axis=1)
 
 
 def interception_target(x0: np.ndarray, t_c: float, g, offset: np.ndarray) -> np.ndarray:

@@ -156,6 +156,7 @@ class RefinedPlanner:
             m.refine_lambda,
             m.refine_beta,
             m.refine_fd_eps,
+            m.refine_impact_weight,
         )
 
 

@@ -1,8 +1,9 @@
-"""REPORT.md: the paper's claims, this reproduction's numbers and a verdict, from the metrics.
+"""REPORT.md: the paper's claims with this reproduction's numbers and verdicts
+(:mod:`kinocatch.report.claims`), Table I and the pipeline's numbers, from the metrics.
 
 Run by the ``report`` stage (``python -m kinocatch.report``); nothing in the report is typed by
-hand except the paper's own numbers (:data:`kinocatch.evaluation.statistics.PAPER_TABLE1`
-and the claims below).  Stage wall times come from papermill's record in the executed notebooks.
+hand except the paper's own numbers.  Stage wall times come from papermill's record in the
+executed notebooks.
 """
 
 from __future__ import annotations
@@ -13,14 +14,9 @@ from pathlib import Path
 
 from kinocatch.io import write_text
 from kinocatch.params import REPO_ROOT
+from kinocatch.report.claims import ci, ci_above, paper_claims
 from kinocatch.report.diagnostics import build_diagnostics
 from kinocatch.report.docsync import sync_block, sync_values
-
-# "the RL stage beats its non-learned part beyond the noise" (the issue on impact-aware
-# catching): at least this many more points of test success, or this fraction less mean peak
-# force, than the zero-action base
-MARGIN_SUCCESS_POINTS = 6.0
-MARGIN_FORCE_FRACTION = 0.10
 
 STAGES = [
     ("env_check", "00_env_check"),
@@ -47,67 +43,8 @@ def _load(root: Path, rel: str) -> dict:
         raise ValueError(f"{rel} is not valid JSON: {err}") from err
 
 
-def _ci_above(a: dict, b: dict, key: str) -> bool | None:
-    """Whether ``a``'s 95 % interval of ``key`` lies entirely above ``b``'s (None: unknown)."""
-    ia, ib = a.get(f"{key}_ci95"), b.get(f"{key}_ci95")
-    if not ia or not ib or None in ia or None in ib:
-        return None
-    return ia[0] > ib[1]
-
-
-def _ci(r: dict, key: str, scale: float = 1.0, digits: int = 1) -> str:
-    v, ci = r.get(key), r.get(f"{key}_ci95") or [None, None]
-    if v is None:
-        return "-"
-    s = f"{v * scale:.{digits}f}"
-    if ci[0] is not None:
-        s += f" [{ci[0] * scale:.{digits}f}, {ci[1] * scale:.{digits}f}]"
-    return s
-
-
 def _num(v, digits: int = 2) -> str:
     return "-" if v is None else f"{v:.{digits}f}"
-
-
-def _paired_ci(train: dict) -> str:
-    """`` (paired 95 % interval lo to hi)`` of the policy's success margin over its base on the
-    test throws, when metrics/train.json has it."""
-    ci = train.get("margin_success_points_ci95")
-    return "" if not ci else f", paired 95 % interval {ci[0]:+.1f} to {ci[1]:+.1f}"
-
-
-def _other_runs(reruns: dict, scale: float | None = None) -> str:
-    """Other train_rl runs' test success margins, by joint-correction scale (``scale`` first)."""
-    groups: dict[float | None, list[str]] = {}
-    for label, r in reruns.items():
-        run = f"{label.replace('_', ' ')} {r['margin_success_points']:+.1f}"
-        groups.setdefault(r.get("residual_scale_rad", scale), []).append(run)
-    parts = [
-        ("" if s == scale else f"with {s:g} rad joint corrections: ") + ", ".join(runs)
-        for s, runs in sorted(groups.items(), key=lambda g: g[0] != scale)
-    ]
-    where = "; the margin in other train_rl runs (benchmarks/results/train_rerun.json): "
-    return where + "; ".join(parts) + " points" if parts else ""
-
-
-def _verdict(ok: bool | None) -> str:
-    return {True: "reproduced", False: "**not reproduced**", None: "n/a"}[ok]
-
-
-def _matches(r: dict, key: str, paper_value: float) -> str:
-    """Verdict on a number the paper reports for a reference (the baseline), not a claim to beat.
-
-    Reproduced when the paper's value lies inside our 95 % interval; otherwise not, saying in
-    which direction ours differs (a baseline far stronger than the paper's is not a reproduction
-    of it either).
-    """
-    ci = r.get(f"{key}_ci95")
-    if not ci or None in ci:
-        return _verdict(None)
-    if ci[0] <= paper_value <= ci[1]:
-        return _verdict(True)
-    side = "higher" if ci[0] > paper_value else "lower"
-    return f"{_verdict(False)} (here {side})"
 
 
 def stage_durations(root: Path) -> dict[str, float]:
@@ -130,122 +67,9 @@ def build_report(root: Path = REPO_ROOT) -> str:
     sens = _load(root, "metrics/sensitivity.json")
     syn = _load_if_present(root, "benchmarks/results/synthesis.json")
     runs = _load_if_present(root, "benchmarks/results/train_rerun.json")
-    reruns, own_scale = runs.get("reruns", {}), runs.get("committed", {}).get("residual_scale_rad")
+    claims = paper_claims(train, ev, sens, syn, runs)
     M = ev["methods"]
-    ours, base = M.get("ours", {}), M.get("baseline", {})
-    paper = ev.get("paper", {})
-    pb, po = paper.get("baseline", {}), paper.get("ours", {})
-
-    def lower_better(key):
-        if key not in ours or ours.get(key) is None:
-            return None
-        return ours[key] <= po[key]
-
-    def beats_baseline(key, higher=False):
-        return _ci_above(ours, base, key) if higher else _ci_above(base, ours, key)
-
-    claims = []
-    sr = ours.get("success_rate")
-    claims.append(
-        (
-            "Baseline (RL policy executed directly) success",
-            f"{pb['success_rate']:.1%}",
-            _ci(base, "success_rate", 100) + " %",
-            _matches(base, "success_rate", pb["success_rate"]),
-        )
-    )
-    claims.append(
-        (
-            "Baseline peak contact force",
-            f"{pb['peak_contact_force_n']} N",
-            _ci(base, "peak_contact_force_n") + " N",
-            _matches(base, "peak_contact_force_n", pb["peak_contact_force_n"]),
-        )
-    )
-    claims.append(
-        (
-            "Ours success",
-            f"{po['success_rate']:.1%}",
-            _ci(ours, "success_rate", 100) + " %",
-            _verdict(None if sr is None else sr >= po["success_rate"]),
-        )
-    )
-    for key, lab, unit in (
-        ("peak_contact_force_n", "Ours peak contact force", "N"),
-        ("net_force_n", "Ours net force", "N"),
-        ("peak_velocity_mm_s", "Ours peak velocity", "mm/s"),
-    ):
-        claims.append(
-            (lab, f"{po[key]} {unit}", _ci(ours, key) + f" {unit}", _verdict(lower_better(key)))
-        )
-    claims.append(
-        (
-            "Ours better than the baseline (95 % CIs apart): success",
-            "85.1 vs 54.7 %",
-            "yes" if beats_baseline("success_rate", True) else "no",
-            _verdict(beats_baseline("success_rate", True)),
-        )
-    )
-    claims.append(
-        (
-            "Ours better than the baseline (95 % CIs apart): peak force",
-            "32.1 vs 120.7 N",
-            "yes" if beats_baseline("peak_contact_force_n") else "no",
-            _verdict(beats_baseline("peak_contact_force_n")),
-        )
-    )
-    pol, zero = train.get("test_success_rate"), train.get("zero_action_test_success_rate")
-    fpol = train.get("test_peak_contact_force_n")
-    fzero = train.get("zero_action_test_peak_contact_force_n")
-    if None not in (pol, zero, fpol, fzero):
-        d_sr, d_f = pol - zero, (fzero - fpol) / fzero if fzero else 0.0
-        claims.append(
-            (
-                "The RL stage beats its non-learned part beyond the noise "
-                f"(>= {MARGIN_SUCCESS_POINTS:g} points success or "
-                f">= {MARGIN_FORCE_FRACTION * 100:g} % less mean peak force)",
-                "(issue target)",
-                f"policy {pol:.1%} / {fpol:.1f} N vs its zero-action base {zero:.1%} / "
-                f"{fzero:.1f} N ({d_sr * 100:+.1f} points of success{_paired_ci(train)}, "
-                f"{abs(d_f):.1%} {'less' if d_f >= 0 else 'more'} force"
-                f"{_other_runs(reruns, own_scale)})",
-                _verdict(bool(d_sr * 100 >= MARGIN_SUCCESS_POINTS or d_f >= MARGIN_FORCE_FRACTION)),
-            )
-        )
-    top = sens["methods"].get("ours", {}).get("success_mean", [None])[-1]
-    claims.append(
-        (
-            "Sensitivity: ours above 70 % at the largest perturbation (0.05 m, 0.3 m/s)",
-            "> 70 %",
-            "-" if top is None else f"{top:.1%}",
-            _verdict(None if top is None else top > 0.7),
-        )
-    )
-    p50 = syn.get("single_p50_ms")
-    claims.append(
-        (
-            "Synthesis in microseconds (single query p50 <= 0.05 ms, 1 thread)",
-            "microseconds",
-            "-" if p50 is None else f"{p50 * 1000:.1f} us",
-            _verdict(None if p50 is None else p50 <= 0.05),
-        )
-    )
-    sp = ev.get("online_opt_over_ours_plan_time")
-    oo_sr = M.get("online_opt", {}).get("success_rate", 1.0)
-    fast = None if sp is None or sr is None else bool(sp >= 500 and sr >= oo_sr)
-    bench = syn.get("online_opt_over_api_p50")
-    bench_txt = "" if bench is None else f" ({bench:.0f}x warm, in the latency benchmark)"
-    claims.append(
-        (
-            "No online optimization needed: >= 500x faster than online_opt at >= its success",
-            ">= 500x",
-            "-"
-            if sp is None
-            else f"{sp:.0f}x in the episode loop{bench_txt}; success {sr:.1%} vs {oo_sr:.1%}",
-            _verdict(fast),
-        )
-    )
-
+    base = M.get("baseline", {})
     lines = [
         "# Reproduction report",
         "",
@@ -278,7 +102,8 @@ def build_report(root: Path = REPO_ROOT) -> str:
         "## What this artifact adds beyond the paper",
         "",
         "- Ablations behind the same interface: `ours_stiff` (manifold + stiff tracking), "
-        "`ours_no_geo` (no L_geo / L_tan), `ours_refined` (latent refinement), `ours_replan` "
+        "`ours_no_geo` (no L_geo / L_tan), `ours_refined` (latent search with the impact term), "
+        "`ours_replan` "
         "(re-querying the manifold every control step from a refit launch state), "
         "`ours_corrected` / `ours_replan_corrected` (the same with the decoded catch pose moved "
         "by IK onto the predicted interception point).",
@@ -295,13 +120,13 @@ def build_report(root: Path = REPO_ROOT) -> str:
         "in the same run.",
     ]
     above = [
-        f"`{n}` {_ci(r, 'success_rate', 100)} %"
+        f"`{n}` {ci(r, 'success_rate', 100)} %"
         for n, r in M.items()
-        if n != "baseline" and _ci_above(r, base, "success_rate")
+        if n != "baseline" and ci_above(r, base, "success_rate")
     ]
     lines.append(
         f"- Methods whose 95 % success interval lies above the baseline's "
-        f"({_ci(base, 'success_rate', 100)} %): " + (", ".join(above) or "none") + "."
+        f"({ci(base, 'success_rate', 100)} %): " + (", ".join(above) or "none") + "."
     )
     tr = sens.get("transient")
     if tr:
