@@ -362,3 +362,15 @@ def test_design_claims_on_the_ppo_ceiling():
     assert phys[n] < 2000 < res["target_ppo_env_steps_per_s"] < null[n]
     assert phys[n] < phys["32"] < phys["128"]
     assert 1.5 < phys[n] / today["ppo_env_steps_per_s"] < 2.5
+
+
+def test_design_claim_the_impact_aware_search_is_softer_than_the_baseline_on_many_throws():
+    """docs/design.md: on the paired validation throws ours_refined hits softer than the
+    baseline (interval below zero), catches about as often (the interval holds zero), and the
+    force intervals come apart within the test's throws."""
+    res = json.loads((REPO_ROOT / "benchmarks/results/ours_vs_baseline.json").read_text())
+    d = res["ours_refined_minus_baseline"]
+    assert d["force_n_ci95"][1] < 0
+    assert d["success_points_ci95"][0] < 0 < d["success_points_ci95"][1]
+    assert d["throws_for_force_intervals_apart"] < res["n_test_throws"]
+    assert d["force_n"] < res["ours_minus_baseline"]["force_n"]
