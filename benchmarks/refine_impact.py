@@ -34,8 +34,8 @@ STEPS = [3, 6]
 
 
 def best_setting(out: dict) -> dict:
-    """The rule (fixed before the sweep): the lowest mean peak force among the settings that
-    catch at least as often as ``ours`` on these throws; the first listed on ties."""
+    """The rule: the lowest mean peak force among the settings that catch at least as often
+    as ``ours`` on these throws; the first listed on ties."""
     floor = out["ours"]["success_rate"]
     ok = [r for r in out["settings"] if r["success_rate"] >= floor]
     if not ok:
