@@ -79,9 +79,6 @@ def main(n_throws: int, others: list[str]) -> dict:
         }
         # where the two differ: flat (small launch v_z) to steep throws
         res["success_by_launch_vz"][name] = success_by_quartile(df, "x0_5")
-    res["throws_for_force_intervals_apart"] = res["ours_minus_baseline"][
-        "throws_for_force_intervals_apart"
-    ]
     print(json.dumps(res, indent=1))
     write_json(REPO_ROOT / "benchmarks" / "results" / "ours_vs_baseline.json", res)
     return res

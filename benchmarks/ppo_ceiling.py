@@ -52,8 +52,9 @@ class StandInVecEnv(VecEnv):
 
     def __init__(self, n: int, obs_space, act_space, episode_steps: int, recorded, nsub: int):
         super().__init__(n, obs_space, act_space)
-        self.episode_steps, self.recorded, self.nsub = episode_steps, recorded, nsub
+        self.episode_steps, self.nsub = episode_steps, nsub
         self._k = 0
+        self._steps = None  # the null stand-in: no physics
         self._obs = np.zeros((n, *obs_space.shape), dtype=np.float32)
         self._t = np.zeros(n, dtype=int)
         if recorded is not None:
@@ -71,10 +72,10 @@ class StandInVecEnv(VecEnv):
         return self._obs.copy()
 
     def step_async(self, actions) -> None:
-        self._actions = actions
+        pass  # the stand-ins ignore the actions (the recorded controls drive the physics)
 
     def step_wait(self):
-        if self.recorded is not None:
+        if self._steps is not None:
             models, states, ctrls = self._steps[self._k % len(self._steps)]
             self._rollout.rollout(models, self._datas, states, ctrls, nstep=self.nsub)
         self._k += 1
@@ -90,7 +91,7 @@ class StandInVecEnv(VecEnv):
         return self._obs.copy(), np.zeros(self.num_envs, dtype=np.float32), dones, infos
 
     def close(self) -> None:
-        if self.recorded is not None:
+        if self._steps is not None:
             self._rollout.close()
 
     def get_attr(self, attr_name, indices=None):

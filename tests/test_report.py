@@ -199,7 +199,7 @@ def test_design_claim_ours_is_softer_than_the_baseline_and_catches_as_often_on_m
     by = res["success_by_launch_vz"]
     assert by["ours"][0]["success_rate"] < by["baseline"][0]["success_rate"]
     assert by["ours"][3]["success_rate"] >= by["baseline"][3]["success_rate"]
-    assert res["throws_for_force_intervals_apart"] > res["n_test_throws"]
+    assert d["throws_for_force_intervals_apart"] > res["n_test_throws"]
 
 
 def test_design_claim_the_local_filter_catches_more_and_keeps_the_flat_throws():
