@@ -303,6 +303,7 @@ stages:
       - src/kinocatch/manifold/dataset.py
       - src/kinocatch/manifold/fit.py
       - src/kinocatch/manifold/fk_torch.py
+      - src/kinocatch/manifold/interception.py
       - src/kinocatch/manifold/limits.py
       - src/kinocatch/manifold/losses.py
       - src/kinocatch/manifold/model.py
@@ -401,6 +402,7 @@ stages:
       - src/kinocatch/manifold/dataset.py
       - src/kinocatch/manifold/fit.py
       - src/kinocatch/manifold/fk_torch.py
+      - src/kinocatch/manifold/interception.py
       - src/kinocatch/manifold/limits.py
       - src/kinocatch/manifold/losses.py
       - src/kinocatch/manifold/model.py

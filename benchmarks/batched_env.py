@@ -34,7 +34,6 @@ from __future__ import annotations
 import argparse
 import copy
 import os
-import platform
 import time
 
 import matplotlib
@@ -53,7 +52,7 @@ from kinocatch.io import save_figure, write_json
 from kinocatch.learn.envs import make_vec_env
 from kinocatch.learn.training import build_model, normalized
 from kinocatch.params import REPO_ROOT, load_params
-from kinocatch.world.fanout import local_cores
+from kinocatch.world.fanout import local_cores, machine_info
 
 SPEC = mujoco.mjtState.mjSTATE_FULLPHYSICS
 TODAY_PPO = 913.0  # the reference: PPO env steps/s of the one-process path
@@ -348,11 +347,7 @@ def main() -> None:
             "repeats": args.repeats,
             "more_envs": args.more_envs,
         },
-        "machine": {
-            "cpus": cores,
-            "platform": platform.platform(),
-            "python": platform.python_version(),
-        },
+        "machine": machine_info(),
     }
     for key in (
         "ppo_env_steps_per_s",

@@ -14,8 +14,6 @@ from __future__ import annotations
 
 import argparse
 import cProfile
-import os
-import platform
 import pstats
 from pathlib import Path
 
@@ -24,6 +22,7 @@ import numpy as np
 from kinocatch.io import write_json
 from kinocatch.params import REPO_ROOT, load_params
 from kinocatch.world.env import CatchEnv
+from kinocatch.world.fanout import machine_info
 from kinocatch.world.throughput import measure_env_throughput
 
 
@@ -98,11 +97,7 @@ def main() -> None:
             "goal_ratio": 0.7,
             "goal_met": ratio >= 0.7,
             "step_profile": prof,
-            "machine": {
-                "cpus": os.cpu_count(),
-                "platform": platform.platform(),
-                "python": platform.python_version(),
-            },
+            "machine": machine_info(),
         },
     )
 

@@ -29,9 +29,10 @@ from validation import VALIDATION_SEED
 
 from kinocatch.io import write_json
 from kinocatch.manifold import dataset as kd
-from kinocatch.manifold.correction import InterceptionCorrection, interception_target
+from kinocatch.manifold.correction import InterceptionCorrection
 from kinocatch.manifold.fit import split_indices
 from kinocatch.manifold.fk_torch import ArmFK
+from kinocatch.manifold.interception import interception_target
 from kinocatch.manifold.model import ManifoldModel
 from kinocatch.manifold.synthesis import Reference, Synthesizer
 from kinocatch.methods.registry import ReferenceMethod, palm_object_offset

@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import json
 import os
-import platform
 import subprocess
 import sys
 import tempfile
@@ -27,6 +26,7 @@ import pandas as pd
 
 from kinocatch.io import write_json
 from kinocatch.params import REPO_ROOT
+from kinocatch.world.fanout import machine_info
 
 GOAL_RATIO = 0.6
 REPEATS = 2
@@ -107,11 +107,7 @@ def main(n_test: int | None = None, n_sens: int | None = None) -> dict:
             "evaluate": n_methods_e * n_test,
             "sensitivity": 2 * n_methods_s * s.n_levels * s.n_eval_seeds * n_sens,
         },
-        "machine": {
-            "cpus": os.cpu_count(),
-            "platform": platform.platform(),
-            "python": platform.python_version(),
-        },
+        "machine": machine_info(),
     }
     print(json.dumps(result, indent=2))
     write_json(REPO_ROOT / "benchmarks" / "results" / "parallel_episodes.json", result)

@@ -24,7 +24,6 @@ and the issue's target (three times the 913 env steps/s it measured) beside them
 from __future__ import annotations
 
 import argparse
-import platform
 import time
 
 import mujoco
@@ -39,7 +38,7 @@ from kinocatch.io import write_json
 from kinocatch.learn.envs import make_env
 from kinocatch.learn.training import build_model, normalized
 from kinocatch.params import REPO_ROOT, load_params
-from kinocatch.world.fanout import local_cores
+from kinocatch.world.fanout import local_cores, machine_info
 
 
 class StandInVecEnv(VecEnv):
@@ -176,11 +175,7 @@ def main() -> None:
         "null_training_settings": med["null"][n_train],
         "runs": runs,
         "steps_per_run": args.steps,
-        "machine": {
-            "cpus": local_cores(),
-            "platform": platform.platform(),
-            "python": platform.python_version(),
-        },
+        "machine": machine_info(),
     }
     print(
         f"PPO with the training settings ({n_train} worlds): physics-only world "

@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import argparse
 import cProfile
-import platform
 import pstats
 import time
 from pathlib import Path
@@ -31,6 +30,7 @@ from kinocatch.io import write_json
 from kinocatch.learn.envs import make_env, make_vec_env
 from kinocatch.learn.training import build_model, normalized
 from kinocatch.params import REPO_ROOT, load_params
+from kinocatch.world.fanout import machine_info
 
 
 def _time_env(env, n_steps: int, action_fn) -> float:
@@ -109,11 +109,7 @@ def main() -> None:
     t_update = max(per_step - t_wrapped - t_policy, 0.0)  # rollout buffer, VecNormalize, update
 
     out = {
-        "machine": {
-            "cpus": 2,
-            "platform": platform.platform(),
-            "python": platform.python_version(),
-        },
+        "machine": machine_info(),
         "action_mode": cfg.action_mode,
         "n_envs": cfg.n_envs,
         "vec_env": cfg.vec_env,

@@ -18,12 +18,12 @@ from kinocatch.evaluation.statistics import (
 )
 from kinocatch.learn import training
 from kinocatch.manifold import dataset as kd
-from kinocatch.manifold.correction import interception_target
 from kinocatch.manifold.fit import fit, split_indices
 from kinocatch.manifold.fk_torch import ArmFK
+from kinocatch.manifold.interception import interception_target, velocity_frame
 from kinocatch.manifold.limits import limit_violations
 from kinocatch.manifold.model import Limits
-from kinocatch.manifold.synthesis import Reference, velocity_frame
+from kinocatch.manifold.synthesis import Reference
 from kinocatch.methods.registry import ReferenceMethod, build_methods
 from kinocatch.params import PLANNING_METHODS, load_params
 from kinocatch.report.tables import table1, to_latex, to_markdown
@@ -395,3 +395,27 @@ def test_plan_schedules_are_the_validation_sweeps_choice():
     p = load_params(profile="paper")
     for method, steps in best["best_plan_steps"].items():
         assert p.evaluate.plan_steps_of(method) == steps, method
+
+
+def test_batched_interception_geometry_gives_the_single_state_bits():
+    """The latent search evaluates the ballistic states and velocity frames of a whole batch at
+    once; row for row they are the bits of the single-state functions the other methods use."""
+    from kinocatch.manifold.interception import velocity_frames  # noqa: PLC0415
+    from kinocatch.world.throws import ballistic_states  # noqa: PLC0415
+
+    rng = np.random.default_rng(3)
+    g = np.array([0.0, 0.0, -9.81])
+    x0 = rng.normal(0.0, 2.0, 6)
+    t = rng.uniform(0.0, 1.0, 200)
+    pos, vel = ballistic_states(x0, t, g)
+    single = np.stack([ballistic_state(x0, float(tk), g) for tk in t])
+    assert np.array_equal(pos, single[:, :3]) and np.array_equal(vel, single[:, 3:])
+    v = rng.normal(0.0, 3.0, (200, 3))
+    frames = velocity_frames(v)
+    assert np.array_equal(frames, np.stack([velocity_frame(vk) for vk in v]))
+    assert np.allclose(frames.transpose(0, 2, 1) @ frames, np.eye(3))  # orthonormal columns
+    assert np.allclose(frames[:, :, 0] * np.linalg.norm(v, axis=1)[:, None], v)
+    off = rng.normal(0.0, 0.05, 3)
+    targets = pos + velocity_frames(vel) @ off
+    for k in (0, 57, 199):
+        assert np.array_equal(targets[k], interception_target(x0, float(t[k]), g, off))

@@ -7,9 +7,10 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
+from kinocatch.manifold.interception import interception_target
 from kinocatch.manifold.limits import project_limits
 from kinocatch.manifold.model import ManifoldModel
-from kinocatch.manifold.synthesis import Reference, interception_target
+from kinocatch.manifold.synthesis import Reference
 from kinocatch.world.kinematics import solve_ik
 
 

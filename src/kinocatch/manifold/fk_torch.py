@@ -58,6 +58,10 @@ class ArmFK(torch.nn.Module):
         self.register_buffer("axes", torch.tensor(np.array(axes), dtype=f64))
         self.register_buffer("anchors", torch.tensor(np.array(anchors), dtype=f64))
         self.jidx = jidx
+        # each hinge's cross-product matrix K and K @ K, for Rodrigues' formula (constants)
+        K = torch.stack([self._cross_matrix(a) for a in self.axes])
+        self.register_buffer("cross", K)
+        self.register_buffer("cross_sq", K @ K)
         self.register_buffer("site_pos", torch.tensor(model.site_pos[site_id], dtype=f64))
         self.register_buffer(
             "site_rot", torch.tensor(_quat_to_mat(model.site_quat[site_id]), dtype=f64)
@@ -69,19 +73,21 @@ class ArmFK(torch.nn.Module):
         return cls(ix.model, ix.palm_site, ix.arm_qpos)
 
     @staticmethod
-    def _axis_rot(axis: torch.Tensor, angle: torch.Tensor) -> torch.Tensor:
-        """Rodrigues rotation about a unit ``axis`` (3,) by ``angle`` (...)."""
-        k = axis
-        K = torch.stack(
+    def _cross_matrix(k: torch.Tensor) -> torch.Tensor:
+        """``K`` with ``K @ v == k x v`` for an axis ``k`` (3,)."""
+        return torch.stack(
             [
                 torch.stack([torch.zeros_like(k[0]), -k[2], k[1]]),
                 torch.stack([k[2], torch.zeros_like(k[0]), -k[0]]),
                 torch.stack([-k[1], k[0], torch.zeros_like(k[0])]),
             ]
         )
+
+    def _axis_rot(self, i: int, angle: torch.Tensor) -> torch.Tensor:
+        """Rodrigues rotation about the unit axis of chain body ``i`` by ``angle`` (...)."""
         s, c = torch.sin(angle)[..., None, None], torch.cos(angle)[..., None, None]
-        eye = torch.eye(3, dtype=axis.dtype, device=axis.device)
-        return eye + s * K + (1 - c) * (K @ K)
+        eye = torch.eye(3, dtype=angle.dtype, device=angle.device)
+        return eye + s * self.cross[i] + (1 - c) * self.cross_sq[i]
 
     def forward(self, q: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         q = torch.as_tensor(q, dtype=torch.float64)
@@ -93,7 +99,7 @@ class ArmFK(torch.nn.Module):
             R = R @ self.rots[i]
             if j >= 0:
                 a = self.anchors[i]
-                Rj = self._axis_rot(self.axes[i], q[..., j])
+                Rj = self._axis_rot(i, q[..., j])
                 # rotation about the anchor: p += R (a - Rj a)
                 p = p + (R @ (a - (Rj @ a[:, None])[..., 0])[..., None])[..., 0]
                 R = R @ Rj

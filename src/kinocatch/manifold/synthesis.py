@@ -18,9 +18,10 @@ import torch
 from scipy.special import expit
 
 from kinocatch.manifold.dataset import N_JOINTS, time_grid
+from kinocatch.manifold.interception import velocity_frames
 from kinocatch.manifold.limits import project_limits, project_limits_time_major
 from kinocatch.manifold.model import ManifoldModel
-from kinocatch.world.throws import ballistic_state
+from kinocatch.world.throws import ballistic_states
 
 
 @dataclass
@@ -79,15 +80,6 @@ def _forward(layers, h: np.ndarray) -> np.ndarray:
         if act:
             _silu_(h)
     return h
-
-
-def velocity_frame(v: np.ndarray) -> np.ndarray:
-    """Columns: incoming direction, horizontal normal, 'up' orthogonal to the direction."""
-    e1 = np.asarray(v, dtype=float) / (np.linalg.norm(v) + 1e-12)
-    up = np.array([0.0, 0.0, 1.0])
-    e3 = up - e1 * (e1 @ up)
-    e3 /= np.linalg.norm(e3) + 1e-12
-    return np.stack([e1, np.cross(e3, e1), e3], axis=1)
 
 
 class Synthesizer:
@@ -412,32 +404,35 @@ class Synthesizer:
         q = xi[:, :d].reshape(B, self.H, N_JOINTS)
         qd = xi[:, d:].reshape(B, self.H, N_JOINTS)
         q_c = q[:, self.model.h_pre - 1].astype(np.float64)  # the sample at t_c
-        with torch.no_grad():
-            palm = fk(torch.as_tensor(q_c))[0].numpy()
-        target = [interception_target(x0, t, g, offset) for t in tc]
-        err = np.sum((palm - np.asarray(target)) ** 2, axis=1)
+        palm, v_palm = self._palm_at_catch(q_c, qd, fk, velocity=impact_weight > 0)
+        pos, vel = ballistic_states(x0, tc, g)
+        target = pos + velocity_frames(vel) @ offset
+        err = np.sum((palm - target) ** 2, axis=1)
         dyn = (np.maximum(np.abs(qd) - qd_max, 0.0) ** 2).mean(axis=(1, 2))
         cost = err + beta * dyn
         if impact_weight > 0:
-            cost += impact_weight * self._contact_speed_sq(q_c, qd, tc, x0, fk, g)
+            cost += impact_weight * np.sum((vel - v_palm) ** 2, axis=1)
         return cost
 
-    def _contact_speed_sq(self, q_c, qd, tc, x0, fk, g, h: float = 1e-3) -> np.ndarray:
-        """Squared speed of the predicted object relative to the reference's palm at t_c (B,)."""
-        qd_c = qd[:, self.model.h_pre - 1].astype(np.float64)
+    def _palm_at_catch(self, q_c, qd, fk, velocity: bool, h: float = 1e-3):
+        """The palm at the catch sample (B, 3) and, if asked, its velocity (else ``None``).
+
+        The velocity is a central difference of the FK along the decoded joint velocity of the
+        catch sample; the three configurations go through the FK in one pass.
+        """
+        if velocity:
+            qd_c = qd[:, self.model.h_pre - 1].astype(np.float64)
+            q_c = np.concatenate([q_c, q_c + h * qd_c, q_c - h * qd_c])
         with torch.no_grad():
-            ahead = fk(torch.as_tensor(q_c + h * qd_c))[0].numpy()
-            behind = fk(torch.as_tensor(q_c - h * qd_c))[0].numpy()
-        v_palm = (ahead - behind) / (2 * h)
-        v_obj = np.asarray([ballistic_state(x0, float(t), g)[3:] for t in tc])
-        return np.sum((v_obj - v_palm) ** 2, axis=1)
+            palms = fk(torch.as_tensor(q_c))[0].numpy()
+        if not velocity:
+            return palms, None
+        B = len(palms) // 3
+        return palms[:B], (palms[B : 2 * B] - palms[2 * B :]) / (2 * h)
 
-
-def interception_target(x0: np.ndarray, t_c: float, g, offset: np.ndarray) -> np.ndarray:
-    """Palm target at ``t_c``: the ballistic object position plus ``offset`` in its velocity frame.
-
-    ``offset`` is the dataset's mean palm-object offset at t_c in the frame of
-    :func:`velocity_frame` (:func:`kinocatch.methods.registry.palm_object_offset`).
-    """
-    xs = ballistic_state(x0, float(t_c), g)
-    return xs[:3] + velocity_frame(xs[3:]) @ offset
+    def _contact_speed_sq(self, q_c, qd, tc, x0, fk, g) -> np.ndarray:
+        """Squared speed of the predicted object relative to the reference's palm at t_c (B,),
+        the refinement's impact term: what sets the first impact's peak."""
+        _, v_palm = self._palm_at_catch(q_c, qd, fk, velocity=True)
+        _, vel = ballistic_states(x0, tc, g)
+        return np.sum((vel - v_palm) ** 2, axis=1)

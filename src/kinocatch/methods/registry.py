@@ -28,8 +28,9 @@ from kinocatch.manifold.dataset import Dataset
 from kinocatch.manifold.dataset import load as load_dataset
 from kinocatch.manifold.fit import split_indices
 from kinocatch.manifold.fk_torch import ArmFK
+from kinocatch.manifold.interception import velocity_frame
 from kinocatch.manifold.model import ManifoldModel
-from kinocatch.manifold.synthesis import Synthesizer, velocity_frame
+from kinocatch.manifold.synthesis import Synthesizer
 from kinocatch.methods.baselines import ConditionalProMP, NearestTrajectory
 from kinocatch.methods.online_opt import OnlineOptPlanner
 from kinocatch.params import Params

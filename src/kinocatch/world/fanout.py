@@ -29,6 +29,7 @@ import logging
 import math
 import os
 import pickle
+import platform
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -71,6 +72,15 @@ def local_cores() -> int:
         return len(os.sched_getaffinity(0))
     except AttributeError:  # not Linux
         return os.cpu_count() or 1
+
+
+def machine_info() -> dict:
+    """What a benchmark's results file records of the machine it ran on."""
+    return {
+        "cpus": local_cores(),
+        "platform": platform.platform(),
+        "python": platform.python_version(),
+    }
 
 
 def resolve_workers(cfg: ComputeParams) -> int:

@@ -117,6 +117,17 @@ def ballistic_state(x0: np.ndarray, t: float, g) -> np.ndarray:
     return np.concatenate([x0[:3] + x0[3:] * t + 0.5 * g * t * t, x0[3:] + g * t])
 
 
+def ballistic_states(x0: np.ndarray, t: np.ndarray, g) -> tuple[np.ndarray, np.ndarray]:
+    """Positions and velocities (len(t), 3) of a drag-free point with state ``x0`` at times ``t``.
+
+    Row for row the arithmetic of :func:`ballistic_state`, so the same bits.
+    """
+    x0 = np.asarray(x0, dtype=float)
+    g = np.asarray(g, dtype=float)
+    t = np.asarray(t, dtype=float).reshape(-1, 1)
+    return x0[:3] + x0[3:] * t + 0.5 * g * t * t, x0[3:] + g * t
+
+
 def closest_approach(
     x: np.ndarray, point: np.ndarray, g, horizon: float = 1.2, n: int = 61
 ) -> tuple[np.ndarray, float]:
