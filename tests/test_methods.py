@@ -20,7 +20,7 @@ from kinocatch.learn import training
 from kinocatch.manifold import dataset as kd
 from kinocatch.manifold.fit import fit, split_indices
 from kinocatch.manifold.fk_torch import ArmFK
-from kinocatch.manifold.interception import interception_target, velocity_frame
+from kinocatch.manifold.interception import interception_target, velocity_frame, velocity_frames
 from kinocatch.manifold.limits import limit_violations
 from kinocatch.manifold.model import Limits
 from kinocatch.manifold.synthesis import Reference
@@ -29,7 +29,7 @@ from kinocatch.params import PLANNING_METHODS, load_params
 from kinocatch.report.tables import table1, to_latex, to_markdown
 from kinocatch.world.env import CatchEnv
 from kinocatch.world.episodes import episode_seeds, run_episodes
-from kinocatch.world.throws import ballistic_state
+from kinocatch.world.throws import ballistic_state, ballistic_states
 
 ALL = ["baseline", *PLANNING_METHODS]
 
@@ -400,9 +400,6 @@ def test_plan_schedules_are_the_validation_sweeps_choice():
 def test_batched_interception_geometry_gives_the_single_state_bits():
     """The latent search evaluates the ballistic states and velocity frames of a whole batch at
     once; row for row they are the bits of the single-state functions the other methods use."""
-    from kinocatch.manifold.interception import velocity_frames  # noqa: PLC0415
-    from kinocatch.world.throws import ballistic_states  # noqa: PLC0415
-
     rng = np.random.default_rng(3)
     g = np.array([0.0, 0.0, -9.81])
     x0 = rng.normal(0.0, 2.0, 6)
