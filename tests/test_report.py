@@ -374,3 +374,38 @@ def test_design_claim_the_impact_aware_search_is_softer_than_the_baseline_on_man
     assert d["success_points_ci95"][0] < 0 < d["success_points_ci95"][1]
     assert d["throws_for_force_intervals_apart"] < res["n_test_throws"]
     assert d["force_n"] < res["ours_minus_baseline"]["force_n"]
+
+
+def test_design_claims_on_where_every_catcher_stands():
+    """docs/design.md ("Where every catcher stands"): frontier.json is what benchmarks/frontier.py
+    makes of the results files today; no catcher with the perceived states reaches the paper's
+    point, the base comes closest and every learned catcher that catches as often hits harder,
+    and only the true-state scripted catcher enters the region."""
+    import sys  # noqa: PLC0415
+
+    sys.path.insert(0, str(REPO_ROOT / "benchmarks"))
+    try:
+        import frontier  # noqa: PLC0415
+    finally:
+        sys.path.pop(0)
+    res = json.loads((REPO_ROOT / "benchmarks/results/frontier.json").read_text())
+    series = frontier.series()
+    assert json.loads(json.dumps(series)) == res["series"]  # not stale
+    assert res["n_in_target_perceived"] == 0
+    assert set(res["in_target"]) <= {n for n, s in series.items() if s["condition"] == "true state"}
+    assert res["in_target"]
+    base = json.loads((REPO_ROOT / "benchmarks/results/policy_margin.json").read_text())
+    b = base["zero_action"]
+    learned = [
+        p
+        for name, s in series.items()
+        if s["condition"] == "perceived" and name != "zero-action base"
+        for p in s["points"]
+    ]
+    assert all(
+        p["force_n"] > b["peak_contact_force_n"]
+        for p in learned
+        if p["success_rate"] >= b["success_rate"]
+    )
+    soft = res["softest_perceived_at_target_success"]
+    assert soft["force_n"] > frontier.TARGET_FORCE_N and "0.03 rad" in soft["series"]
