@@ -1,4 +1,5 @@
 import json
+import math
 
 import pytest
 
@@ -409,3 +410,14 @@ def test_design_claims_on_where_every_catcher_stands():
     )
     soft = res["softest_perceived_at_target_success"]
     assert soft["force_n"] > frontier.TARGET_FORCE_N and "0.03 rad" in soft["series"]
+
+    def gap(p):  # newtons and points of success from the paper's point
+        return math.hypot(
+            p["force_n"] - frontier.TARGET_FORCE_N,
+            100 * (p["success_rate"] - frontier.TARGET_SUCCESS),
+        )
+
+    nearest = min(
+        (p for s in series.values() if s["condition"] == "perceived" for p in s["points"]), key=gap
+    )
+    assert nearest["success_rate"] == b["success_rate"]  # the base on policy_margin's throws
