@@ -127,7 +127,8 @@ def time_raw_physics(recorded, n_substeps: int, nthread: int) -> float:
     return n / wall
 
 
-def _cpu_seconds(proc: psutil.Process) -> float:
+def cpu_seconds(proc: psutil.Process) -> float:
+    """User and system CPU time of ``proc`` and its live child processes (the workers)."""
     total = 0.0
     for p in [proc, *proc.children(recursive=True)]:
         try:
@@ -173,10 +174,10 @@ def time_ppo(params, kind: str, n_steps: int) -> tuple[float, float, dict]:
     model = build_model(p, venv, params.seed)
     timer = _PhaseTimer()
     me = psutil.Process()
-    c0, t0, m0 = _cpu_seconds(me), time.perf_counter(), sum(me.cpu_times()[:2])
+    c0, t0, m0 = cpu_seconds(me), time.perf_counter(), sum(me.cpu_times()[:2])
     model.learn(total_timesteps=n_steps, progress_bar=False, callback=timer)
     wall = time.perf_counter() - t0
-    cpu = _cpu_seconds(me) - c0
+    cpu = cpu_seconds(me) - c0
     main_cpu = sum(me.cpu_times()[:2]) - m0
     n = model.num_timesteps
     venv.close()

@@ -16,9 +16,12 @@ batch size, epochs, VecNormalize), on two stand-in vec envs with the training en
   ``batched_env.py`` records them), so the physics is that of contact-rich randomized throws.
 
 Each runs with ``train.n_envs`` worlds (the training settings) and with more worlds per vec
-step (``n_steps`` divided accordingly, so every update sees as many samples). Prints a table and
-writes ``benchmarks/results/ppo_ceiling.json``: PPO env steps/s per stand-in and world count,
-and the issue's target (three times the 913 env steps/s it measured) beside them.
+step (``n_steps`` divided accordingly, so every update sees as many samples). In the same run,
+alternating with them, PPO trains on the training vec env itself (``block``: ``train.vec_env``
+as configured, with the training settings only), so the ceiling's ratio to today's training
+speed comes from one run. Prints a table and writes ``benchmarks/results/ppo_ceiling.json``:
+PPO env steps/s per world and world count, and the issue's target (three times the 913 env
+steps/s it measured) beside them.
 """
 
 from __future__ import annotations
@@ -30,12 +33,12 @@ import mujoco
 import numpy as np
 import psutil
 import torch
-from batched_env import TODAY_PPO, record_states
+from batched_env import TODAY_PPO, cpu_seconds, record_states
 from mujoco import rollout
 from stable_baselines3.common.vec_env import VecEnv
 
 from kinocatch.io import write_json
-from kinocatch.learn.envs import make_env
+from kinocatch.learn.envs import make_env, make_vec_env
 from kinocatch.learn.training import build_model, normalized
 from kinocatch.params import REPO_ROOT, load_params
 from kinocatch.world.fanout import local_cores, machine_info
@@ -107,13 +110,14 @@ class StandInVecEnv(VecEnv):
 
 
 def time_ppo(params, venv: VecEnv, n_steps: int) -> tuple[float, float]:
-    """PPO ``learn`` env steps/s with the params' training settings, and CPU over wall time."""
+    """PPO ``learn`` env steps/s with the params' training settings, and CPU over wall time
+    (of this process and its env workers, if any)."""
     model = build_model(params, normalized(params, venv), params.seed)
     me = psutil.Process()
-    c0, t0 = sum(me.cpu_times()[:2]), time.perf_counter()
+    c0, t0 = cpu_seconds(me), time.perf_counter()
     model.learn(total_timesteps=n_steps, progress_bar=False)
     wall = time.perf_counter() - t0
-    cpu = sum(me.cpu_times()[:2]) - c0
+    cpu = cpu_seconds(me) - c0
     n = model.num_timesteps
     venv.close()
     return n / wall, cpu / wall
@@ -147,15 +151,18 @@ def main() -> None:
     counts = [int(v) for v in args.envs.split(",")]
     if counts[0] != params.train.n_envs:
         counts = [params.train.n_envs, *counts]
-    runs: dict[str, dict[str, list[float]]] = {"null": {}, "physics": {}}
-    cpu: dict[str, dict[str, list[float]]] = {"null": {}, "physics": {}}
+    runs: dict[str, dict[str, list[float]]] = {"null": {}, "physics": {}, "block": {}}
+    cpu: dict[str, dict[str, list[float]]] = {"null": {}, "physics": {}, "block": {}}
     for rep in range(args.repeats):
         for kind in runs:
-            for n in counts:
+            for n in counts if kind != "block" else counts[:1]:
                 p = with_envs(params, n)
-                venv = StandInVecEnv(
-                    n, *spaces, episode_steps, recorded if kind == "physics" else None, nsub
-                )
+                if kind == "block":  # the training vec env, its workers' CPU time included
+                    venv = make_vec_env(p, p.seed)
+                else:
+                    venv = StandInVecEnv(
+                        n, *spaces, episode_steps, recorded if kind == "physics" else None, nsub
+                    )
                 sps, cw = time_ppo(p, venv, args.steps)
                 runs[kind].setdefault(str(n), []).append(sps)
                 cpu[kind].setdefault(str(n), []).append(cw)
@@ -173,6 +180,8 @@ def main() -> None:
         },
         "ceiling_training_settings": med["physics"][n_train],
         "null_training_settings": med["null"][n_train],
+        "block_training_settings": med["block"][n_train],
+        "ceiling_over_block": med["physics"][n_train] / med["block"][n_train],
         "runs": runs,
         "steps_per_run": args.steps,
         "machine": machine_info(),
@@ -180,7 +189,8 @@ def main() -> None:
     print(
         f"PPO with the training settings ({n_train} worlds): physics-only world "
         f"{result['ceiling_training_settings']:.0f}, null world "
-        f"{result['null_training_settings']:.0f} env steps/s; the target "
+        f"{result['null_training_settings']:.0f}, the training vec env "
+        f"{result['block_training_settings']:.0f} env steps/s; the target "
         f"{result['target_ppo_env_steps_per_s']:.0f}"
     )
     write_json(REPO_ROOT / "benchmarks" / "results" / "ppo_ceiling.json", result)

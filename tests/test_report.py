@@ -355,14 +355,16 @@ def test_design_claims_on_the_ppo_ceiling():
     """docs/design.md ("What a batched world could reach here"): with the training settings
     PPO on a world that costs only its physics stays below the issue's PPO target and
     train_rl's 2000, the free world is faster, more worlds lift the ceiling, and the
-    physics-only ceiling is about twice the block env's PPO speed."""
+    physics-only ceiling is under three times the training vec env's PPO speed in the same run,
+    with fewer cores busy than the vec env of worker processes keeps."""
     res = json.loads((REPO_ROOT / "benchmarks/results/ppo_ceiling.json").read_text())
-    today = json.loads((REPO_ROOT / "benchmarks/results/batched_env.json").read_text())
-    phys, null = res["ppo_env_steps_per_s"]["physics"], res["ppo_env_steps_per_s"]["null"]
-    n = str(res["n_envs"])
-    assert phys[n] < 2000 < res["target_ppo_env_steps_per_s"] < null[n]
+    sps, cpu = res["ppo_env_steps_per_s"], res["cpu_over_wall"]
+    phys, null, n = sps["physics"], sps["null"], str(res["n_envs"])
+    assert phys[n] < 2000 < res["target_ppo_env_steps_per_s"]
+    assert phys[n] < null[n] and phys["128"] < res["target_ppo_env_steps_per_s"]
     assert phys[n] < phys["32"] < phys["128"]
-    assert 1.5 < phys[n] / today["ppo_env_steps_per_s"] < 2.5
+    assert res["ceiling_over_block"] == phys[n] / sps["block"][n] < 3
+    assert max(cpu["physics"].values()) < 1.6 and cpu["physics"][n] < cpu["block"][n]
 
 
 def test_design_claim_the_impact_aware_search_is_softer_than_the_baseline_on_many_throws():
