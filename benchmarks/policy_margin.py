@@ -7,6 +7,10 @@ the policy and its zero-action base out on the same ``n_throws`` validation thro
 ``VALIDATION_SEED``, never the test throws) and gives the paired differences with bootstrap
 intervals over throws, so the margin the policy really has is known to a point or so.
 
+On the throws both catch it also compares how hard they catch (``both_caught``): whether the
+policy's extra force comes from the extra throws it catches or from catching the same throws
+harder.
+
 Usage: ``python benchmarks/policy_margin.py [n_throws [policy_dir [label]]]``.  With the
 committed policy (``models/policy``, the default) it writes
 ``benchmarks/results/policy_margin.json``; for another folder (a training run that was not
@@ -53,6 +57,18 @@ def paired_margin(policy, base, n_boot: int = N_BOOT, seed: int = BOOT_SEED) -> 
     return out
 
 
+def both_caught(policy, base, n_boot: int = N_BOOT, seed: int = BOOT_SEED) -> dict:
+    """On the throws that both catch: the policy's mean peak force and relative contact speed
+    minus the base's, with paired 95 % bootstrap intervals (same catch, harder or softer?)."""
+    both = (policy["success"].to_numpy(dtype=bool)) & (base["success"].to_numpy(dtype=bool))
+    out: dict = {"n_throws": int(both.sum())}
+    for key in ("peak_contact_force_n", "rel_contact_speed_m_s"):
+        a, b = (d[key].to_numpy(dtype=float)[both] for d in (policy, base))
+        d, lo, hi = paired_difference(a, b, n_boot, seed)
+        out[key] = {"policy": float(a.mean()), "base": float(b.mean()), "diff": d, "ci95": [lo, hi]}
+    return out
+
+
 def summary(df) -> dict:
     return {
         "success_rate": float(df["success"].mean()),
@@ -78,6 +94,7 @@ def main(n_throws: int, policy_dir: Path, label: str | None = None) -> dict:
         "policy": summary(policy),
         "zero_action": summary(base),
         "margin": paired_margin(policy, base),
+        "both_caught": both_caught(policy, base),
         "goal": {"success_points": MARGIN_SUCCESS_POINTS, "force_fraction": -MARGIN_FORCE_FRACTION},
     }
     print(json.dumps(res, indent=1))

@@ -172,7 +172,11 @@ def test_design_claim_the_policy_margin_is_below_six_points_and_selection_by_suc
     kept = json.loads((res / "policy_margin.json").read_text())
     alt = json.loads((res / "policy_margin_select_by_success.json").read_text())
     assert kept["n_throws"] == alt["n_throws"] and kept["seed"] == alt["seed"]
-    assert kept["zero_action"] == alt["zero_action"]  # the same throws and base
+    # the same throws and base: the other run's base row is from an earlier run of the same
+    # code, whose mean force this machine reproduces only to 0.04 N (the same success)
+    assert kept["zero_action"]["success_rate"] == alt["zero_action"]["success_rate"]
+    f_kept, f_alt = (r["zero_action"]["peak_contact_force_n"] for r in (kept, alt))
+    assert abs(f_kept - f_alt) < 0.1
     lo, hi = kept["margin"]["success_points_ci95"]
     assert hi < kept["goal"]["success_points"]
     from kinocatch.report.claims import MARGIN_FORCE_FRACTION, MARGIN_SUCCESS_POINTS
@@ -423,3 +427,14 @@ def test_design_claims_on_where_every_catcher_stands():
         (p for s in series.values() if s["condition"] == "perceived" for p in s["points"]), key=gap
     )
     assert nearest["success_rate"] == b["success_rate"]  # the base on policy_margin's throws
+
+
+def test_design_claim_the_policy_catches_the_same_throws_harder():
+    """docs/design.md: on the margin benchmark's throws that both catch, the policy's peak force
+    and relative contact speed lie above its base's (paired intervals above zero)."""
+    res = json.loads((REPO_ROOT / "benchmarks/results/policy_margin.json").read_text())
+    both = res["both_caught"]
+    assert 0 < both["n_throws"] <= res["n_throws"] * res["zero_action"]["success_rate"]
+    for key in ("peak_contact_force_n", "rel_contact_speed_m_s"):
+        row = both[key]
+        assert row["ci95"][0] > 0 and row["diff"] == pytest.approx(row["policy"] - row["base"])
