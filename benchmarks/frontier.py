@@ -166,8 +166,10 @@ def in_target(pt: dict) -> bool:
 
 def plot(data: dict) -> plt.Figure:
     fig, ax = plt.subplots(figsize=(8.5, 5.5))
-    target = (0, 100 * TARGET_SUCCESS), TARGET_FORCE_N, 100 * (1 - TARGET_SUCCESS)
-    ax.add_patch(plt.Rectangle(*target, color="0.9", zorder=0))
+    corner = (0, 100 * TARGET_SUCCESS)  # the target region, up to 100 % and from 0 N
+    ax.add_patch(
+        plt.Rectangle(corner, TARGET_FORCE_N, 100 * (1 - TARGET_SUCCESS), color="0.9", zorder=0)
+    )
     styles = {"true state": "s", "perceived": "o", "perceived, another world": "^"}
     for name, s in data.items():
         xs = [p["force_n"] for p in s["points"]]

@@ -60,7 +60,7 @@ def paired_margin(policy, base, n_boot: int = N_BOOT, seed: int = BOOT_SEED) -> 
 def both_caught(policy, base, n_boot: int = N_BOOT, seed: int = BOOT_SEED) -> dict:
     """On the throws that both catch: the policy's mean peak force and relative contact speed
     minus the base's, with paired 95 % bootstrap intervals (same catch, harder or softer?)."""
-    both = (policy["success"].to_numpy(dtype=bool)) & (base["success"].to_numpy(dtype=bool))
+    both = policy["success"].to_numpy(dtype=bool) & base["success"].to_numpy(dtype=bool)
     out: dict = {"n_throws": int(both.sum())}
     for key in ("peak_contact_force_n", "rel_contact_speed_m_s"):
         a, b = (d[key].to_numpy(dtype=float)[both] for d in (policy, base))
