@@ -37,3 +37,18 @@ def test_torch_fk_is_differentiable(params):
     jacp = np.zeros((3, m.nv))
     mujoco.mj_jacSite(m, d, jacp, None, ix.palm_site)
     np.testing.assert_allclose(J.numpy(), jacp[:, ix.arm_dof], atol=1e-6)
+
+
+def test_numpy_positions_match_torch_fk(params):
+    m = build_model(params, None)
+    ix = SceneIndex(m)
+    fk = ArmFK(m, ix.palm_site, ix.arm_qpos)
+    rng = np.random.default_rng(1)
+    lo, hi = ix.arm_range[:, 0], ix.arm_range[:, 1]
+    qs = rng.uniform(lo, hi, size=(4, 13, 7))  # any leading shape
+    with torch.no_grad():
+        ref = fk(torch.tensor(qs))[0].numpy()
+    got = fk.positions(qs)
+    assert got.shape == (4, 13, 3)
+    np.testing.assert_allclose(got, ref, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(fk.positions(qs[0, 0]), ref[0, 0], rtol=0, atol=1e-12)

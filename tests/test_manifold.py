@@ -316,11 +316,21 @@ def test_synthesis_from_a_given_latent(fitted):
         syn.synthesize(c[0], z=np.full(zm.shape[1], np.nan))
 
 
-def toy_fk(q):
-    """A differentiable stand-in for the arm kinematics: the 'palm' is a nonlinear map of q."""
-    return torch.stack(
-        [q[..., 0] + torch.sin(q[..., 1]), q[..., 2] * q[..., 3], q[..., 4]], -1
-    ), None
+class _ToyFK:
+    """A stand-in for the arm kinematics (:class:`ArmFK`'s two paths): the 'palm' is a nonlinear
+    map of q, differentiable in torch for the fit, in numpy for the latent search."""
+
+    def __call__(self, q):
+        return torch.stack(
+            [q[..., 0] + torch.sin(q[..., 1]), q[..., 2] * q[..., 3], q[..., 4]], -1
+        ), None
+
+    def positions(self, q):
+        q = np.asarray(q, dtype=float)
+        return np.stack([q[..., 0] + np.sin(q[..., 1]), q[..., 2] * q[..., 3], q[..., 4]], -1)
+
+
+toy_fk = _ToyFK()
 
 
 def test_loss_palm_is_zero_on_the_data_and_counts_metres_in_its_scale():

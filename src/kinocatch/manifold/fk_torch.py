@@ -4,6 +4,8 @@ The kinematic chain from the world to a site (the palm) is taken from ``MjModel`
 offsets, body orientations, hinge axes and anchors), so it matches the MJCF by construction; a
 test checks it against ``mj_kinematics`` to 1e-6 m over random joint configurations.  Only the
 arm's hinge joints move; everything else (the base, the hand's fixed mount) is a constant offset.
+:meth:`ArmFK.positions` walks the same chain in numpy, for callers that need no gradient and make
+many small calls (the latent search), where torch's per-operation overhead would dominate.
 """
 
 from __future__ import annotations
@@ -17,6 +19,9 @@ def _quat_to_mat(q: np.ndarray) -> np.ndarray:
     m = np.zeros(9)
     mujoco.mju_quat2Mat(m, np.asarray(q, dtype=float))
     return m.reshape(3, 3)
+
+
+_NUMPY_CONSTANTS = ("offsets", "rots", "anchors", "cross", "cross_sq", "site_pos")
 
 
 class ArmFK(torch.nn.Module):
@@ -62,10 +67,13 @@ class ArmFK(torch.nn.Module):
         K = torch.stack([self._cross_matrix(a) for a in self.axes])
         self.register_buffer("cross", K)
         self.register_buffer("cross_sq", K @ K)
+        self.register_buffer("eye3", torch.eye(3, dtype=f64))
         self.register_buffer("site_pos", torch.tensor(model.site_pos[site_id], dtype=f64))
         self.register_buffer(
             "site_rot", torch.tensor(_quat_to_mat(model.site_quat[site_id]), dtype=f64)
         )
+        # the same constants as numpy arrays, for positions()
+        self._np = {k: getattr(self, k).numpy().copy() for k in _NUMPY_CONSTANTS}
 
     @classmethod
     def palm(cls, ix) -> ArmFK:
@@ -86,8 +94,7 @@ class ArmFK(torch.nn.Module):
     def _axis_rot(self, i: int, angle: torch.Tensor) -> torch.Tensor:
         """Rodrigues rotation about the unit axis of chain body ``i`` by ``angle`` (...)."""
         s, c = torch.sin(angle)[..., None, None], torch.cos(angle)[..., None, None]
-        eye = torch.eye(3, dtype=angle.dtype, device=angle.device)
-        return eye + s * self.cross[i] + (1 - c) * self.cross_sq[i]
+        return self.eye3 + s * self.cross[i] + (1 - c) * self.cross_sq[i]
 
     def forward(self, q: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         q = torch.as_tensor(q, dtype=torch.float64)
@@ -105,3 +112,27 @@ class ArmFK(torch.nn.Module):
                 R = R @ Rj
         p = p + (R @ self.site_pos[:, None])[..., 0]
         return p, R @ self.site_rot
+
+    def positions(self, q: np.ndarray) -> np.ndarray:
+        """The site's position (..., 3) for joint angles ``q`` (..., 7), in numpy (float64).
+
+        The chain of :meth:`forward` without torch: equal to its positions up to the rounding of
+        a different summation order (a few 1e-16 m), and several times faster on the small
+        batches of the latent search.  No gradient.
+        """
+        c = self._np
+        q = np.asarray(q, dtype=np.float64)
+        lead = q.shape[:-1]
+        eye = np.eye(3)
+        R = np.broadcast_to(eye, (*lead, 3, 3))
+        p = np.zeros((*lead, 3))
+        for i, j in enumerate(self.jidx):
+            p = p + R @ c["offsets"][i]
+            R = R @ c["rots"][i]
+            if j >= 0:
+                a = c["anchors"][i]
+                s, co = np.sin(q[..., j])[..., None, None], np.cos(q[..., j])[..., None, None]
+                Rj = eye + s * c["cross"][i] + (1 - co) * c["cross_sq"][i]
+                p = p + (R @ (a - Rj @ a)[..., None])[..., 0]
+                R = R @ Rj
+        return p + R @ c["site_pos"]

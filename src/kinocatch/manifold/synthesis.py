@@ -6,7 +6,8 @@ overhead is larger than the whole network at batch size 1), answers single and b
 rejects NaN/inf and wrong shapes, and flags initial states outside the training distribution
 (Mahalanobis distance of ``x_o0`` beyond ``ood_threshold``).  :meth:`Synthesizer.refine`
 optionally polishes the latent with natural-gradient steps on the interception error
-(differentiable-free: one batched forward over 2d finite-difference points, FK in torch).
+(differentiable-free: one batched forward over 2d finite-difference points, the palm from the
+numpy path of the FK, :meth:`~kinocatch.manifold.fk_torch.ArmFK.positions`).
 """
 
 from __future__ import annotations
@@ -356,7 +357,7 @@ class Synthesizer:
         """Latent refinement z <- z - rho (G(z; c) + lam I)^-1 grad J, one state at a time.
 
         ``J(z) = ||palm(q(t_c)) - (p_obj(t_c) + F(v_obj) target_offset)||^2 + beta * C_dyn
-        + impact_weight * ||v_obj(t_c) - v_palm(t_c)||^2`` with the palm from the torch FK
+        + impact_weight * ||v_obj(t_c) - v_palm(t_c)||^2`` with the palm from the FK's numpy path
         ``fk``, ``p_obj`` / ``v_obj`` the ballistic prediction from ``x0`` and ``F`` the frame
         of :func:`velocity_frame` (``target_offset``: the dataset's mean palm offset from the
         object at t_c in that frame); ``C_dyn`` the squared excess over the velocity limit; the
@@ -423,8 +424,7 @@ class Synthesizer:
         if velocity:
             qd_c = qd[:, self.model.h_pre - 1].astype(np.float64)
             q_c = np.concatenate([q_c, q_c + h * qd_c, q_c - h * qd_c])
-        with torch.no_grad():
-            palms = fk(torch.as_tensor(q_c))[0].numpy()
+        palms = fk.positions(q_c)
         if not velocity:
             return palms, None
         B = len(palms) // 3
