@@ -438,3 +438,34 @@ def test_design_claim_the_policy_catches_the_same_throws_harder():
     for key in ("peak_contact_force_n", "rel_contact_speed_m_s"):
         row = both[key]
         assert row["ci95"][0] > 0 and row["diff"] == pytest.approx(row["policy"] - row["base"])
+
+
+def test_design_claim_a_rerun_from_scratch_trains_the_other_machine_policy_slower():
+    """docs/design.md: the fresh clone's rerun trained the other-machine row's policy bit for
+    bit, more slowly than both earlier runs; train_rl took over 40 min and the stages over an
+    hour; its data are gentler and its `ours` catches less often and softer than the committed
+    one, below the paper's 85.1 %."""
+    res = json.loads((REPO_ROOT / "benchmarks/results/scratch_rerun.json").read_text())
+    other = json.loads((REPO_ROOT / "benchmarks/results/train_rerun.json").read_text())
+    other = other["reruns"]["other_machine"]
+    train = res["rerun"]["train"]
+    for k in (
+        "best_step",
+        "test_success_rate",
+        "test_peak_contact_force_n",
+        "zero_action_test_success_rate",
+        "zero_action_test_peak_contact_force_n",
+        "margin_success_points",
+        "margin_success_points_ci95",
+    ):
+        assert train[k] == other[k], k
+    committed = json.loads((REPO_ROOT / "metrics/train.json").read_text())
+    assert train["env_steps_per_s"] < other["env_steps_per_s"] < committed["env_steps_per_s"]
+    assert res["stage_wall_s"]["train_rl"] > 40 * 60 and res["stages_total_s"] > 60 * 60
+    data = json.loads((REPO_ROOT / "metrics/dataset.json").read_text())
+    key = "median_rel_contact_speed_m_s"
+    assert res["rerun"]["dataset"][key] < data[key]
+    ev = json.loads((REPO_ROOT / "metrics/eval.json").read_text())["methods"]["ours"]
+    ours = res["rerun"]["table1"]["ours"]
+    assert ours["success_rate"] < min(0.851, ev["success_rate"])
+    assert ours["peak_contact_force_n"] < ev["peak_contact_force_n"]
