@@ -25,23 +25,14 @@ import time
 from datetime import UTC, date, datetime
 from pathlib import Path
 
+from train_rerun import KEYS as TRAIN_KEYS
+
 from kinocatch.io import write_json
 from kinocatch.params import REPO_ROOT
 from kinocatch.report.document import STAGES
 from kinocatch.world.fanout import machine_info
 
 OUT = REPO_ROOT / "benchmarks" / "results" / "scratch_rerun.json"
-TRAIN_KEYS = (
-    "best_step",
-    "env_steps_per_s",
-    "train_wall_s",
-    "test_success_rate",
-    "test_peak_contact_force_n",
-    "zero_action_test_success_rate",
-    "zero_action_test_peak_contact_force_n",
-    "margin_success_points",
-    "margin_success_points_ci95",
-)
 DATASET_KEYS = ("n_trajectories", "median_rel_contact_speed_m_s", "median_incoming_speed_m_s")
 METHODS = ("baseline", "ours", "ours_refined")
 METHOD_KEYS = ("success_rate", "peak_contact_force_n", "rel_contact_speed_m_s")

@@ -449,15 +449,7 @@ def test_design_claim_a_rerun_from_scratch_trains_the_other_machine_policy_slowe
     other = json.loads((REPO_ROOT / "benchmarks/results/train_rerun.json").read_text())
     other = other["reruns"]["other_machine"]
     train = res["rerun"]["train"]
-    for k in (
-        "best_step",
-        "test_success_rate",
-        "test_peak_contact_force_n",
-        "zero_action_test_success_rate",
-        "zero_action_test_peak_contact_force_n",
-        "margin_success_points",
-        "margin_success_points_ci95",
-    ):
+    for k in train.keys() - {"env_steps_per_s", "train_wall_s"}:
         assert train[k] == other[k], k
     committed = json.loads((REPO_ROOT / "metrics/train.json").read_text())
     assert train["env_steps_per_s"] < other["env_steps_per_s"] < committed["env_steps_per_s"]
