@@ -29,7 +29,7 @@ from train_rerun import KEYS as TRAIN_KEYS
 
 from kinocatch.io import write_json
 from kinocatch.params import REPO_ROOT
-from kinocatch.report.document import STAGES
+from kinocatch.report.document import stage_durations
 from kinocatch.world.fanout import machine_info
 
 OUT = REPO_ROOT / "benchmarks" / "results" / "scratch_rerun.json"
@@ -73,16 +73,7 @@ def rerun_durations(run_dir: Path) -> dict[str, float]:
     """Wall time of each stage the rerun has run: executed notebooks that papermill started
     after the clone was made (the others are the committed ones, from git)."""
     cloned = datetime.fromtimestamp((run_dir / ".git" / "description").stat().st_mtime, UTC)
-    out = {}
-    for stage, nb in STAGES:
-        p = run_dir / "notebooks" / "executed" / f"{nb}.ipynb"
-        if not p.is_file():  # the stage is running (dvc removed its outputs) or never ran
-            continue
-        meta = json.loads(p.read_text()).get("metadata", {}).get("papermill", {})
-        start = meta.get("start_time")
-        if start and datetime.fromisoformat(start).astimezone(UTC) > cloned:
-            out[stage] = float(meta["duration"])
-    return out
+    return stage_durations(run_dir, started_after=cloned)
 
 
 def summarize(run_dir: Path, repro_wall_s: float | None, note: str | None = None) -> dict:

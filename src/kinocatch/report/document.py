@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import sys
+from datetime import datetime
 from pathlib import Path
 
 from kinocatch.io import write_text
@@ -47,14 +48,20 @@ def _num(v, digits: int = 2) -> str:
     return "-" if v is None else f"{v:.{digits}f}"
 
 
-def stage_durations(root: Path) -> dict[str, float]:
+def stage_durations(root: Path, started_after: datetime | None = None) -> dict[str, float]:
+    """Wall time (s) of each stage's last run, from papermill's record in its executed notebook;
+    with ``started_after`` (timezone-aware), only the runs papermill started after it."""
     out = {}
     for stage, nb in STAGES:
         p = root / "notebooks" / "executed" / f"{nb}.ipynb"
-        if p.is_file():
-            meta = json.loads(p.read_text()).get("metadata", {}).get("papermill", {})
-            if meta.get("duration") is not None:
-                out[stage] = float(meta["duration"])
+        if not p.is_file():  # never run, or running (dvc removed its outputs)
+            continue
+        meta = json.loads(p.read_text()).get("metadata", {}).get("papermill", {})
+        if meta.get("duration") is None:
+            continue
+        start = meta.get("start_time")
+        if started_after is None or (start and datetime.fromisoformat(start) > started_after):
+            out[stage] = float(meta["duration"])
     return out
 
 
