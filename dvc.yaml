@@ -1,6 +1,8 @@
 # The pipeline: each stage is a papermill-executed notebook (python -m kinocatch.notebook runs
 # papermill with kernel python3 into notebooks/executed/).  Profile: KINOCATCH_PROFILE
-# (default: the paper profile of params.yaml; see README "Parameter profiles").
+# (default: the paper profile of params.yaml; see README "Profiles").  Every output is
+# persist: DVC would delete them before a stage runs; instead the runner keeps a copy and puts
+# it back if the stage fails, and a profile other than paper writes under runs/<profile>/.
 plots:
   - success rate (training episodes and validation):
       template: linear
@@ -65,21 +67,29 @@ stages:
     outs:
       - notebooks/executed/00_env_check.ipynb:
           cache: false
+          persist: true
       - figures/object_variants.png:
           cache: false
+          persist: true
       - figures/object_variants.pdf:
           cache: false
+          persist: true
       - figures/throw_statistics.png:
           cache: false
+          persist: true
       - figures/throw_statistics.pdf:
           cache: false
+          persist: true
       - figures/scripted_catch.png:
           cache: false
+          persist: true
       - figures/scripted_catch.pdf:
           cache: false
+          persist: true
     metrics:
       - metrics/env_check.json:
           cache: false
+          persist: true
   train_rl:
     # checkpoints/train_rl/ (git-ignored) is deliberately not an output: DVC leaves it alone,
     # so an interrupted run resumes from it; a fresh clone does not need it
@@ -134,22 +144,109 @@ stages:
     outs:
       - models/policy:
           cache: false
+          persist: true
       - notebooks/executed/01_train_rl.ipynb:
           cache: false
+          persist: true
       - figures/train_curves.png:
           cache: false
+          persist: true
       - figures/train_curves.pdf:
           cache: false
+          persist: true
       - results/train_test_episodes.csv:
           cache: false
+          persist: true
     plots:
       - plots/train/learning_curve.csv:
           cache: false
+          persist: true
       - plots/train/validation.csv:
           cache: false
+          persist: true
     metrics:
       - metrics/train.json:
           cache: false
+          persist: true
+  train_residual:
+    # residual_rl, this artifact's extra baseline (not the paper's): the same notebook, the
+    # train section with train_residual's keys over it; checkpoints/train_residual/ as above
+    cmd: python -m kinocatch.notebook notebooks/01_train_rl.ipynb -p policy residual
+    deps:
+      - src/kinocatch/__init__.py
+      - src/kinocatch/evaluation/__init__.py
+      - src/kinocatch/evaluation/statistics.py
+      - src/kinocatch/io.py
+      - src/kinocatch/learn/__init__.py
+      - src/kinocatch/learn/actions.py
+      - src/kinocatch/learn/envs.py
+      - src/kinocatch/learn/policy.py
+      - src/kinocatch/learn/training.py
+      - src/kinocatch/learn/vec.py
+      - src/kinocatch/notebook.py
+      - src/kinocatch/params/__init__.py
+      - src/kinocatch/params/stages.py
+      - src/kinocatch/params/types.py
+      - src/kinocatch/params/world.py
+      - src/kinocatch/report/__init__.py
+      - src/kinocatch/report/plotting.py
+      - src/kinocatch/world/__init__.py
+      - src/kinocatch/world/assets.py
+      - src/kinocatch/world/env.py
+      - src/kinocatch/world/episodes.py
+      - src/kinocatch/world/fanout.py
+      - src/kinocatch/world/kinematics.py
+      - src/kinocatch/world/metrics.py
+      - src/kinocatch/world/objects.py
+      - src/kinocatch/world/perception.py
+      - src/kinocatch/world/randomization.py
+      - src/kinocatch/world/reward.py
+      - src/kinocatch/world/scene.py
+      - src/kinocatch/world/scripted.py
+      - src/kinocatch/world/substeps.py
+      - src/kinocatch/world/throws.py
+      - notebooks/01_train_rl.ipynb
+      - assets
+    params:
+      - seed
+      - env
+      - objects
+      - throws
+      - randomization
+      - reward
+      - success
+      - scripted
+      - train
+      - train_residual
+      - evaluate.n_bootstrap     # the paired margin over the zero-action base
+      - evaluate.bootstrap_seed
+    outs:
+      - models/residual_policy:
+          cache: false
+          persist: true
+      - notebooks/executed/01_train_residual.ipynb:
+          cache: false
+          persist: true
+      - figures/train_curves_residual.png:
+          cache: false
+          persist: true
+      - figures/train_curves_residual.pdf:
+          cache: false
+          persist: true
+      - results/train_residual_test_episodes.csv:
+          cache: false
+          persist: true
+    plots:
+      - plots/train_residual/learning_curve.csv:
+          cache: false
+          persist: true
+      - plots/train_residual/validation.csv:
+          cache: false
+          persist: true
+    metrics:
+      - metrics/train_residual.json:
+          cache: false
+          persist: true
   build_dataset:
     cmd: python -m kinocatch.notebook notebooks/02_build_dataset.ipynb
     deps:
@@ -188,6 +285,7 @@ stages:
       - notebooks/02_build_dataset.ipynb
       - assets
       - models/policy
+      - models/residual_policy
     params:
       - seed
       - env
@@ -197,26 +295,35 @@ stages:
       - reward
       - success
       - scripted
-      - train.action_mode
+      - train
+      - train_residual
       - dataset
     outs:
       - data/dataset.npz:
           cache: false
+          persist: true
       - data/dataset_card.md:
           cache: false
+          persist: true
       - notebooks/executed/02_build_dataset.ipynb:
           cache: false
+          persist: true
       - figures/dataset_coverage.png:
           cache: false
+          persist: true
       - figures/dataset_coverage.pdf:
           cache: false
+          persist: true
       - figures/dataset_filter.png:
           cache: false
+          persist: true
       - figures/dataset_filter.pdf:
           cache: false
+          persist: true
     metrics:
       - metrics/dataset.json:
           cache: false
+          persist: true
   fit_manifold:
     cmd: python -m kinocatch.notebook notebooks/03_fit_manifold.ipynb
     deps:
@@ -260,32 +367,44 @@ stages:
     outs:
       - models/manifold:
           cache: false
+          persist: true
       - notebooks/executed/03_fit_manifold.ipynb:
           cache: false
+          persist: true
       - figures/manifold_training.png:
           cache: false
+          persist: true
       - figures/manifold_training.pdf:
           cache: false
+          persist: true
       - figures/manifold_latent.png:
           cache: false
+          persist: true
       - figures/manifold_latent.pdf:
           cache: false
+          persist: true
       - figures/manifold_reconstructions.png:
           cache: false
+          persist: true
       - figures/manifold_reconstructions.pdf:
           cache: false
+          persist: true
       - figures/manifold_interpolation.png:
           cache: false
+          persist: true
       - figures/manifold_interpolation.pdf:
           cache: false
+          persist: true
     plots:
       - plots/manifold/history.csv:
           cache: false
+          persist: true
           x: epoch
           y: val_gen
     metrics:
       - metrics/manifold.json:
           cache: false
+          persist: true
   evaluate:
     cmd: python -m kinocatch.notebook notebooks/04_evaluate.ipynb
     deps:
@@ -338,6 +457,7 @@ stages:
       - src/kinocatch/world/throws.py
       - notebooks/04_evaluate.ipynb
       - models/policy
+      - models/residual_policy
       - models/manifold
       - data/dataset.npz
     params:
@@ -350,6 +470,7 @@ stages:
       - success
       - scripted
       - train
+      - train_residual
       - dataset
       - manifold
       - control
@@ -358,33 +479,47 @@ stages:
     outs:
       - notebooks/executed/04_evaluate.ipynb:
           cache: false
+          persist: true
       - results/eval_episodes.csv:
           cache: false
+          persist: true
       - tables/table1.md:
           cache: false
+          persist: true
       - tables/table1.csv:
           cache: false
+          persist: true
       - tables/table1.tex:
           cache: false
+          persist: true
       - tables/per_variant.md:
           cache: false
+          persist: true
       - tables/per_variant.csv:
           cache: false
+          persist: true
       - figures/impact_profiles.png:
           cache: false
+          persist: true
       - figures/catch_baseline.gif:
           cache: false
+          persist: true
       - figures/catch_ours.gif:
           cache: false
+          persist: true
       - figures/impact_profiles.pdf:
           cache: false
+          persist: true
       - figures/catch_sequences.png:
           cache: false
+          persist: true
       - figures/catch_sequences.pdf:
           cache: false
+          persist: true
     metrics:
       - metrics/eval.json:
           cache: false
+          persist: true
   sensitivity:
     cmd: python -m kinocatch.notebook notebooks/05_sensitivity.ipynb
     deps:
@@ -434,6 +569,7 @@ stages:
       - src/kinocatch/world/throws.py
       - notebooks/05_sensitivity.ipynb
       - models/policy
+      - models/residual_policy
       - models/manifold
       - data/dataset.npz
     params:
@@ -446,6 +582,7 @@ stages:
       - success
       - scripted
       - train
+      - train_residual
       - dataset
       - manifold
       - control
@@ -458,15 +595,20 @@ stages:
     outs:
       - notebooks/executed/05_sensitivity.ipynb:
           cache: false
+          persist: true
       - results/sensitivity_runs.csv:
           cache: false
+          persist: true
       - figures/sensitivity.png:
           cache: false
+          persist: true
       - figures/sensitivity.pdf:
           cache: false
+          persist: true
     metrics:
       - metrics/sensitivity.json:
           cache: false
+          persist: true
   report:
     cmd: python -m kinocatch.report
     deps:
@@ -484,6 +626,7 @@ stages:
       - src/kinocatch/report/document.py
       - metrics/env_check.json
       - metrics/train.json
+      - metrics/train_residual.json
       - metrics/dataset.json
       - metrics/manifold.json
       - metrics/eval.json
@@ -493,6 +636,7 @@ stages:
       - tables/table1.md
       - notebooks/executed/00_env_check.ipynb
       - notebooks/executed/01_train_rl.ipynb
+      - notebooks/executed/01_train_residual.ipynb
       - notebooks/executed/02_build_dataset.ipynb
       - notebooks/executed/03_fit_manifold.ipynb
       - notebooks/executed/04_evaluate.ipynb
@@ -500,3 +644,4 @@ stages:
     outs:
       - REPORT.md:
           cache: false
+          persist: true

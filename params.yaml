@@ -151,8 +151,8 @@ env_check:
   seed: 12345
 
 train:                       # train_rl stage (SPEC 4): PPO, MlpPolicy, VecNormalize
-  action_mode: residual      # joint | cartesian | residual (see README design decisions)
-  total_timesteps: 1000000
+  action_mode: joint         # the direct policy: joint | cartesian (benchmarks/direct_trials.py); residual: train_residual
+  total_timesteps: 1200000
   n_envs: 8
   vec_env: block              # one process per core, each stepping a block of the envs (docs/design.md)
   vec_local_envs: 4           #   this many of them stepped by the trainer's own process, one worker fewer
@@ -172,7 +172,7 @@ train:                       # train_rl stage (SPEC 4): PPO, MlpPolicy, VecNorma
   norm_reward: true
   clip_obs: 10.0
   checkpoint_every: 50000
-  eval_every: 50000
+  eval_every: 100000
   n_val_throws: 150           # best checkpoint by these (seed val_seed, never the test throws)
   select_by: score            # keep the checkpoint by the validation score (success: plain success)
   val_seed: 777
@@ -186,8 +186,15 @@ train:                       # train_rl stage (SPEC 4): PPO, MlpPolicy, VecNorma
   residual_give_m_s: 1.0     # 9th action: palm speed of the give, +-1 m/s around the base's
   replan_steps: [3, 6, 10, 15, 20, 25]
   residual_fit_obs: true     # the policy also sees the base's launch fit (benchmarks/fit_features.py)
+  fit_obs: true              # joint / cartesian: the policy sees the readings' launch fit (phi_k)
+
+train_residual:              # train_residual stage: residual_rl, the train section with these keys changed
+  total_timesteps: 1000000
+  eval_every: 50000
+  fit_obs: false
 
 dataset:                     # build_dataset stage (SPEC 5)
+  teacher: direct            # direct: train_rl's policy (the paper's); residual: train_residual's
   n_throws: 5000             # enough left after the impact-aware filter (benchmarks/filter_sweep.py)
   seed: 31337
   horizon_pre: 35            # samples over [0, t_c]
@@ -283,7 +290,7 @@ evaluate:                    # evaluate stage (SPEC 8): Table I on the test thro
     nearest: [0, 8]
     promp: [0, 8, 16, 24]
     online_opt: [12]          # one IPOPT solve after a 12-step window
-  methods: [baseline, ours, ours_refined, ours_stiff, ours_no_geo, ours_replan, ours_corrected,
+  methods: [baseline, residual_rl, ours, ours_refined, ours_stiff, ours_no_geo, ours_replan, ours_corrected,
             ours_replan_corrected, nearest, promp, online_opt]
   n_test_throws: 300         # the same seeded test throws as train.test_seed (never trained on)
   test_seed: 2024

@@ -19,6 +19,9 @@ train:
   eval_every: 512
   n_val_throws: 2
   n_test_throws: 4
+train_residual:
+  total_timesteps: 1024
+  eval_every: 512
 dataset:
   n_throws: 12
   filter:

@@ -94,11 +94,14 @@ def test_dvc_repro_ci_profile(tmp_path):
     # --force: the committed dvc.lock describes the paper-profile run; the profile comes from
     # the environment, which DVC does not track
     _run(["dvc", "repro", "--force"], work, env)
+    # the ci run wrote under runs/ci/: not one tracked file changed (the paper results stay)
+    assert _run(git + ["status", "--porcelain", "--untracked-files=no"], work, env) == ""
+    ci = work / "runs" / "ci"
 
     stages = yaml.safe_load((work / "dvc.yaml").read_text())["stages"]
     for name, st in stages.items():
         for entry in st.get("outs", []) + st.get("metrics", []) + st.get("plots", []):
-            path = work / (next(iter(entry)) if isinstance(entry, dict) else entry)
+            path = ci / (next(iter(entry)) if isinstance(entry, dict) else entry)
             assert path.exists() and path.stat().st_size > 0, f"{name}: {path} missing"
             if path.suffix == ".png":
                 assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
@@ -108,26 +111,26 @@ def test_dvc_repro_ci_profile(tmp_path):
                 nb = json.loads(path.read_text())
                 assert any(c.get("outputs") for c in nb["cells"] if c["cell_type"] == "code")
     for rel, keys in REQUIRED_METRICS.items():
-        m = json.loads((work / rel).read_text())
+        m = json.loads((ci / rel).read_text())
         assert m["profile"] == "ci"
         for k in keys:
             assert k in m, f"{rel}: missing {k}"
     assert (
         0.0
-        <= json.loads((work / "metrics/env_check.json").read_text())["scripted_success_rate"]
+        <= json.loads((ci / "metrics/env_check.json").read_text())["scripted_success_rate"]
         <= 1.0
     )
-    ev = json.loads((work / "metrics/eval.json").read_text())["methods"]
+    ev = json.loads((ci / "metrics/eval.json").read_text())["methods"]
     for name, r in ev.items():
         for k in EVAL_KEYS:
             assert k in r and f"{k}_ci95" in r, f"eval.json {name}: missing {k}"
-    sens = json.loads((work / "metrics/sensitivity.json").read_text())
+    sens = json.loads((ci / "metrics/sensitivity.json").read_text())
     for summary in (sens, sens["transient"]):  # the persistent and the transient analysis
         assert summary["levels"] == sens["levels"]
         assert set(summary["methods"]) == set(sens["methods"])
         for r in summary["methods"].values():
             assert len(r["success_mean"]) == len(r["success_std"]) == len(sens["levels"])
-    report = (work / "REPORT.md").read_text()
+    report = (ci / "REPORT.md").read_text()
     assert "## The paper's claims" in report and "second sensitivity analysis" in report
     # the command-line entry point on the ci artifacts, with a video
     cli = _run(

@@ -7,15 +7,17 @@ Examples::
         --video catch.gif
     python -m kinocatch --help
 
-It uses the committed artifacts (``models/policy``, ``models/manifold``, ``data/dataset.npz``)
-of the chosen profile; run ``dvc repro`` first on a fresh profile.  Every argument is checked
-before anything is loaded or simulated: a bad one ends the command with one line on stderr and
-exit code 2.
+It uses the artifacts (``models/policy``, ``models/residual_policy``, ``models/manifold``,
+``data/dataset.npz``) of the chosen profile: the committed ones for ``paper``, those under
+``runs/<profile>/`` for any other (run ``dvc repro`` with that profile first).  Every argument
+is checked before anything is loaded or simulated: a bad one ends the command with one line on
+stderr and exit code 2.
 """
 
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import json
 import math
 import os
@@ -43,7 +45,7 @@ def method_names() -> list[str]:
     """Every method the command can run (Table I's, without loading anything)."""
     from kinocatch.params import PLANNING_METHODS
 
-    return ["baseline", *PLANNING_METHODS]
+    return ["baseline", "residual_rl", *PLANNING_METHODS]
 
 
 def profile_names() -> list[str]:
@@ -109,8 +111,14 @@ def parse_args(argv: list[str] | None = None) -> tuple[argparse.Namespace, objec
         ap.error(f"--seed must be >= 0, got {args.seed}")
     if args.x0 is not None and not all(math.isfinite(v) for v in args.x0):
         ap.error(f"--x0 must be 6 finite numbers, got {' '.join(map(str, args.x0))}")
-    if args.video is not None and Path(args.video).suffix not in VIDEO_SUFFIXES:
-        ap.error(f"--video must end in .gif or .mp4, got {args.video!r}")
+    if args.video is not None:
+        video = Path(args.video)
+        if video.suffix not in VIDEO_SUFFIXES:
+            ap.error(f"--video must end in .gif or .mp4, got {args.video!r}")
+        if not video.parent.resolve().is_dir():
+            ap.error(f"--video: folder {str(video.parent)!r} does not exist")
+        if video.suffix == ".mp4" and importlib.util.find_spec("imageio_ffmpeg") is None:
+            ap.error("--video .mp4 needs the imageio-ffmpeg package (make setup installs it)")
     if args.fps <= 0:
         ap.error(f"--fps must be > 0, got {args.fps}")
     profile = args.profile or os.environ.get("KINOCATCH_PROFILE") or None
@@ -120,11 +128,27 @@ def parse_args(argv: list[str] | None = None) -> tuple[argparse.Namespace, objec
     try:
         params = load_params(profile=profile)
     except ParamsError as err:
-        ap.error(str(err).splitlines()[0])
+        ap.error(str(err))
     variants = variant_names(params)
     if args.variant is not None and args.variant not in variants:
         ap.error(f"unknown --variant {args.variant!r}; known: {', '.join(variants)}")
+    from kinocatch.artifacts import check_inputs
+    from kinocatch.params import artifact_root
+
+    try:  # the artifacts the method reads, whole and of the right kind
+        check_inputs("cli", params, artifact_root(params.profile), method_inputs(args.method))
+    except (FileNotFoundError, ValueError) as err:
+        ap.error(str(err))
     return args, params
+
+
+def method_inputs(method: str) -> tuple[str, ...]:
+    """The artifacts (:data:`kinocatch.artifacts.ARTIFACTS`) the command reads for ``method``."""
+    if method == "baseline":
+        return ("dataset", "policy")
+    if method == "residual_rl":
+        return ("dataset", "residual_policy")
+    return ("dataset", "manifold_no_geo" if method == "ours_no_geo" else "manifold")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -133,11 +157,12 @@ def main(argv: list[str] | None = None) -> int:
 
     from kinocatch.manifold import dataset as kd
     from kinocatch.methods.registry import build_methods
-    from kinocatch.params import REPO_ROOT
+    from kinocatch.params import artifact_root
     from kinocatch.world.episodes import run_episodes
 
-    ds = kd.load(REPO_ROOT / "data" / "dataset.npz")
-    method = build_methods(params, REPO_ROOT, ds, [args.method])[args.method]
+    root = artifact_root(params.profile)
+    ds = kd.load(root / "data" / "dataset.npz")
+    method = build_methods(params, root, ds, [args.method])[args.method]
     env = method.make_env(
         params, randomize=not args.no_randomization, render_mode="rgb_array" if args.video else None
     )

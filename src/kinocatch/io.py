@@ -11,9 +11,20 @@ from typing import Any
 import numpy as np
 
 
+def file_mode() -> int:
+    """The mode a new file gets from ``open()``: 0o666 less the process's umask (0o644 at the
+    usual umask 022)."""
+    mask = os.umask(0)
+    os.umask(mask)
+    return 0o666 & ~mask
+
+
 def _tmp_path(path: Path) -> Path:
+    """A fresh temporary file beside ``path``, with an ordinary file's mode (``mkstemp``
+    creates it 0600, which the rename would carry over to the artifact)."""
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=path.suffix, dir=path.parent)
+    os.fchmod(fd, file_mode())
     os.close(fd)
     return Path(tmp)
 

@@ -4,27 +4,42 @@ In a notebook::
 
     P, ROOT = setup(profile)      # chdir to the repo root, headless GL, torch threads, params
 
+``ROOT`` is the profile's artifact root (:func:`kinocatch.params.artifact_root`): the
+repository itself for the ``paper`` profile, ``runs/<profile>/`` for any other, so a ``ci``
+run never touches the committed paper results.
+
 From the command line (what ``dvc.yaml`` runs)::
 
     python -m kinocatch.notebook notebooks/00_env_check.ipynb
 
-executes the notebook with papermill (kernel ``python3``) into ``notebooks/executed/`` and
-never over the source.  The parameter profile comes from ``KINOCATCH_PROFILE`` (default: the
-``paper`` profile of ``params.yaml``); papermill ``-p`` values given after the notebook path
-(``-p profile ci``) override the notebook's parameters cell.
+validates the parameters (a bad ``params.yaml`` ends here, with one line naming the dotted key
+and exit code 2), checks the artifacts the stage reads, keeps a copy of the outputs the stage
+declares in ``dvc.yaml``, executes the notebook with papermill (kernel ``python3``) into
+``<ROOT>/notebooks/executed/`` and never over the source.  If the notebook fails or is
+interrupted, the outputs are put back as they were, the executed notebook with its traceback is
+kept in ``runs/failed/`` and the reason is one line on stderr (exit code 1).  The profile comes
+from ``KINOCATCH_PROFILE`` (default: the ``paper`` profile of ``params.yaml``); papermill ``-p``
+values given after the notebook path (``-p profile ci``) override the notebook's parameters cell.
 """
 
 from __future__ import annotations
 
 import os
+import shutil
 import sys
 from pathlib import Path
 
-from kinocatch.params import REPO_ROOT, Params, load_params
+import yaml
+
+from kinocatch.artifacts import check_inputs
+from kinocatch.params import REPO_ROOT, RUNS_DIR, Params, ParamsError, artifact_root, load_params
 
 
 def setup(profile: str | None = None, torch_threads: int | None = None) -> tuple[Params, Path]:
-    """Prepare a notebook kernel: repo-root cwd, ``MUJOCO_GL=egl``, torch threads, params."""
+    """Prepare a notebook kernel: repo-root cwd, ``MUJOCO_GL=egl``, torch threads, params.
+
+    Returns the params and the profile's artifact root.
+    """
     os.environ.setdefault("MUJOCO_GL", "egl")
     os.chdir(REPO_ROOT)
     try:
@@ -37,24 +52,187 @@ def setup(profile: str | None = None, torch_threads: int | None = None) -> tuple
 
     if "ipykernel" not in sys.modules:
         matplotlib.use("Agg")
-    return load_params(profile=profile), REPO_ROOT
+    params = load_params(profile=profile)
+    return params, artifact_root(params.profile)
 
 
-def run(notebook: str, extra: list[str]) -> None:
-    import papermill as pm
+# --------------------------------------------------------------------------------------------
+# the stage's outputs, kept while it runs
+# --------------------------------------------------------------------------------------------
+def stage_of(
+    notebook: str | Path,
+    params: dict[str, str] | None = None,
+    dvc_file: Path = REPO_ROOT / "dvc.yaml",
+) -> tuple[str, dict]:
+    """The ``dvc.yaml`` stage whose command runs ``notebook`` with these papermill ``params``
+    (``profile`` aside): (name, stage dict)."""
+    rel = Path(notebook).as_posix()
+    want = {k: v for k, v in (params or {}).items() if k != "profile"}
+    stages = yaml.safe_load(dvc_file.read_text())["stages"]
+    for name, st in stages.items():
+        words = str(st.get("cmd", "")).split()
+        if rel in words:
+            given = words[words.index(rel) + 1 :]
+            if dict(zip(given[1::3], given[2::3], strict=True)) == want:
+                return name, st
+    raise KeyError(f"no stage of {dvc_file.name} runs {rel} with parameters {want}")
 
-    src = REPO_ROOT / notebook
-    if not src.exists():
-        raise FileNotFoundError(f"notebook not found: {src}")
-    out = REPO_ROOT / "notebooks" / "executed" / src.name
-    out.parent.mkdir(parents=True, exist_ok=True)
+
+def _paths(entries: list) -> list[str]:
+    return [next(iter(e)) if isinstance(e, dict) else str(e) for e in entries or []]
+
+
+def stage_outputs(stage: dict) -> list[str]:
+    """Every path a stage declares as an output (outs, metrics, plots), repo-relative."""
+    return [p for k in ("outs", "metrics", "plots") for p in _paths(stage.get(k))]
+
+
+class OutputGuard:
+    """Keeps a copy of a stage's outputs under ``root`` and puts it back if the stage fails.
+
+    The copy lives in ``runs/.backup/<profile>/<stage>/``; a copy left there by a run that was
+    killed outright (no chance to clean up) is restored when the next run of the stage starts.
+    """
+
+    def __init__(self, root: Path, outputs: list[str], backup: Path):
+        self.root, self.outputs, self.backup = Path(root), list(outputs), Path(backup)
+
+    def _copy(self, src: Path, dst: Path) -> None:
+        dst.parent.mkdir(parents=True, exist_ok=True)
+        if src.is_dir():
+            shutil.copytree(src, dst, symlinks=True)
+        else:
+            shutil.copy2(src, dst)
+
+    def _remove(self, path: Path) -> None:
+        if path.is_dir() and not path.is_symlink():
+            shutil.rmtree(path)
+        elif path.exists() or path.is_symlink():
+            path.unlink()
+
+    def keep(self) -> None:
+        """Copy the outputs that exist now (restoring a killed run's copy first)."""
+        if (self.backup / ".complete").exists():
+            self.restore()
+        shutil.rmtree(self.backup, ignore_errors=True)
+        self.backup.mkdir(parents=True)
+        for rel in self.outputs:
+            if (self.root / rel).exists():
+                self._copy(self.root / rel, self.backup / "files" / rel)
+        (self.backup / ".complete").write_text("\n".join(self.outputs) + "\n")
+
+    def restore(self) -> None:
+        """Put every output back as it was kept (outputs that did not exist are removed)."""
+        listed = (self.backup / ".complete").read_text().split()
+        for rel in listed:
+            kept, target = self.backup / "files" / rel, self.root / rel
+            self._remove(target)
+            if kept.exists():
+                self._copy(kept, target)
+        self.discard()
+
+    def discard(self) -> None:
+        shutil.rmtree(self.backup, ignore_errors=True)
+
+
+# --------------------------------------------------------------------------------------------
+# the runner
+# --------------------------------------------------------------------------------------------
+def _fail(msg: str, code: int) -> SystemExit:
+    print(f"kinocatch: error: {msg}", file=sys.stderr)
+    return SystemExit(code)
+
+
+def _parse(extra: list[str]) -> dict[str, str]:
     params = {}
     it = iter(extra)
     for flag in it:
         if flag not in ("-p", "--parameters"):
-            raise SystemExit(f"unexpected argument {flag!r}; use -p NAME VALUE")
-        name, value = next(it), next(it)
+            raise _fail(f"unexpected argument {flag!r}; use -p NAME VALUE", 2)
+        try:
+            name, value = next(it), next(it)
+        except StopIteration:
+            raise _fail(f"{flag} needs a NAME and a VALUE", 2) from None
         params[name] = value
+    return params
+
+
+def _dotted(d: dict, prefix: str = "") -> dict[str, object]:
+    out = {}
+    for k, v in d.items():
+        if isinstance(v, dict) and v:
+            out |= _dotted(v, f"{prefix}{k}.")
+        else:
+            out[f"{prefix}{k}"] = v
+    return out
+
+
+def _undo_bad_override(message: str) -> str:
+    """Under ``dvc exp run -S``, put back a ``params.yaml`` that only the rejected keys changed.
+
+    DVC writes ``-S`` values into ``params.yaml`` before the stage runs and leaves them there
+    when it fails.  If every key that differs from the experiment's baseline commit is named in
+    the validation error, the baseline's file is written back byte for byte (comments kept);
+    any other edit of the user's is left alone.  Returns a note for the error line.
+    """
+    import subprocess
+
+    rev = os.environ.get("DVC_EXP_BASELINE_REV")
+    path = REPO_ROOT / "params.yaml"
+    if not rev:
+        return ""
+    try:
+        base = subprocess.run(
+            ["git", "show", f"{rev}:params.yaml"],
+            cwd=REPO_ROOT,
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout
+        now, then = _dotted(yaml.safe_load(path.read_text())), _dotted(yaml.safe_load(base))
+    except (OSError, subprocess.CalledProcessError, yaml.YAMLError):
+        return ""
+    changed = {k for k in now.keys() | then.keys() if now.get(k) != then.get(k)}
+    if not changed or not all(k in message for k in changed):
+        return ""
+    tmp = path.with_name(".params.yaml.tmp")
+    tmp.write_text(base)
+    os.replace(tmp, path)
+    return f" (params.yaml put back as it was: {', '.join(sorted(changed))})"
+
+
+def _one_line(err: BaseException) -> str:
+    ename = getattr(err, "ename", None) or type(err).__name__
+    evalue = str(getattr(err, "evalue", None) or err).strip().splitlines()
+    return f"{ename}: {evalue[-1] if evalue else ''}".strip()
+
+
+def run(notebook: str, extra: list[str]) -> None:
+    """Execute one pipeline notebook (see the module docstring)."""
+    import papermill as pm
+
+    src = REPO_ROOT / notebook
+    if not src.is_file():
+        raise _fail(f"notebook not found: {src}", 2)
+    params = _parse(extra)
+    try:
+        P = load_params(profile=params.get("profile"))
+    except ParamsError as err:
+        raise _fail(str(err) + _undo_bad_override(str(err)), 2) from None
+    try:
+        stage, st = stage_of(src.relative_to(REPO_ROOT), params)
+    except (KeyError, ValueError) as err:
+        raise _fail(str(err.args[0]), 2) from None
+    root = artifact_root(P.profile)
+    try:
+        check_inputs(stage, P, root)
+    except (FileNotFoundError, ValueError) as err:
+        raise _fail(str(err), 2) from None
+    guard = OutputGuard(root, stage_outputs(st), RUNS_DIR / ".backup" / P.profile / stage)
+    guard.keep()
+    # named by the stage: one notebook may run as two stages (01 as train_rl and train_residual)
+    out = root / "notebooks" / "executed" / f"{src.stem.split('_')[0]}_{stage}.ipynb"
+    out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_name(f".{out.name}.tmp.ipynb")
     try:
         pm.execute_notebook(
@@ -67,6 +245,17 @@ def run(notebook: str, extra: list[str]) -> None:
             log_output=True,
         )
         os.replace(tmp, out)
+        guard.discard()
+    except (Exception, KeyboardInterrupt) as err:
+        guard.restore()
+        failed, where = RUNS_DIR / "failed" / out.name, ""
+        if tmp.exists():
+            failed.parent.mkdir(parents=True, exist_ok=True)
+            os.replace(tmp, failed)
+            where = f"; traceback in {failed}"
+        raise _fail(
+            f"stage {stage} failed ({_one_line(err)}); its outputs are as they were{where}", 1
+        ) from None
     finally:
         tmp.unlink(missing_ok=True)
 
@@ -74,7 +263,7 @@ def run(notebook: str, extra: list[str]) -> None:
 def main(argv: list[str] | None = None) -> None:
     argv = list(sys.argv[1:] if argv is None else argv)
     if not argv:
-        raise SystemExit("usage: python -m kinocatch.notebook NOTEBOOK [-p NAME VALUE ...]")
+        raise _fail("usage: python -m kinocatch.notebook NOTEBOOK [-p NAME VALUE ...]", 2)
     run(argv[0], argv[1:])
 
 

@@ -21,6 +21,10 @@ alternatives are compared on a short training budget (docs/design.md):
   latest reading, and the fit's closest approach relative to the palm with its time to go
   (:data:`N_FIT_FEATURES` more observation entries).
 
+With ``fit_obs`` the direct modes (``joint``, ``cartesian``) see the same launch-fit features
+(:class:`LaunchFitObservation`): a least-squares ballistic fit of the perceived object readings
+is observation (SPEC 4's interception geometry), not a planner; nothing scripted acts.
+
 Whatever the mode, the environment records joint-space ``q`` and ``qdot``.
 """
 
@@ -41,6 +45,46 @@ from kinocatch.world.throws import ballistic_state, fit_launch_state
 ACTION_MODES = ("joint", "cartesian", "residual")
 
 N_FIT_FEATURES = 10  # fit now - reading (6), fitted closest approach - palm (3), time to go
+
+
+def fit_features(base: CatchEnv, x0: np.ndarray, last_reading: np.ndarray) -> np.ndarray:
+    """The :data:`N_FIT_FEATURES` launch-fit features: the fitted object state now minus the
+    latest reading, the fit's closest approach relative to the palm, and its time to go."""
+    now = ballistic_state(x0, base.data.time, base.g)
+    palm, _ = base.palm_pose()
+    pred, ttg = base.perception.approach(now, palm)
+    return np.concatenate([now - last_reading, pred - palm, [ttg]])
+
+
+def _extended_space(space: spaces.Box) -> spaces.Box:
+    inf = np.full(N_FIT_FEATURES, np.inf, dtype=np.float32)
+    return spaces.Box(
+        np.concatenate([space.low, -inf]), np.concatenate([space.high, inf]), dtype=np.float32
+    )
+
+
+class LaunchFitObservation(gym.Wrapper):
+    """Appends the launch-fit features of every object reading so far to the observation."""
+
+    def __init__(self, env: gym.Env):
+        super().__init__(env)
+        self.observation_space = _extended_space(env.observation_space)
+
+    def _observe(self, obs: np.ndarray) -> np.ndarray:
+        base: CatchEnv = self.env.unwrapped
+        self._t.append(base.data.time)
+        self._obs.append(obs[:6].astype(float))
+        x0 = fit_launch_state(np.asarray(self._t), np.asarray(self._obs), base.g)
+        return np.concatenate([obs, fit_features(base, x0, self._obs[-1])]).astype(np.float32)
+
+    def reset(self, **kwargs) -> tuple[np.ndarray, dict[str, Any]]:
+        obs, info = self.env.reset(**kwargs)
+        self._t, self._obs = [], []
+        return self._observe(obs), info
+
+    def step(self, action):
+        obs, r, term, trunc, info = self.env.step(action)
+        return self._observe(obs), r, term, trunc, info
 
 
 class CartesianAction(gym.ActionWrapper):
@@ -113,10 +157,7 @@ class ResidualScripted(gym.Wrapper):
         self.action_space = spaces.Box(-1.0, 1.0, shape=(self.layout.size,), dtype=np.float32)
         self.fit_obs = fit_obs
         if fit_obs:
-            inf = np.full(N_FIT_FEATURES, np.inf, dtype=np.float32)
-            lo = np.concatenate([env.observation_space.low, -inf])
-            hi = np.concatenate([env.observation_space.high, inf])
-            self.observation_space = spaces.Box(lo, hi, dtype=np.float32)
+            self.observation_space = _extended_space(env.observation_space)
 
     def _fit(self) -> np.ndarray:
         """Launch-state fit of the readings so far (computed once per control step)."""
@@ -132,11 +173,7 @@ class ResidualScripted(gym.Wrapper):
     def _observe(self, obs: np.ndarray) -> np.ndarray:
         if not self.fit_obs:
             return obs
-        base: CatchEnv = self.env.unwrapped
-        now = ballistic_state(self._fit(), base.data.time, base.g)
-        palm, _ = base.palm_pose()
-        pred, ttg = base.perception.approach(now, palm)
-        extra = np.concatenate([now - self._obs[-1], pred - palm, [ttg]])
+        extra = fit_features(self.env.unwrapped, self._fit(), self._obs[-1])
         return np.concatenate([obs, extra]).astype(np.float32)
 
     def reset(self, **kwargs) -> tuple[np.ndarray, dict[str, Any]]:
@@ -184,8 +221,9 @@ class ResidualScripted(gym.Wrapper):
 def wrap_action_mode(env: CatchEnv, mode: str, cfg) -> gym.Env:
     """Wrap ``env`` for action ``mode`` (one of :data:`ACTION_MODES`); ``cfg``: TrainParams."""
     if mode == "joint":
-        return env
+        return LaunchFitObservation(env) if cfg.fit_obs else env
     if mode == "cartesian":
+        env = LaunchFitObservation(env) if cfg.fit_obs else env
         return CartesianAction(env, cfg.cartesian_lin_m_s, cfg.cartesian_ang_rad_s, cfg.dls_damping)
     if mode == "residual":
         return ResidualScripted(

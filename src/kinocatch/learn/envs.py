@@ -37,13 +37,16 @@ def train_config_hash(params: Params) -> str:
     dump["train"].pop("vec_env")
     dump["train"].pop("vec_local_envs")
     blob = json.dumps(dump, sort_keys=True, default=str)
-    if params.train.action_mode == "residual":
-        blob += json.dumps(params.scripted.model_dump(), sort_keys=True)
-    # the code of the action interface and of the scripted base shapes training too
+    # the code of the action interface shapes training too, and the scripted base's in
+    # residual mode (the direct modes never run it)
     from kinocatch.learn import actions  # noqa: PLC0415
     from kinocatch.world import scripted
 
-    for mod in (actions, scripted):
+    mods = [actions]
+    if params.train.action_mode == "residual":
+        blob += json.dumps(params.scripted.model_dump(), sort_keys=True)
+        mods.append(scripted)
+    for mod in mods:
         blob += hashlib.sha256(Path(mod.__file__).read_bytes()).hexdigest()
     return hashlib.sha256(blob.encode()).hexdigest()[:16]
 

@@ -86,6 +86,8 @@ class PolicyMethod:
         return cls(model, vecnorm, params, recipe=Recipe(cls.load, (str(d.resolve()), params)))
 
     def make_env(self, params: Params, randomize: bool = True, render_mode: str | None = None):
+        # the policy's own action interface (a residual policy beside a direct one)
+        params = params.model_copy(update={"train": self.params.train})
         return make_env(params, randomize=randomize, render_mode=render_mode)
 
     def reset(self, env, obs: np.ndarray, info: dict) -> None:

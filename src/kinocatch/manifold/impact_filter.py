@@ -131,14 +131,33 @@ def kept_speeds(episodes: pd.DataFrame, result: FilterResult) -> tuple[float, fl
     )
 
 
-def check_enough(result: FilterResult, cfg: DatasetFilterParams) -> None:
-    """Raise when the filter leaves fewer trajectories than ``cfg.min_trajectories``."""
+def rollouts_needed(n_kept: int, n_rollouts: int, wanted: int) -> int | None:
+    """Rollouts that would keep ``wanted`` trajectories at the rate seen (None: none kept)."""
+    if n_kept <= 0:
+        return None
+    return int(np.ceil(wanted * n_rollouts / n_kept))
+
+
+def check_enough(
+    result: FilterResult, cfg: DatasetFilterParams, n_rollouts: int | None = None
+) -> None:
+    """Raise (one line) when the filter leaves fewer trajectories than ``cfg.min_trajectories``,
+    with the number of rollouts (``dataset.n_throws``) that would keep enough at this rate."""
     if result.n_kept < cfg.min_trajectories:
+        need = (
+            None
+            if n_rollouts is None
+            else rollouts_needed(result.n_kept, n_rollouts, cfg.min_trajectories)
+        )
+        hint = (
+            "roll out more throws (dataset.n_throws)"
+            if need is None
+            else f"it would take about {need} rollouts (dataset.n_throws; now {n_rollouts})"
+        )
         raise ValueError(
             f"the dataset filter keeps {result.n_kept} of {result.n_success} successful episodes, "
-            f"fewer than dataset.filter.min_trajectories = {cfg.min_trajectories}: loosen "
-            f"dataset.filter (removed: {result.removed}) or roll out more throws "
-            "(dataset.n_throws)"
+            f"fewer than dataset.filter.min_trajectories = {cfg.min_trajectories}: {hint}, or "
+            f"loosen dataset.filter (removed: {result.removed})"
         )
 
 

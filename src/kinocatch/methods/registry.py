@@ -6,7 +6,10 @@ the noisy, delayed object observations ``obs[:6]``, from which the planning meth
 launch state at their query steps (``evaluate.plan_steps``), and the policy its features.  To
 add a method, write such a class and put it in :data:`METHOD_BUILDERS`.
 
-* ``baseline``: the RL policy executed directly (:class:`kinocatch.learn.policy.PolicyMethod`);
+* ``baseline``: the direct RL policy executed directly, the paper's baseline
+  (:class:`kinocatch.learn.policy.PolicyMethod` on ``models/policy``);
+* ``residual_rl``: the residual policy over a scripted interceptor (``models/residual_policy``),
+  this artifact's stronger baseline, not the paper's;
 * ``ours``, ``ours_no_geo``, ``ours_stiff``, ``ours_refined``, ``ours_replan``,
   ``ours_corrected``, ``ours_replan_corrected``, ``nearest``, ``promp``: a reference from a
   planner + the compliant controller (:class:`ReferenceMethod`);
@@ -33,7 +36,7 @@ from kinocatch.manifold.model import ManifoldModel
 from kinocatch.manifold.synthesis import Synthesizer
 from kinocatch.methods.baselines import ConditionalProMP, NearestTrajectory
 from kinocatch.methods.online_opt import OnlineOptPlanner
-from kinocatch.params import Params
+from kinocatch.params import Params, policy_params
 from kinocatch.params.stages import is_schedule
 from kinocatch.world.assets import SceneIndex
 from kinocatch.world.control import CompliantController
@@ -232,10 +235,11 @@ class _BuildContext:
 
 # name -> builder(ctx) of every method; add a method here (and, if it plans from a launch-state
 # estimate, to params.PLANNING_METHODS, which a test keeps equal to this minus "baseline")
-def _policy(ctx: _BuildContext):
+def _policy(ctx: _BuildContext, policy: str = "direct"):
     from kinocatch.learn.policy import PolicyMethod  # noqa: PLC0415
 
-    return PolicyMethod.load(ctx.root / "models" / "policy", ctx.params)
+    folder = "policy" if policy == "direct" else "residual_policy"
+    return PolicyMethod.load(ctx.root / "models" / folder, policy_params(ctx.params, policy))
 
 
 def _online_opt(ctx: _BuildContext):
@@ -283,7 +287,8 @@ def _promp(ctx: _BuildContext):
 
 
 METHOD_BUILDERS: dict[str, Callable[[_BuildContext], object]] = {
-    "baseline": _policy,
+    "baseline": _policy,  # the direct policy executed directly: the paper's baseline
+    "residual_rl": lambda ctx: _policy(ctx, "residual"),  # this artifact's stronger baseline
     "ours": lambda ctx: ReferenceMethod("ours", ctx.params, ctx.synth("ours")),
     "ours_refined": _refined,
     "ours_stiff": lambda ctx: ReferenceMethod(

@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Any
 
 import yaml
-from pydantic import ValidationError
+from pydantic import ValidationError, field_validator, model_validator
 
 from kinocatch.params.stages import (
     PLANNING_METHODS,
@@ -55,11 +55,27 @@ from kinocatch.params.world import (
 
 REPO_ROOT = Path(__file__).resolve().parents[3]
 PROFILE_ENV = "KINOCATCH_PROFILE"
+RUNS_DIR = REPO_ROOT / "runs"  # git-ignored: the artifacts of every profile but paper
+
+
+def artifact_root(profile: str) -> Path:
+    """Where a profile's stages read and write their artifacts.
+
+    The ``paper`` profile owns the committed results at the repository root; every other
+    profile (``ci``, a user's own) gets ``runs/<profile>/`` with the same layout, so a small
+    run never overwrites the paper's figures, models or metrics.
+    """
+    return REPO_ROOT if profile == "paper" else RUNS_DIR / profile
+
 
 __all__ = [
     "PLANNING_METHODS",
     "PROFILE_ENV",
+    "POLICIES",
     "REPO_ROOT",
+    "RUNS_DIR",
+    "policy_params",
+    "artifact_root",
     "ArmParams",
     "Box3",
     "ComputeParams",
@@ -114,6 +130,42 @@ class Params(_Strict):
     evaluate: EvaluateParams
     sensitivity: SensitivityParams
     compute: ComputeParams = ComputeParams()
+    # the residual policy (residual_rl, this artifact's extra baseline): train_residual trains
+    # it with the train section's settings and these keys changed (action_mode is residual)
+    train_residual: dict[str, Any] = {}
+
+    @field_validator("train_residual")
+    @classmethod
+    def _known_train_keys(cls, v: dict[str, Any]) -> dict[str, Any]:
+        unknown = sorted(set(v) - set(TrainParams.model_fields))
+        if unknown:
+            raise ValueError(f"unknown train key(s) {unknown}")
+        if v.get("action_mode", "residual") != "residual":
+            raise ValueError("action_mode of the residual policy must be 'residual'")
+        return v
+
+    @model_validator(mode="after")
+    def _residual_settings_valid(self):
+        TrainParams.model_validate(self._residual_train())
+        return self
+
+    def _residual_train(self) -> dict[str, Any]:
+        return {**self.train.model_dump(), **self.train_residual, "action_mode": "residual"}
+
+
+POLICIES = ("direct", "residual")
+
+
+def policy_params(params: Params, policy: str) -> Params:
+    """The params a policy trains and runs with: ``direct`` the train section as it is (the
+    paper's policy, ``train.action_mode``), ``residual`` the train section with
+    ``train_residual``'s keys over it."""
+    if policy == "direct":
+        return params
+    if policy == "residual":
+        train = TrainParams.model_validate(params._residual_train())
+        return params.model_copy(update={"train": train})
+    raise ValueError(f"unknown policy {policy!r}; expected one of {POLICIES}")
 
 
 # --------------------------------------------------------------------------------------------
@@ -153,8 +205,8 @@ def _format_validation_error(err: ValidationError) -> str:
     lines = []
     for e in err.errors():
         key = ".".join(str(p) for p in e["loc"]) or "<root>"
-        lines.append(f"  {key}: {e['msg']} (got {e.get('input')!r})")
-    return "invalid parameters:\n" + "\n".join(lines)
+        lines.append(f"{key}: {e['msg']} (got {e.get('input')!r})")
+    return "invalid parameters: " + "; ".join(lines)  # one line: the CLI and runner print it
 
 
 def validate_params(raw: dict) -> Params:

@@ -57,6 +57,7 @@ class TrainParams(_Strict):
     residual_give_m_s: NonNegFloat  # 0: no give action (8-D residual)
     replan_steps: list[NonNegInt]
     residual_fit_obs: bool = False  # the policy also sees the base's launch fit (learn.actions)
+    fit_obs: bool = False  # joint / cartesian: the policy sees the readings' launch fit too
 
     @model_validator(mode="after")
     def _check(self):
@@ -86,6 +87,8 @@ class DatasetFilterParams(_Strict):
 
 
 class DatasetParams(_Strict):
+    # whose catches the dataset keeps: train_rl's (direct) or train_residual's
+    teacher: Literal["direct", "residual"] = "direct"
     n_throws: PosInt
     seed: NonNegInt
     horizon_pre: Annotated[int, Field(ge=2)]

@@ -14,7 +14,7 @@ from datetime import datetime
 from pathlib import Path
 
 from kinocatch.io import write_text
-from kinocatch.params import REPO_ROOT
+from kinocatch.params import REPO_ROOT, artifact_root, load_params
 from kinocatch.report.claims import ci, ci_above, paper_claims
 from kinocatch.report.diagnostics import build_diagnostics
 from kinocatch.report.docsync import sync_block, sync_values
@@ -264,7 +264,12 @@ def main(argv: list[str] | None = None) -> int:
     sync = "--sync-readme" in args
     diag = "--diagnostics" in args
     args = [a for a in args if a not in ("--sync-readme", "--diagnostics")]
-    root = Path(args[0]) if args else REPO_ROOT
+    if args:
+        root = Path(args[0])
+    elif sync or diag:  # the docs belong to the paper profile's results
+        root = REPO_ROOT
+    else:  # the report stage: the profile's own artifacts (runs/<profile>/ for all but paper)
+        root = artifact_root(load_params().profile)
     if diag:
         write_text(root / "docs" / "diagnostics.md", build_diagnostics(root))
         print(f"wrote {root / 'docs' / 'diagnostics.md'}")

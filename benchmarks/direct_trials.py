@@ -1,0 +1,59 @@
+"""Trial of one direct action interface at the full training budget (issue: the direct policy).
+
+Trains PPO with ``train.action_mode=MODE`` and the launch-fit observation, paper-profile
+settings otherwise (randomization on, all variants), validating on the validation throws every
+``train.eval_every`` steps, and writes the learning and validation curves to
+``benchmarks/results/direct_trials_<MODE>.json``.  Its checkpoints go to
+``checkpoints/direct_<MODE>/``: the interface chosen from the trials is the pipeline's policy,
+and its train_rl stage resumes from the trial's last checkpoint (the same config hash) instead
+of training it again.
+
+Usage: ``python benchmarks/direct_trials.py joint|cartesian [--steps N]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+from kinocatch.io import write_json
+from kinocatch.learn.training import train
+from kinocatch.params import REPO_ROOT, load_params
+from kinocatch.world.fanout import machine_info
+
+
+def main(mode: str, steps: int | None) -> dict:
+    overrides = {"train.action_mode": mode, "train.fit_obs": True, "compute.workers": 1}
+    if steps:
+        overrides["train.total_timesteps"] = steps
+    p = load_params(profile="paper", overrides=overrides)
+    ckpt = REPO_ROOT / "checkpoints" / f"direct_{mode}"
+    t0 = time.perf_counter()
+    hist, summary = train(p, ckpt, ckpt / "policy_out", progress=True)
+    out = {
+        "action_mode": mode,
+        "total_timesteps": summary["total_timesteps"],
+        "wall_s": time.perf_counter() - t0,
+        "train_wall_s": summary["train_wall_s"],
+        "env_steps_per_s": summary["env_steps_per_s"],
+        "best_step": summary["best_step"],
+        "best_val_success_rate": summary["best_val_success_rate"],
+        "n_val_throws": p.train.n_val_throws,
+        "validation": hist.val,
+        "learning_curve": [
+            {k: r[k] for k in ("step", "success_rate", "peak_force_n", "ep_return")}
+            for r in hist.train
+        ],
+        "machine": machine_info(),
+    }
+    write_json(REPO_ROOT / "benchmarks" / "results" / f"direct_trials_{mode}.json", out)
+    print(f"{mode}: best val success {out['best_val_success_rate']:.3f} at {out['best_step']}")
+    return out
+
+
+if __name__ == "__main__":
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("mode", choices=("joint", "cartesian"))
+    ap.add_argument("--steps", type=int, default=None)
+    a = ap.parse_args()
+    main(a.mode, a.steps)
