@@ -265,6 +265,7 @@ control:                     # compliant tracking controller (SPEC 7)
   close_distance_m: 0.12
   close_lead_s: 0.02
   preshape_synergy: 1.2
+  touch_threshold_n: 1.0     # contact = the hand's tactile sensor above this (N), never the simulator's record
 
 online_opt:                  # the CasADi + IPOPT direct-transcription baseline (SPEC 8)
   n_nodes: 30                # nodes over [0, t_c]
@@ -321,3 +322,4 @@ compute:                     # where episodes run (results are the same for any 
   workers: null              # Ray workers; null: this machine's cores (a cluster's CPUs with
                              # RAY_ADDRESS set); 1: in process, Ray never started
   min_episodes: 4            # a call with fewer episodes runs in process
+  worker_restarts: 3         # a lost worker is restarted and its chunk rerun (seeded: same rows)

@@ -129,3 +129,31 @@ def method_summary(df: pd.DataFrame, n_boot: int, seed: int) -> dict:
         row["plan_latency_ms_ci95"] = ci
         out[str(name)] = row
     return out
+
+
+PAPER_CONTRAST = {  # the paper's Table I: ours against the direct policy executed directly
+    "success_gap_points": 100
+    * (PAPER_TABLE1["ours"]["success_rate"] - PAPER_TABLE1["baseline"]["success_rate"]),
+    "force_ratio": PAPER_TABLE1["ours"]["peak_contact_force_n"]
+    / PAPER_TABLE1["baseline"]["peak_contact_force_n"],
+}
+
+
+def contrast(episodes: pd.DataFrame, a: str, b: str, n_boot: int, seed: int) -> dict:
+    """The paper's contrast of method ``a`` against ``b`` on the same throws, paired: the
+    success gap in points and the ratio of mean peak contact forces (over each method's
+    episodes with contact), each with a paired bootstrap interval."""
+    da, db = (episodes[episodes["method"] == m].reset_index(drop=True) for m in (a, b))
+    check_same_throws(da, db)
+    gap = paired_difference(
+        da["success"].to_numpy(float), db["success"].to_numpy(float), n_boot, seed
+    )
+    rel = paired_difference(contact_forces(da), contact_forces(db), n_boot, seed, relative=True)
+    return {
+        "methods": [a, b],
+        "success_gap_points": 100 * gap[0],
+        "success_gap_points_ci95": [100 * gap[1], 100 * gap[2]],
+        "force_ratio": 1.0 + rel[0],
+        "force_ratio_ci95": [1.0 + rel[1], 1.0 + rel[2]],
+        "paper": PAPER_CONTRAST,
+    }

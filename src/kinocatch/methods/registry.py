@@ -137,7 +137,7 @@ class ReferenceMethod:
                 self._start(base, self._estimate(base))
             else:  # still estimating the launch state: hold the start pose, hand pre-shaped
                 return base.step_command(self._q_start, self.params.control.preshape_synergy)
-        elif base.rec.first_contact_t is None and (self.replan or k in self._later):
+        elif self.ctrl.sense(base) is None and (self.replan or k in self._later):
             self._requery(base)
         return self.ctrl.step(base, obs[:6])
 

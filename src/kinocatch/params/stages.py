@@ -171,6 +171,7 @@ class ControlParams(_Strict):
     close_distance_m: PosFloat
     close_lead_s: float
     preshape_synergy: NonNegFloat
+    touch_threshold_n: PosFloat  # the hand's tactile reading that counts as contact
 
     @model_validator(mode="after")
     def _check(self):
@@ -280,3 +281,6 @@ class ComputeParams(_Strict):
 
     workers: PosInt | None = None  # None: this machine's cores (on a cluster: its CPUs)
     min_episodes: PosInt = 4  # fewer episodes in one call run in process (no Ray start)
+    # a worker that dies (killed, its node lost) is restarted and its chunk run again, this
+    # many times per worker and per chunk; an exception inside an episode is never retried
+    worker_restarts: NonNegInt = 3

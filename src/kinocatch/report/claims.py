@@ -89,12 +89,35 @@ def refined_claim(refined: dict, base: dict) -> tuple[str, str, str, str]:
     )
 
 
-def paper_claims(
-    train: dict, ev: dict, sens: dict, syn: dict, runs: dict
-) -> list[tuple[str, str, str, str]]:
-    """(claim, paper, this reproduction, verdict) rows from the stages' metrics, the synthesis
-    benchmark (``syn``) and the other train_rl runs (``runs``, train_rerun.json)."""
-    reruns, own_scale = runs.get("reruns", {}), runs.get("committed", {}).get("residual_scale_rad")
+def contrast_claims(ev: dict) -> list[tuple[str, str, str, str]]:
+    """The paper's contrast (ours against the direct policy, paired on the same throws): the
+    success gap in points and the force ratio, beside the paper's +30.4 points and 0.27."""
+    c = ev.get("contrast", {}).get("baseline")
+    if not c:
+        return []
+    gap, giv = c["success_gap_points"], c["success_gap_points_ci95"]
+    ratio, riv = c["force_ratio"], c["force_ratio_ci95"]
+    paper = c["paper"]
+    return [
+        (
+            "The contrast: success gap, ours minus the direct policy (paired on the test throws)",
+            f"{paper['success_gap_points']:+.1f} points",
+            f"{gap:+.1f} [{giv[0]:+.1f}, {giv[1]:+.1f}] points",
+            verdict(bool(giv[0] > 0)),
+        ),
+        (
+            "The contrast: mean peak force, ours / the direct policy (paired)",
+            f"{paper['force_ratio']:.2f}",
+            f"{ratio:.2f} [{riv[0]:.2f}, {riv[1]:.2f}]",
+            verdict(bool(riv[1] < 1.0)),
+        ),
+    ]
+
+
+def paper_claims(train: dict, ev: dict, sens: dict):
+    """(claim, paper, this reproduction, verdict) rows of what the paper states, from the
+    stages' metrics: its Table I, its contrast, its sensitivity sentence and "real-time
+    synthesis without online nonlinear optimization" (a plan within one control period)."""
     M = ev["methods"]
     ours, base = M.get("ours", {}), M.get("baseline", {})
     paper = ev.get("paper", {})
@@ -112,7 +135,7 @@ def paper_claims(
     sr = ours.get("success_rate")
     claims.append(
         (
-            "Baseline (RL policy executed directly) success",
+            "Baseline (the direct RL policy executed directly) success",
             f"{pb['success_rate']:.1%}",
             ci(base, "success_rate", 100) + " %",
             matches(base, "success_rate", pb["success_rate"]),
@@ -158,25 +181,7 @@ def paper_claims(
             verdict(beats_baseline("peak_contact_force_n")),
         )
     )
-    claims.append(refined_claim(M.get("ours_refined", {}), base))
-    pol, zero = train.get("test_success_rate"), train.get("zero_action_test_success_rate")
-    fpol = train.get("test_peak_contact_force_n")
-    fzero = train.get("zero_action_test_peak_contact_force_n")
-    if None not in (pol, zero, fpol, fzero):
-        d_sr, d_f = pol - zero, (fzero - fpol) / fzero if fzero else 0.0
-        claims.append(
-            (
-                "The RL stage beats its non-learned part beyond the noise "
-                f"(>= {MARGIN_SUCCESS_POINTS:g} points success or "
-                f">= {MARGIN_FORCE_FRACTION * 100:g} % less mean peak force)",
-                "(issue target)",
-                f"policy {pol:.1%} / {fpol:.1f} N vs its zero-action base {zero:.1%} / "
-                f"{fzero:.1f} N ({d_sr * 100:+.1f} points of success{paired_ci(train)}, "
-                f"{abs(d_f):.1%} {'less' if d_f >= 0 else 'more'} force"
-                f"{other_runs(reruns, own_scale)})",
-                verdict(bool(d_sr * 100 >= MARGIN_SUCCESS_POINTS or d_f >= MARGIN_FORCE_FRACTION)),
-            )
-        )
+    claims += contrast_claims(ev)
     top = sens["methods"].get("ours", {}).get("success_mean", [None])[-1]
     claims.append(
         (
@@ -186,23 +191,78 @@ def paper_claims(
             verdict(None if top is None else top > 0.7),
         )
     )
-    p50 = syn.get("single_p50_ms")
+    lat = ours.get("plan_latency_ms")
+    control_period_ms = ev.get("control_period_ms", float("nan"))
     claims.append(
         (
-            "Synthesis in microseconds (single query p50 <= 0.05 ms, 1 thread)",
-            "microseconds",
+            "Real-time synthesis without online nonlinear optimization (ours plans within one "
+            f"{control_period_ms:g} ms control period)",
+            "real time",
+            "-" if lat is None else f"{lat:.3f} ms per plan",
+            verdict(None if lat is None else lat <= control_period_ms),
+        )
+    )
+    return claims
+
+
+def artifact_targets(
+    residual: dict, ev: dict, syn: dict, runs: dict
+) -> list[tuple[str, str, str, str]]:
+    """(target, goal, this reproduction, verdict) rows of this artifact's own targets: the
+    direct policy at the paper's baseline success, ``ours_refined``'s comparison, the residual
+    policy against its scripted base, and the latency goals."""
+    reruns, own_scale = runs.get("reruns", {}), runs.get("committed", {}).get("residual_scale_rad")
+    M = ev["methods"]
+    ours, base = M.get("ours", {}), M.get("baseline", {})
+    pb = ev.get("paper", {}).get("baseline", {})
+    rows = []
+    bsr = base.get("success_rate")
+    rows.append(
+        (
+            "The direct policy catches at least the paper's baseline (success)",
+            f">= {pb.get('success_rate', float('nan')):.1%}",
+            ci(base, "success_rate", 100) + " %",
+            verdict(None if bsr is None else bsr >= pb["success_rate"]),
+        )
+    )
+    if "ours_refined" in M:
+        rows.append(refined_claim(M["ours_refined"], base))
+    pol, zero = residual.get("test_success_rate"), residual.get("zero_action_test_success_rate")
+    fpol = residual.get("test_peak_contact_force_n")
+    fzero = residual.get("zero_action_test_peak_contact_force_n")
+    if None not in (pol, zero, fpol, fzero):
+        d_sr, d_f = pol - zero, (fzero - fpol) / fzero if fzero else 0.0
+        rows.append(
+            (
+                "`residual_rl` beats its scripted base beyond the noise "
+                f"(>= {MARGIN_SUCCESS_POINTS:g} points success or "
+                f">= {MARGIN_FORCE_FRACTION * 100:g} % less mean peak force)",
+                f">= {MARGIN_SUCCESS_POINTS:g} points",
+                f"policy {pol:.1%} / {fpol:.1f} N vs its zero-action base {zero:.1%} / "
+                f"{fzero:.1f} N ({d_sr * 100:+.1f} points of success{paired_ci(residual)}, "
+                f"{abs(d_f):.1%} {'less' if d_f >= 0 else 'more'} force"
+                f"{other_runs(reruns, own_scale)})",
+                verdict(bool(d_sr * 100 >= MARGIN_SUCCESS_POINTS or d_f >= MARGIN_FORCE_FRACTION)),
+            )
+        )
+    p50 = syn.get("single_p50_ms")
+    rows.append(
+        (
+            "Synthesis in microseconds (single query p50, 1 thread)",
+            "<= 0.05 ms",
             "-" if p50 is None else f"{p50 * 1000:.1f} us",
             verdict(None if p50 is None else p50 <= 0.05),
         )
     )
+    sr = ours.get("success_rate")
     sp = ev.get("online_opt_over_ours_plan_time")
     oo_sr = M.get("online_opt", {}).get("success_rate", 1.0)
     fast = None if sp is None or sr is None else bool(sp >= 500 and sr >= oo_sr)
     bench = syn.get("online_opt_over_api_p50")
     bench_txt = "" if bench is None else f" ({bench:.0f}x warm, in the latency benchmark)"
-    claims.append(
+    rows.append(
         (
-            "No online optimization needed: >= 500x faster than online_opt at >= its success",
+            "Faster than online_opt at >= its success",
             ">= 500x",
             "-"
             if sp is None
@@ -210,5 +270,4 @@ def paper_claims(
             verdict(fast),
         )
     )
-
-    return claims
+    return rows

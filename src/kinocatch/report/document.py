@@ -15,13 +15,14 @@ from pathlib import Path
 
 from kinocatch.io import write_text
 from kinocatch.params import REPO_ROOT, artifact_root, load_params
-from kinocatch.report.claims import ci, ci_above, paper_claims
+from kinocatch.report.claims import artifact_targets, ci, ci_above, paper_claims
 from kinocatch.report.diagnostics import build_diagnostics
 from kinocatch.report.docsync import sync_block, sync_values
 
 STAGES = [
     ("env_check", "00_env_check"),
     ("train_rl", "01_train_rl"),
+    ("train_residual", "01_train_residual"),
     ("build_dataset", "02_build_dataset"),
     ("fit_manifold", "03_fit_manifold"),
     ("evaluate", "04_evaluate"),
@@ -68,13 +69,15 @@ def stage_durations(root: Path, started_after: datetime | None = None) -> dict[s
 def build_report(root: Path = REPO_ROOT) -> str:
     env = _load(root, "metrics/env_check.json")
     train = _load(root, "metrics/train.json")
+    residual = _load_if_present(root, "metrics/train_residual.json")
     data = _load(root, "metrics/dataset.json")
     man = _load(root, "metrics/manifold.json")
     ev = _load(root, "metrics/eval.json")
     sens = _load(root, "metrics/sensitivity.json")
     syn = _load_if_present(root, "benchmarks/results/synthesis.json")
     runs = _load_if_present(root, "benchmarks/results/train_rerun.json")
-    claims = paper_claims(train, ev, sens, syn, runs)
+    claims = paper_claims(train, ev, sens)
+    targets = artifact_targets(residual, ev, syn, runs)
     M = ev["methods"]
     base = M.get("baseline", {})
     lines = [
@@ -90,6 +93,16 @@ def build_report(root: Path = REPO_ROOT) -> str:
         "|---|---|---|---|",
     ]
     lines += [f"| {a} | {b} | {c} | {d} |" for a, b, c, d in claims]
+    lines += [
+        "",
+        "## Targets of this artifact",
+        "",
+        "Not the paper's claims: goals this reproduction sets itself.",
+        "",
+        "| target | goal | this reproduction (95 % CI) | verdict |",
+        "|---|---|---|---|",
+    ]
+    lines += [f"| {a} | {b} | {c} | {d} |" for a, b, c, d in targets]
     lines += ["", "## Table I (all methods)", ""]
     t1 = root / "tables" / "table1.md"
     lines += [t1.read_text() if t1.is_file() else "(tables/table1.md missing)", ""]
@@ -97,7 +110,7 @@ def build_report(root: Path = REPO_ROOT) -> str:
         "## Where this reproduction falls short",
         "",
     ]
-    short = [c for c in claims if "not" in c[3]]
+    short = [c for c in claims + targets if "not" in c[3]]
     if short:
         lines += [f"- {c[0]}: paper {c[1]}, here {c[2]}." for c in short]
     else:
@@ -114,7 +127,9 @@ def build_report(root: Path = REPO_ROOT) -> str:
         "(re-querying the manifold every control step from a refit launch state), "
         "`ours_corrected` / `ours_replan_corrected` (the same with the decoded catch pose moved "
         "by IK onto the predicted interception point).",
-        "- Extra baselines: `nearest` (nearest stored trajectory), `promp` (conditional ProMP), "
+        "- Extra baselines: `residual_rl` (a residual policy over a scripted interceptor, "
+        "stronger than the paper's direct policy), `nearest` (nearest stored trajectory), "
+        "`promp` (conditional ProMP), "
         "`online_opt` (CasADi + IPOPT direct transcription, solve time per throw).",
         f"- Latency benchmarks (`benchmarks/results/synthesis.json`): manifold p50 "
         f"{syn.get('single_p50_ms', float('nan')):.4f} ms, p99 "
@@ -155,9 +170,18 @@ def build_report(root: Path = REPO_ROOT) -> str:
         "",
         f"- env check: scripted catcher {env['scripted_success_rate']:.1%}, env/raw throughput "
         f"{env['env_vs_raw_throughput_ratio']:.2f}",
-        f"- RL: {train['total_timesteps']} steps in {train['train_wall_s'] / 60:.1f} min "
-        f"({train['env_steps_per_s']:.0f} env steps/s), action mode `{train.get('action_mode')}`; "
-        f"test success {train['test_success_rate']:.1%}",
+        f"- RL, the direct policy: {train['total_timesteps']} steps in "
+        f"{train['train_wall_s'] / 60:.1f} min ({train['env_steps_per_s']:.0f} env steps/s), "
+        f"action mode `{train.get('action_mode')}`, kept step {train.get('best_step')}; test "
+        f"success {train['test_success_rate']:.1%}"
+        + (
+            f"; the residual policy: {residual['total_timesteps']} steps, test success "
+            f"{residual['test_success_rate']:.1%}"
+            if residual
+            else ""
+        ),
+        f"- dataset teacher: `{data.get('teacher', 'residual')}`, {data.get('n_rollouts', '-')} "
+        f"rollouts, {data.get('n_success', '-')} successes",
         f"- dataset: {data['n_trajectories']} trajectories (policy success "
         f"{data['policy_success_rate']:.1%}; {data.get('n_removed_by_filter', 0)} successes "
         f"removed by the impact-aware filter), H = {data['horizon']}; median relative contact "
@@ -202,7 +226,8 @@ def build_report(root: Path = REPO_ROOT) -> str:
         ("sensitivity", "Sensitivity to the initial-state estimate"),
         ("manifold_interpolation", "Geodesic vs linear latent interpolation"),
         ("manifold_latent", "Latent space"),
-        ("train_curves", "RL learning curves"),
+        ("train_curves", "RL learning curves (the direct policy)"),
+        ("train_curves_residual", "RL learning curves (the residual policy)"),
         ("object_variants", "The ten object variants"),
     ):
         if (root / "figures" / f"{fig}.png").is_file():

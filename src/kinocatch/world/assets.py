@@ -177,6 +177,9 @@ CONTACT_SENSORS = {
     "floor": ("geom", FLOOR_GEOM, "found"),
 }
 PALM_SENSORS = {"pos": "framepos", "vel": "framelinvel", "normal": "framezaxis"}
+# the hand's tactile reading: the net contact force on the hand's whole body tree from anything
+# it touches, what a method may react to (the object-specific sensors above feed the metrics)
+TOUCH_SENSOR = "hand_touch"
 _OBJTYPES = {"xbody": mujoco.mjtObj.mjOBJ_XBODY, "geom": mujoco.mjtObj.mjOBJ_GEOM}
 _CONTACT_DATA = {"found": 1, "force": 2}  # mjtConDataField bits
 _NETFORCE = 3  # contact sensor reduction: one virtual contact with the net force
@@ -195,6 +198,15 @@ def _add_substep_sensors(spec: mujoco.MjSpec) -> None:
         sensor.intprm[0] = sum(_CONTACT_DATA[f] for f in data.split())
         sensor.intprm[1] = _NETFORCE
         sensor.intprm[2] = 1
+    touch = spec.add_sensor(
+        name=TOUCH_SENSOR,
+        type=mujoco.mjtSensor.mjSENS_CONTACT,
+        objtype=_OBJTYPES["xbody"],
+        objname="hand",
+    )
+    touch.intprm[0] = _CONTACT_DATA["force"]
+    touch.intprm[1] = _NETFORCE
+    touch.intprm[2] = 1
     for name, kind in PALM_SENSORS.items():
         spec.add_sensor(
             name=f"palm_{name}",

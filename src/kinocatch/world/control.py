@@ -20,6 +20,10 @@ up as fast as the limits allow.  The stiffness schedule:
   with the object while it decelerates it; ``recover_s`` after contact it ramps back to stiff;
 * damping follows sqrt(K) (a constant damping ratio).
 
+Contact is *sensed*: the controller's contact time is the first substep at which the hand's
+tactile sensor reads more than ``touch_threshold_n``
+(:meth:`kinocatch.world.env.CatchEnv.sensed_touch`), never the simulator's contact record.
+
 The hand pre-shapes during the approach and closes compliantly (low-stiffness finger servos)
 once the object is within ``close_distance_m`` of the palm, at ``t_c - close_lead_s`` of the
 reference, or on contact, whichever comes first.  ``stiff=True`` disables the schedule
@@ -39,6 +43,7 @@ class CompliantController:
     def __init__(self, cfg: ControlParams, stiff: bool = False):
         self.cfg = cfg
         self.stiff = stiff
+        self.t_touch: float | None = None
 
     # ------------------------------------------------------------------------------------
     def reset(self, env, times: np.ndarray, q: np.ndarray, qd: np.ndarray, t_c: float) -> None:
@@ -50,6 +55,14 @@ class CompliantController:
         self._kv_gain = m.actuator_gainprm[ix.kv_act, 0].copy()
         self._kv_bias = m.actuator_biasprm[ix.kv_act, 2].copy()
         self.scale_log: list[float] = []
+        self.t_touch: float | None = None  # first sensed touch of the episode
+
+    def sense(self, env) -> float | None:
+        """The episode's first sensed touch time so far (reads the last control step's
+        substeps; call once per step, before commanding)."""
+        if self.t_touch is None:
+            self.t_touch = env.sensed_touch(self.cfg.touch_threshold_n)
+        return self.t_touch
 
     def set_reference(self, times, q, qd, t_c) -> None:
         self.times = np.asarray(times, dtype=float)
@@ -111,7 +124,7 @@ class CompliantController:
         tc = env.command_time
         palm, _ = env.palm_pose()
         dist = float(np.linalg.norm(np.asarray(obj_est[:3], dtype=float) - palm))
-        t_contact = env.rec.first_contact_t
+        t_contact = self.sense(env)
         s = self.stiffness_scale(dist, t, t_contact)
         self._apply_gains(env, s)
         self.scale_log.append(s)

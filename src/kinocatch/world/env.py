@@ -243,6 +243,7 @@ class CatchEnv(gym.Env):
         self._last_contact = (False, False, False)
         self._near = False
         self._contact_rewarded = False
+        self._touch = (np.empty(0), np.empty(0))  # last control step: substep times, touch (N)
         self.unstable = False
         obs = self._perceive(self.object_state())
         return obs, {"variant": name, "x0": throw.x0, "mass": mass}
@@ -304,6 +305,8 @@ class CatchEnv(gym.Env):
         # object is far from the palm and touches nothing, substeps are only simulated; near the
         # palm (soft zone) or once in contact every substep is recorded
         states, sensors = sc.physics.run(m, d, self.ctrl_rand.n_substeps())
+        L = sc.physics.layout
+        self._touch = (states[:, L.time].copy(), np.linalg.norm(sensors[:, L.touch_force], axis=1))
         near = self.rec.first_contact_t is not None or self._near
         peak, hand, arm, floor = record_substeps(self.rec, states, sensors, sc.physics.layout, near)
         self.episode_peak = max(self.episode_peak, peak)
@@ -392,6 +395,17 @@ class CatchEnv(gym.Env):
             info["is_success"] = bool(metrics["success"]) and truncated
             info["reward_terms"] = dict(self.reward_sums)
         return obs, reward, terminated, truncated, info
+
+    def sensed_touch(self, threshold_n: float) -> float | None:
+        """Time of the first substep of the last control step at which the hand's tactile
+        sensor read more than ``threshold_n`` newtons (None: no such substep).
+
+        What a method may react to: a reading of the hand's sensors, not the simulator's
+        contact record (which the metrics use).
+        """
+        times, force = self._touch
+        hit = np.flatnonzero(force > threshold_n)
+        return float(times[hit[0]]) if hit.size else None
 
     # ------------------------------------------------------------------------------------
     # observation

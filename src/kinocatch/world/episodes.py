@@ -167,7 +167,8 @@ def _run_jobs(params, method, jobs, randomize, record, progress, desc, workers):
             )
             owner.append(ji)
     sizes = [c["job"].seeds.size for c in chunks]
-    results = map_chunks(method, recipe, _chunk_rows, chunks, sizes, n, progress, desc)
+    restarts = params.compute.worker_restarts
+    results = map_chunks(method, recipe, _chunk_rows, chunks, sizes, n, progress, desc, restarts)
     out = [([], []) for _ in jobs]
     for ji, (rows, trajs) in zip(owner, results, strict=True):
         out[ji][0].extend(rows)

@@ -17,11 +17,16 @@ Ray starts on the first fan-out of a process (``ray.init`` with the ``RAY_ADDRES
 environment variable, Ray's own convention: unset, a local Ray on this machine's cores; set,
 the cluster it names) and its workers stay up until the process ends.  A worker's exception is
 re-raised here (with the worker's traceback in its message) and stops the call: no partial
-result is ever returned.
+result is ever returned.  A worker *process* that dies (killed, out of memory, its node lost)
+is another matter: Ray restarts the actor and runs its chunk again (``compute.worker_restarts``
+times, Ray's ``max_restarts`` / ``max_task_retries``); chunks are seeded, so the rows are the
+same as a clean run's.  Ray is shut down when the process exits (``atexit``), so no Ray
+process outlives the stage that started it.
 """
 
 from __future__ import annotations
 
+import atexit
 import contextlib
 import functools
 import hashlib
@@ -30,6 +35,8 @@ import math
 import os
 import pickle
 import platform
+import signal
+import threading
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -143,12 +150,29 @@ class _Worker:
 _POOL: dict[str, Any] = {"actors": []}  # the process's Ray actors (started on first use)
 
 
+def _exit_on_sigterm(signum, frame):
+    raise SystemExit(128 + signum)
+
+
+def _shutdown_ray() -> None:
+    """Stop the workers and, for a local Ray, every process it started (at exit)."""
+    import ray  # noqa: PLC0415
+
+    if ray.is_initialized():
+        _POOL["actors"] = []
+        ray.shutdown()
+
+
 def _init_ray(n_cpus: int | None) -> None:
     import ray  # noqa: PLC0415
 
     if ray.is_initialized():
         return
     address = os.environ.get(ADDRESS_ENV) or None
+    # no usage-stats prompt, and no stack dump from the local Ray's helper processes when they
+    # are stopped at exit
+    os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
+    os.environ.setdefault("RAY_BACKEND_LOG_LEVEL", "error")
     ray.init(
         address=address,
         num_cpus=None if address else max(n_cpus or 1, local_cores()),
@@ -156,20 +180,29 @@ def _init_ray(n_cpus: int | None) -> None:
         logging_level=logging.ERROR,
         log_to_driver=True,
     )
+    atexit.register(_shutdown_ray)
+    # a stage stopped with SIGTERM (not only Ctrl-C) still runs the exit handlers
+    if threading.current_thread() is threading.main_thread():
+        if signal.getsignal(signal.SIGTERM) in (signal.SIG_DFL, None):
+            signal.signal(signal.SIGTERM, _exit_on_sigterm)
 
 
-def _actors(n: int) -> list:
-    """``n`` actors (at most one per CPU Ray has: more would wait for a CPU forever)."""
+def _actors(n: int, restarts: int = 3) -> list:
+    """``n`` actors (at most one per CPU Ray has: more would wait for a CPU forever), each
+    restarted up to ``restarts`` times if its process dies, its tasks retried as often."""
     import ray  # noqa: PLC0415
 
     _init_ray(n)
     n = max(1, min(n, int(ray.cluster_resources().get("CPU", 1))))
     actors = _POOL["actors"]
-    if len(actors) != n:
+    if len(actors) != n or _POOL.get("restarts") != restarts:
         for a in actors:
             ray.kill(a)
-        remote = ray.remote(num_cpus=1)(_Worker)
+        remote = ray.remote(num_cpus=1, max_restarts=restarts, max_task_retries=restarts)(
+            _Worker
+        )
         actors = _POOL["actors"] = [remote.remote() for _ in range(n)]
+        _POOL["restarts"] = restarts
     return actors
 
 
@@ -185,6 +218,7 @@ def map_chunks(
     workers: int,
     progress: bool = True,
     desc: str | None = None,
+    restarts: int = 3,
 ) -> list:
     """``[fn(rebuilt obj, **chunk) for chunk in chunks]`` on ``workers`` Ray workers.
 
@@ -196,7 +230,7 @@ def map_chunks(
 
     key = recipe.key()
     log_attrs = tuple(getattr(obj, "log_attrs", ()))
-    actors = _actors(workers)
+    actors = _actors(workers, restarts)
     recipe_ref, fn_ref = ray.put(recipe), ray.put(fn)
     results: list = [None] * len(chunks)
     logs: list = [None] * len(chunks)

@@ -18,7 +18,7 @@ import mujoco
 import numpy as np
 from mujoco import rollout
 
-from kinocatch.world.assets import CONTACT_SENSORS, PALM_SENSORS, SceneIndex
+from kinocatch.world.assets import CONTACT_SENSORS, PALM_SENSORS, TOUCH_SENSOR, SceneIndex
 from kinocatch.world.metrics import NO_CONTACT, ContactSample, EpisodeRecorder
 
 STATE_SPEC = mujoco.mjtState.mjSTATE_FULLPHYSICS
@@ -39,6 +39,7 @@ class SubstepLayout:
     palm_pos: slice
     palm_vel: slice
     palm_normal: slice
+    touch_force: slice  # the hand's tactile sensor (net force on the hand, N)
 
     @classmethod
     def of(cls, model: mujoco.MjModel, ix: SceneIndex) -> SubstepLayout:
@@ -58,6 +59,7 @@ class SubstepLayout:
             palm_pos=slice(palm["pos"], palm["pos"] + 3),
             palm_vel=slice(palm["vel"], palm["vel"] + 3),
             palm_normal=slice(palm["normal"], palm["normal"] + 3),
+            touch_force=slice(ix.sensor_adr(TOUCH_SENSOR), ix.sensor_adr(TOUCH_SENSOR) + 3),
         )
 
 
