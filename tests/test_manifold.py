@@ -422,3 +422,16 @@ def test_refinement_impact_setting_is_the_validation_choice():
     )
     assert row["success_rate"] >= res["ours"]["success_rate"]
     assert row["peak_contact_force_n"] < res["ours"]["peak_contact_force_n"]
+
+
+def test_interpolation_figure_has_its_labels_and_a_colorbar(fitted):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from kinocatch.report.manifold_plots import interpolation_figure
+
+    ds, model, _, _ = fitted
+    fig, _ = interpolation_figure(model, ds, 0, 1, n_points=6, iters=3)
+    curves, summary, bar = fig.axes[0], fig.axes[3], fig.axes[-1]
+    assert curves.get_ylabel() == "q (rad)" and summary.get_ylabel().endswith("at t_c (rad)")
+    assert bar.get_ylabel() == "interpolation parameter"

@@ -6,6 +6,8 @@ stages independent of these figures.)
 
 from __future__ import annotations
 
+import warnings
+
 import matplotlib.pyplot as plt
 import numpy as np
 
@@ -26,8 +28,8 @@ def record_episode(
     """Run one episode through ``run_episodes``, optionally filming it with ``cameras``.
 
     Returns (its metrics row, the substep record arrays, frames): ``frames`` maps each camera
-    to ``(image, time)`` pairs inside ``window`` around first contact (around mid-episode
-    without contact), ``n_frames`` evenly spaced ones, or every control step when 0.
+    to ``(image, time)`` pairs inside ``window`` around first contact (around the object's
+    closest approach to the palm without contact), ``n_frames`` evenly spaced ones, or every control step when 0.
     """
     base = env.unwrapped
     shots: dict[str, list] = {c: [] for c in cameras}
@@ -50,7 +52,9 @@ def record_episode(
     frames: dict[str, list] = {}
     if cameras:
         t = np.asarray(times)
-        t_c = base.rec.first_contact_t or t[len(t) // 2]
+        t_c = base.rec.first_contact_t
+        if t_c is None:  # a miss without contact: around the object's closest approach
+            t_c = float(rec["t"][np.argmin(rec["palm_dist"])]) if rec["t"].size else t[len(t) // 2]
         if n_frames:
             want = np.linspace(t_c + window[0], t_c + window[1], n_frames)
             pick = [int(np.argmin(np.abs(t - w))) for w in want]
@@ -88,9 +92,10 @@ def _aligned(records: list[dict], key: str, anchor: str, window: tuple[float, fl
 def impact_profiles_figure(records: dict[str, list[dict]]):
     """Impact profiles, one column per method side by side on shared axes.
 
-    Top: contact force on the object aligned at its peak (mean and one standard deviation,
-    with the median peak and median force-pulse width); bottom: the object's speed relative to
-    the palm aligned at first contact, with the median relative contact speed.  A catch that
+    Top: contact force on the object aligned at its peak; bottom: the object's speed relative
+    to the palm aligned at first contact.  Each panel shows the median over the episodes with
+    contact and the interquartile band (both >= 0 by construction), with the median peak,
+    force-pulse width and relative contact speed in the titles.  A catch that
     gives shows as a lower, wider pulse and a smaller speed at contact.
     """
     names = list(records)
@@ -109,12 +114,14 @@ def impact_profiles_figure(records: dict[str, list[dict]]):
             (("force_n", "peak", (-0.02, 0.06)), ("rel_speed", "contact", (-0.05, 0.3)))
         ):
             g, Y = _aligned(recs, key, anchor, win)
-            with np.errstate(all="ignore"):
-                mu, sd = np.nanmean(Y, axis=0), np.nanstd(Y, axis=0)
+            with np.errstate(all="ignore"), warnings.catch_warnings():
+                warnings.simplefilter("ignore", RuntimeWarning)  # a time with no episode
+                lo, med, hi = np.nanpercentile(Y, [25, 50, 75], axis=0)
             a = ax[r, c]
-            a.plot(g, mu, color=col)
-            a.fill_between(g, mu - sd, mu + sd, color=col, alpha=0.2)
+            a.plot(g, med, color=col, label="median")
+            a.fill_between(g, lo, hi, color=col, alpha=0.2, label="interquartile range")
             a.grid(alpha=0.3)
+            a.legend(loc="upper right", fontsize=8)
         touched = [x for x in recs if x["first_contact_t"] is not None and x["t"].size > 1]
         peak = np.median([x["force_n"].max() for x in touched]) if touched else np.nan
         width = (
@@ -129,6 +136,8 @@ def impact_profiles_figure(records: dict[str, list[dict]]):
             fontsize=9,
         )
         ax[1, c].set_title(f"{name}: relative contact speed {v_rel:.2f} m/s (median)", fontsize=9)
+        ax[0, c].set_ylim(bottom=0.0)
+        ax[1, c].set_ylim(bottom=0.0)
         ax[0, c].set_xlabel("time from force peak (s)")
         ax[1, c].set_xlabel("time from first contact (s)")
     ax[0, 0].set_ylabel("contact force on object (N)")
@@ -164,4 +173,14 @@ def catch_sequences_figure(sequences: list[tuple[str, int, list, bool]]):
             fontsize=8,
         )
     fig.tight_layout()
+    fig.text(
+        0.5,
+        0.0,
+        "Green dot: the palm site (the palm's centre, where a catch is aimed).  Close-up rows: "
+        "the same episode around first contact, or around the object's closest approach when "
+        "it never touched the hand.",
+        ha="center",
+        va="top",
+        fontsize=8,
+    )
     return fig

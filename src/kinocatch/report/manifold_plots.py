@@ -98,8 +98,11 @@ def interpolation_figure(
     ax[-1].plot(s, ql[:, h, joints[0]], "--", label="linear")
     ax[-1].set(
         xlabel="interpolation parameter",
+        ylabel=f"q{joints[0] + 1} at t_c (rad)",
         title=f"length: geodesic {g['length']:.3f}, linear {g['straight_length']:.3f}",
     )
     ax[-1].legend(fontsize=7)
     fig.tight_layout()
+    sm = plt.cm.ScalarMappable(cmap=plt.cm.coolwarm, norm=plt.Normalize(0.0, 1.0))
+    fig.colorbar(sm, ax=list(ax[: len(joints)]), label="interpolation parameter", pad=0.01)
     return fig, g

@@ -52,7 +52,7 @@ def object_variants_figure(params: Params, width: int, height: int):
     scales = sorted(params.objects.scales, key=lambda s: -params.objects.scales[s])
     shapes = list(params.objects.shapes)
     fig, axes = plt.subplots(
-        len(scales), len(shapes), figsize=(2.2 * len(shapes), 2.4 * len(scales))
+        len(scales), len(shapes), figsize=(2.4 * len(shapes), 3.0 * len(scales))
     )
     axes = np.atleast_2d(axes)
     for i, sc in enumerate(scales):
@@ -66,7 +66,7 @@ def object_variants_figure(params: Params, width: int, height: int):
                 fontsize=8,
             )
             ax.axis("off")
-    fig.tight_layout()
+    fig.tight_layout(h_pad=2.0)  # room for the two-line titles between the rows
     return fig
 
 
