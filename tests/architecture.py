@@ -17,7 +17,7 @@ PKG = ROOT / "src" / "kinocatch"
 
 # layers, lowest first: a module may import its own layer and the ones below
 LAYERS = [
-    {"kinocatch", "kinocatch.io", "kinocatch.params"},
+    {"kinocatch", "kinocatch.io", "kinocatch.params", "kinocatch.artifacts"},
     {"kinocatch.world"},
     {"kinocatch.learn"},
     {"kinocatch.manifold"},

@@ -25,13 +25,13 @@ from kinocatch.manifold.limits import limit_violations
 from kinocatch.manifold.model import Limits
 from kinocatch.manifold.synthesis import Reference
 from kinocatch.methods.registry import ReferenceMethod, build_methods
-from kinocatch.params import PLANNING_METHODS, load_params
+from kinocatch.params import PLANNING_METHODS, load_params, policy_params
 from kinocatch.report.tables import table1, to_latex, to_markdown
 from kinocatch.world.env import CatchEnv
 from kinocatch.world.episodes import episode_seeds, run_episodes
 from kinocatch.world.throws import ballistic_state, ballistic_states
 
-ALL = ["baseline", *PLANNING_METHODS]
+ALL = ["baseline", "residual_rl", *PLANNING_METHODS]
 
 
 def _dataset(params, n=60, seed=0):
@@ -62,6 +62,10 @@ def artifacts(tmp_path_factory):
     root = tmp_path_factory.mktemp("root")
     p = load_params(profile="ci")
     training.train(p, root / "ckpt", root / "models" / "policy", progress=False, verbose=0)
+    res = policy_params(p, "residual")
+    training.train(
+        res, root / "ckpt_res", root / "models" / "residual_policy", progress=False, verbose=0
+    )
     ds = _dataset(p)
     m = p.manifold
     tr, va, _ = split_indices(len(ds), m.val_fraction, m.test_fraction, m.split_seed)
@@ -88,7 +92,7 @@ def test_every_method_runs_one_episode_with_valid_metrics(artifacts):
         assert r["peak_contact_force_n"] >= 0 and r["duration_s"] > 0
         assert not r["unstable"]
         # latency = the method's own planning query; the policy plans nothing
-        if name == "baseline":
+        if name in ("baseline", "residual_rl"):
             assert np.isnan(r["plan_latency_ms"])
         else:
             assert np.isfinite(r["plan_latency_ms"]) and r["plan_latency_ms"] > 0
@@ -302,7 +306,7 @@ def test_reference_method_queries_at_its_plan_steps(params):
 def test_method_registry_matches_the_planning_method_names():
     from kinocatch.methods.registry import METHOD_BUILDERS
 
-    assert list(METHOD_BUILDERS) == ["baseline", *PLANNING_METHODS]
+    assert list(METHOD_BUILDERS) == ["baseline", "residual_rl", *PLANNING_METHODS]
 
 
 # --------------------------------------------------------------------------------------------

@@ -265,7 +265,7 @@ def synced_docs(root: Path) -> dict[Path, str]:
     text = sync_readme_table(text, (root / "tables" / "table1.md").read_text())
     text = sync_block(text, "claims", claims_table((root / "REPORT.md").read_text()))
     out = {readme: sync_values(text, root)}
-    for page in sorted((root / "docs").glob("*.md")):
+    for page in sorted((root / "docs").rglob("*.md")):
         out[page] = sync_values(page.read_text(), root)
     return out
 

@@ -29,7 +29,8 @@ def record_episode(
 
     Returns (its metrics row, the substep record arrays, frames): ``frames`` maps each camera
     to ``(image, time)`` pairs inside ``window`` around first contact (around the object's
-    closest approach to the palm without contact), ``n_frames`` evenly spaced ones, or every control step when 0.
+    closest approach to the palm without contact), ``n_frames`` evenly spaced ones, or every
+    control step when 0.
     """
     base = env.unwrapped
     shots: dict[str, list] = {c: [] for c in cameras}

@@ -198,9 +198,7 @@ def _actors(n: int, restarts: int = 3) -> list:
     if len(actors) != n or _POOL.get("restarts") != restarts:
         for a in actors:
             ray.kill(a)
-        remote = ray.remote(num_cpus=1, max_restarts=restarts, max_task_retries=restarts)(
-            _Worker
-        )
+        remote = ray.remote(num_cpus=1, max_restarts=restarts, max_task_retries=restarts)(_Worker)
         actors = _POOL["actors"] = [remote.remote() for _ in range(n)]
         _POOL["restarts"] = restarts
     return actors
