@@ -28,6 +28,7 @@ stages:
     cmd: python -m kinocatch.notebook notebooks/00_env_check.ipynb
     deps:
       - src/kinocatch/__init__.py
+      - src/kinocatch/artifacts.py
       - src/kinocatch/io.py
       - src/kinocatch/notebook.py
       - src/kinocatch/params/__init__.py
@@ -96,6 +97,7 @@ stages:
     cmd: python -m kinocatch.notebook notebooks/01_train_rl.ipynb
     deps:
       - src/kinocatch/__init__.py
+      - src/kinocatch/artifacts.py
       - src/kinocatch/evaluation/__init__.py
       - src/kinocatch/evaluation/statistics.py
       - src/kinocatch/io.py
@@ -174,6 +176,7 @@ stages:
     cmd: python -m kinocatch.notebook notebooks/01_train_rl.ipynb -p policy residual
     deps:
       - src/kinocatch/__init__.py
+      - src/kinocatch/artifacts.py
       - src/kinocatch/evaluation/__init__.py
       - src/kinocatch/evaluation/statistics.py
       - src/kinocatch/io.py
@@ -251,6 +254,7 @@ stages:
     cmd: python -m kinocatch.notebook notebooks/02_build_dataset.ipynb
     deps:
       - src/kinocatch/__init__.py
+      - src/kinocatch/artifacts.py
       - src/kinocatch/io.py
       - src/kinocatch/learn/__init__.py
       - src/kinocatch/learn/actions.py
@@ -328,6 +332,7 @@ stages:
     cmd: python -m kinocatch.notebook notebooks/03_fit_manifold.ipynb
     deps:
       - src/kinocatch/__init__.py
+      - src/kinocatch/artifacts.py
       - src/kinocatch/io.py
       - src/kinocatch/manifold/__init__.py
       - src/kinocatch/manifold/dataset.py
@@ -409,6 +414,7 @@ stages:
     cmd: python -m kinocatch.notebook notebooks/04_evaluate.ipynb
     deps:
       - src/kinocatch/__init__.py
+      - src/kinocatch/artifacts.py
       - src/kinocatch/evaluation/__init__.py
       - src/kinocatch/evaluation/statistics.py
       - src/kinocatch/io.py
@@ -524,6 +530,7 @@ stages:
     cmd: python -m kinocatch.notebook notebooks/05_sensitivity.ipynb
     deps:
       - src/kinocatch/__init__.py
+      - src/kinocatch/artifacts.py
       - src/kinocatch/evaluation/__init__.py
       - src/kinocatch/evaluation/sensitivity.py
       - src/kinocatch/io.py

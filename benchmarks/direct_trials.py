@@ -8,36 +8,54 @@ settings otherwise (randomization on, all variants), validating on the validatio
 and its train_rl stage resumes from the trial's last checkpoint (the same config hash) instead
 of training it again.
 
-Usage: ``python benchmarks/direct_trials.py joint|cartesian [--steps N]``.
+Usage: ``python benchmarks/direct_trials.py joint|cartesian [--steps N]``;
+``--from-checkpoint`` writes the results file from the trial's newest checkpoint without
+training (a trial stopped before its budget: ``complete`` is then false).
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import time
 
 from kinocatch.io import write_json
-from kinocatch.learn.training import train
+from kinocatch.learn.training import History, train
 from kinocatch.params import REPO_ROOT, load_params
 from kinocatch.world.fanout import machine_info
 
 
-def main(mode: str, steps: int | None) -> dict:
+def main(mode: str, steps: int | None, from_checkpoint: bool = False) -> dict:
     overrides = {"train.action_mode": mode, "train.fit_obs": True, "compute.workers": 1}
     if steps:
         overrides["train.total_timesteps"] = steps
     p = load_params(profile="paper", overrides=overrides)
     ckpt = REPO_ROOT / "checkpoints" / f"direct_{mode}"
     t0 = time.perf_counter()
-    hist, summary = train(p, ckpt, ckpt / "policy_out", progress=True)
+    if from_checkpoint:
+        last = sorted(ckpt.glob("step_*/history.json"))[-1]
+        hist = History.from_json(json.loads(last.read_text()))
+        done = int(last.parent.name.split("_")[1])
+        summary = {
+            "total_timesteps": done,
+            "train_wall_s": hist.wall_s,
+            "env_steps_per_s": done / max(hist.wall_s, 1e-9),
+            "best_step": hist.best_step,
+            "best_val_success_rate": hist.best_val_success,
+        }
+    else:
+        hist, summary = train(p, ckpt, ckpt / "policy_out", progress=True)
     out = {
         "action_mode": mode,
+        "budget_timesteps": p.train.total_timesteps,
+        "complete": summary["total_timesteps"] >= p.train.total_timesteps,
         "total_timesteps": summary["total_timesteps"],
-        "wall_s": time.perf_counter() - t0,
+        "wall_s": None if from_checkpoint else time.perf_counter() - t0,
         "train_wall_s": summary["train_wall_s"],
         "env_steps_per_s": summary["env_steps_per_s"],
         "best_step": summary["best_step"],
         "best_val_success_rate": summary["best_val_success_rate"],
+        "final_val_success_rate": hist.val[-1]["val_success_rate"] if hist.val else None,
         "n_val_throws": p.train.n_val_throws,
         "validation": hist.val,
         "learning_curve": [
@@ -55,5 +73,6 @@ if __name__ == "__main__":
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("mode", choices=("joint", "cartesian"))
     ap.add_argument("--steps", type=int, default=None)
+    ap.add_argument("--from-checkpoint", action="store_true")
     a = ap.parse_args()
-    main(a.mode, a.steps)
+    main(a.mode, a.steps, a.from_checkpoint)

@@ -1,10 +1,12 @@
 """Benchmark: PPO training throughput (SPEC 11 goal: >= 1500 env steps/s on 2 cores).
 
-    python benchmarks/ppo_throughput.py [--steps N] [--profile paper]
+    python benchmarks/ppo_throughput.py [--steps N] [--profile paper] [--modes joint residual]
 
-Runs ``model.learn`` for ``--steps`` env steps with the training stage's settings (same vec env,
-VecNormalize, PPO hyper-parameters, action mode) from a fresh model, and splits one control step
-of the training env into its parts, each timed alone in this process:
+For each action mode, in one run (modes alternating, ``--rounds`` times, medians kept): runs
+``model.learn`` for ``--steps`` env steps with the training stage's settings (same vec env,
+VecNormalize, PPO hyper-parameters; the residual mode with ``train_residual``'s keys) from a
+fresh model, and splits one control step of the training env into its parts, each timed alone
+in this process:
 
 * the training env's control step (``train.action_mode`` wrapper, zero actions), split into the
   base env's step (timed inside the wrapper) and the action interface's own work (for
@@ -12,7 +14,9 @@ of the training env into its parts, each timed alone in this process:
 * the policy's forward pass per env step (batch = ``n_envs``), and
 * the PPO update, as the remainder of ``learn``'s wall time.
 
-Prints a table and writes benchmarks/results/ppo_throughput.json.
+Prints a table and writes benchmarks/results/ppo_throughput.json: ``modes.<mode>`` per mode,
+``direct_over_residual`` (the direct policy's learn speed over the residual's, same run), and
+at the top level the pipeline's own mode (``train.action_mode``).
 """
 
 from __future__ import annotations
@@ -29,7 +33,7 @@ import torch
 from kinocatch.io import write_json
 from kinocatch.learn.envs import make_env, make_vec_env
 from kinocatch.learn.training import build_model, normalized
-from kinocatch.params import REPO_ROOT, load_params
+from kinocatch.params import REPO_ROOT, load_params, policy_params
 from kinocatch.world.fanout import machine_info
 
 
@@ -46,17 +50,9 @@ def _time_env(env, n_steps: int, action_fn) -> float:
     return (time.perf_counter() - t0) / n_steps
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--steps", type=int, default=16384)
-    ap.add_argument("--env-steps", type=int, default=3000)
-    ap.add_argument("--profile", default=None)
-    ap.add_argument("--top", type=int, default=10)
-    args = ap.parse_args()
-    params = load_params(profile=args.profile)
+def measure(params, steps: int, env_steps: int, top: int) -> dict:
+    """One mode's learn speed and the split of its env step (see the module docstring)."""
     cfg = params.train
-    torch.set_num_threads(1)
-
     wrapped = make_env(params)
     base = wrapped.unwrapped
     inner = {"s": 0.0}
@@ -73,14 +69,15 @@ def main() -> None:
 
     base.step, base.step_command = timed(step), timed(step_command)
     zero = lambda: np.zeros(wrapped.action_space.shape, dtype=np.float32)  # noqa: E731
-    t_wrapped = _time_env(wrapped, args.env_steps, zero)
-    t_base = inner["s"] / args.env_steps
+    t_wrapped = _time_env(wrapped, env_steps, zero)
+    t_base = inner["s"] / env_steps
     base.step, base.step_command = step, step_command
 
     # where the training env step spends its time (profiled separately: cProfile inflates)
+    n_prof = min(env_steps, 1500)
     prof = cProfile.Profile()
     prof.enable()
-    _time_env(wrapped, min(args.env_steps, 1500), zero)
+    _time_env(wrapped, n_prof, zero)
     prof.disable()
     stats = pstats.Stats(prof)
     rows = sorted(
@@ -101,21 +98,18 @@ def main() -> None:
     t_policy = (time.perf_counter() - t0) / 200 / cfg.n_envs
 
     t0 = time.perf_counter()
-    model.learn(total_timesteps=args.steps, progress_bar=False)
+    model.learn(total_timesteps=steps, progress_bar=False)
     learn_wall = time.perf_counter() - t0
     n = model.num_timesteps
     venv.close()
     per_step = learn_wall / n
     t_update = max(per_step - t_wrapped - t_policy, 0.0)  # rollout buffer, VecNormalize, update
-
-    out = {
-        "machine": machine_info(),
+    return {
         "action_mode": cfg.action_mode,
         "n_envs": cfg.n_envs,
         "vec_env": cfg.vec_env,
         "learn_steps": n,
         "learn_env_steps_per_s": n / learn_wall,
-        "goal_env_steps_per_s": 1500,
         "ms_per_env_step": {
             "learn_total": 1e3 * per_step,
             "training_env_step": 1e3 * t_wrapped,
@@ -125,20 +119,55 @@ def main() -> None:
             "ppo_update_and_rest": 1e3 * t_update,
         },
         "training_env_step_top_cumulative_ms": [
-            {
-                "function": name,
-                "ms": 1e3 * ct / min(args.env_steps, 1500),
-                "calls_per_step": nc / min(args.env_steps, 1500),
-            }
-            for ct, nc, name in rows[: args.top]
+            {"function": name, "ms": 1e3 * ct / n_prof, "calls_per_step": nc / n_prof}
+            for ct, nc, name in rows[:top]
         ],
     }
-    print(f"PPO learn: {out['learn_env_steps_per_s']:.0f} env steps/s (goal >= 1500), {n} steps")
-    for k, v in out["ms_per_env_step"].items():
-        print(f"  {k:22s} {v:7.3f} ms / env step")
-    print("profiled training env step (cumulative, inflated):")
-    for r in out["training_env_step_top_cumulative_ms"]:
-        print(f"  {r['ms']:7.3f} ms  {r['calls_per_step']:6.2f} calls  {r['function']}")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--steps", type=int, default=16384)
+    ap.add_argument("--env-steps", type=int, default=3000)
+    ap.add_argument("--profile", default=None)
+    ap.add_argument("--top", type=int, default=10)
+    ap.add_argument("--modes", nargs="+", default=["joint", "residual"])
+    ap.add_argument("--rounds", type=int, default=2)
+    args = ap.parse_args()
+    params = load_params(profile=args.profile)
+    torch.set_num_threads(1)
+    runs: dict[str, list[dict]] = {m: [] for m in args.modes}
+    for _ in range(args.rounds):  # alternating, so every mode sees the same machine load
+        for mode in args.modes:
+            if mode == "residual":
+                p = policy_params(params, "residual")
+            else:
+                p = policy_params(params, "direct")
+                p = p.model_copy(update={"train": p.train.model_copy(update={"action_mode": mode})})
+            runs[mode].append(measure(p, args.steps, args.env_steps, args.top))
+    modes = {}
+    for mode, rs in runs.items():
+        speeds = [r["learn_env_steps_per_s"] for r in rs]
+        keep = rs[int(np.argsort(speeds)[len(speeds) // 2])]  # the median run
+        modes[mode] = {**keep, "learn_env_steps_per_s_runs": speeds}
+    own = params.train.action_mode
+    out = {
+        "machine": machine_info(),
+        "goal_env_steps_per_s": 1500,
+        "rounds": args.rounds,
+        "modes": modes,
+        **(modes.get(own) or {}),
+    }
+    if "residual" in modes and own in modes and own != "residual":
+        out["direct_over_residual"] = (
+            modes[own]["learn_env_steps_per_s"] / modes["residual"]["learn_env_steps_per_s"]
+        )
+    for mode, r in modes.items():
+        print(f"{mode}: PPO learn {r['learn_env_steps_per_s']:.0f} env steps/s (goal >= 1500)")
+        for k, v in r["ms_per_env_step"].items():
+            print(f"  {k:22s} {v:7.3f} ms / env step")
+    if "direct_over_residual" in out:
+        print(f"direct / residual: {out['direct_over_residual']:.2f} (goal >= 1.5)")
     write_json(REPO_ROOT / "benchmarks" / "results" / "ppo_throughput.json", out)
 
 

@@ -173,3 +173,25 @@ def test_scripted_reference_reaches_the_give_velocity_before_t_c(params):
     q, qd = c._reference(env, plan["t_c"] - s.servo_lead_s)
     np.testing.assert_allclose(q, plan["q_c"], atol=1e-9)
     env.close()
+
+
+def test_contact_is_sensed_by_the_hand_near_the_recorded_first_contact(params):
+    """The tactile reading that methods react to fires within a control step of the
+    simulator's recorded first contact, and not before it."""
+    from kinocatch.world.env import CatchEnv
+    from kinocatch.world.episodes import ScriptedMethod
+
+    env = CatchEnv(params, variants=["sphere_larger"])
+    method = ScriptedMethod(params)
+    obs, info = env.reset(seed=5)
+    method.reset(env, obs, info)
+    sensed, done = None, False
+    while not done:
+        obs, _, term, trunc, _ = method.step(env, obs)
+        if sensed is None:
+            sensed = env.sensed_touch(params.control.touch_threshold_n)
+        done = term or trunc
+    first = env.rec.first_contact_t
+    assert first is not None and sensed is not None
+    assert first <= sensed <= first + env.dt
+    assert env.sensed_touch(1e9) is None  # a threshold no touch reaches

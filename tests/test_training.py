@@ -57,7 +57,11 @@ def test_resume_after_interruption_continues_from_checkpoint(tiny, tmp_path, mon
     steps = [r["step"] for r in hist.train]
     assert steps == sorted(set(steps)) and steps[-1] == 1024
     assert (out / training.POLICY_FILE).is_file() and (out / training.VECNORM_FILE).is_file()
-    assert json.loads((out / training.CONFIG_FILE).read_text())["action_mode"] == "residual"
+    saved_cfg = json.loads((out / training.CONFIG_FILE).read_text())
+    assert saved_cfg["action_mode"] == tiny.train.action_mode
+        json.loads((out / training.CONFIG_FILE).read_text())["action_mode"]
+        == tiny.train.action_mode
+    )
 
 
 def test_checkpoint_of_a_differently_behaving_env_is_not_resumed(tiny, tmp_path, monkeypatch):
@@ -295,3 +299,26 @@ def test_validation_leaves_the_training_random_streams_alone(tiny, tmp_path):
     assert (tmp_path / "ckpt" / "best" / training.POLICY_FILE).is_file()  # the first is kept
     assert not list((tmp_path / "ckpt").glob("val_*"))  # candidates do not pile up
     venv.close()
+
+
+def test_direct_modes_see_the_launch_fit_only_when_asked(params):
+    from kinocatch.learn.actions import N_FIT_FEATURES, fit_features, wrap_action_mode
+    from kinocatch.world.env import CatchEnv
+    from kinocatch.world.throws import fit_launch_state
+
+    for fit in (False, True):
+        cfg = params.train.model_copy(update={"fit_obs": fit})
+        for mode in ("joint", "cartesian"):
+            env = wrap_action_mode(CatchEnv(params, variants=["sphere_larger"]), mode, cfg)
+            obs, _ = env.reset(seed=2)
+            assert obs.shape == (50 + N_FIT_FEATURES * fit,) == env.observation_space.shape
+    env = wrap_action_mode(CatchEnv(params, variants=["sphere_larger"]), "joint", cfg)
+    obs, _ = env.reset(seed=2)
+    t, readings = [0.0], [obs[:6].astype(float)]
+    for _ in range(3):
+        obs, *_ = env.step(np.zeros(8, dtype=np.float32))
+        t.append(env.unwrapped.data.time)
+        readings.append(obs[:6].astype(float))
+    base = env.unwrapped
+    x0 = fit_launch_state(np.asarray(t), np.asarray(readings), base.g)
+    np.testing.assert_allclose(obs[50:], fit_features(base, x0, readings[-1]), rtol=1e-6)

@@ -27,6 +27,7 @@ from __future__ import annotations
 import os
 import shutil
 import sys
+import tempfile
 from pathlib import Path
 
 import yaml
@@ -201,6 +202,20 @@ def _undo_bad_override(message: str) -> str:
     return f" (params.yaml put back as it was: {', '.join(sorted(changed))})"
 
 
+def _ipc_kernel_manager(folder: Path):
+    """A kernel manager whose kernel talks over local IPC sockets in ``folder``: no TCP port,
+    and no "running over TCP without encryption" warning on every stage."""
+    from jupyter_client.manager import KernelManager
+
+    class IPCKernelManager(KernelManager):
+        def __init__(self, **kwargs):
+            kwargs.setdefault("transport", "ipc")
+            kwargs.setdefault("ip", str(folder / "kernel"))
+            super().__init__(**kwargs)
+
+    return IPCKernelManager
+
+
 def _one_line(err: BaseException) -> str:
     ename = getattr(err, "ename", None) or type(err).__name__
     evalue = str(getattr(err, "evalue", None) or err).strip().splitlines()
@@ -235,15 +250,17 @@ def run(notebook: str, extra: list[str]) -> None:
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_name(f".{out.name}.tmp.ipynb")
     try:
-        pm.execute_notebook(
-            str(src),
-            str(tmp),
-            parameters=params,
-            kernel_name="python3",
-            cwd=str(REPO_ROOT),
-            progress_bar=False,
-            log_output=True,
-        )
+        with tempfile.TemporaryDirectory(prefix="kinocatch-kernel-") as sock:
+            pm.execute_notebook(
+                str(src),
+                str(tmp),
+                parameters=params,
+                kernel_name="python3",
+                cwd=str(REPO_ROOT),
+                progress_bar=False,
+                log_output=True,
+                kernel_manager_class=_ipc_kernel_manager(Path(sock)),
+            )
         os.replace(tmp, out)
         guard.discard()
     except (Exception, KeyboardInterrupt) as err:
