@@ -59,9 +59,6 @@ def test_resume_after_interruption_continues_from_checkpoint(tiny, tmp_path, mon
     assert (out / training.POLICY_FILE).is_file() and (out / training.VECNORM_FILE).is_file()
     saved_cfg = json.loads((out / training.CONFIG_FILE).read_text())
     assert saved_cfg["action_mode"] == tiny.train.action_mode
-        json.loads((out / training.CONFIG_FILE).read_text())["action_mode"]
-        == tiny.train.action_mode
-    )
 
 
 def test_checkpoint_of_a_differently_behaving_env_is_not_resumed(tiny, tmp_path, monkeypatch):
