@@ -211,6 +211,9 @@ def _ipc_kernel_manager(folder: Path):
         def __init__(self, **kwargs):
             kwargs.setdefault("transport", "ipc")
             kwargs.setdefault("ip", str(folder / "kernel"))
+            # time for the kernel's exit handlers (Ray's shutdown) before it is sent SIGTERM,
+            # which makes Ray's processes print a stack dump
+            kwargs.setdefault("shutdown_wait_time", 60.0)
             super().__init__(**kwargs)
 
     return IPCKernelManager

@@ -166,13 +166,25 @@ def _shutdown_ray() -> None:
 def _init_ray(n_cpus: int | None) -> None:
     import ray  # noqa: PLC0415
 
-    if ray.is_initialized():
-        return
+    if not ray.is_initialized():
+        _start_ray(n_cpus)
+    if not _POOL.get("exit_handlers"):  # once per process, whoever started Ray
+        _POOL["exit_handlers"] = True
+        atexit.register(_shutdown_ray)
+        # a stage stopped with SIGTERM (not only Ctrl-C) runs the exit handlers too; set
+        # after ray.init, whose own handler only prints a stack dump and dies
+        if threading.current_thread() is threading.main_thread():
+            signal.signal(signal.SIGTERM, _exit_on_sigterm)
+
+
+def _start_ray(n_cpus: int | None) -> None:
+    import ray  # noqa: PLC0415
+
     address = os.environ.get(ADDRESS_ENV) or None
-    # no usage-stats prompt, and no stack dump from the local Ray's helper processes when they
-    # are stopped at exit
-    os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
-    os.environ.setdefault("RAY_BACKEND_LOG_LEVEL", "error")
+    os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")  # no usage-stats notice
+    # no task-event reporting (the dashboard's task list, which is off): its buffer's flush is
+    # what a driver's shutdown waited on until the kernel manager sent SIGTERM
+    os.environ.setdefault("RAY_task_events_report_interval_ms", "0")
     ray.init(
         address=address,
         num_cpus=None if address else max(n_cpus or 1, local_cores()),
@@ -180,11 +192,6 @@ def _init_ray(n_cpus: int | None) -> None:
         logging_level=logging.ERROR,
         log_to_driver=True,
     )
-    atexit.register(_shutdown_ray)
-    # a stage stopped with SIGTERM (not only Ctrl-C) still runs the exit handlers
-    if threading.current_thread() is threading.main_thread():
-        if signal.getsignal(signal.SIGTERM) in (signal.SIG_DFL, None):
-            signal.signal(signal.SIGTERM, _exit_on_sigterm)
 
 
 def _actors(n: int, restarts: int = 3) -> list:
