@@ -23,6 +23,7 @@ train_residual:
   total_timesteps: 1024
   eval_every: 512
 dataset:
+  teacher: residual          # a 1024-step direct policy catches nothing; the scripted base does
   n_throws: 12
   filter:
     max_rel_contact_ratio: 1.0
