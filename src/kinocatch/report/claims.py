@@ -98,6 +98,15 @@ def contrast_claims(ev: dict) -> list[tuple[str, str, str, str]]:
     gap, giv = c["success_gap_points"], c["success_gap_points_ci95"]
     ratio, riv = c["force_ratio"], c["force_ratio_ci95"]
     paper = c["paper"]
+    if None in (gap, ratio, *giv, *riv):  # e.g. a tiny profile where nothing was touched
+        return [
+            (
+                "The contrast: success gap and force ratio, ours against the direct policy",
+                f"{paper['success_gap_points']:+.1f} points, {paper['force_ratio']:.2f}",
+                "-",
+                verdict(None),
+            )
+        ]
     return [
         (
             "The contrast: success gap, ours minus the direct policy (paired on the test throws)",
