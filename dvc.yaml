@@ -141,6 +141,7 @@ stages:
       - success
       - scripted
       - train
+      - evaluate.test_seed       # train_rl's test episodes are Table I's first throws
       - evaluate.n_bootstrap     # the paired margin over the zero-action base
       - evaluate.bootstrap_seed
     outs:
@@ -221,6 +222,7 @@ stages:
       - scripted
       - train
       - train_residual
+      - evaluate.test_seed       # train_rl's test episodes are Table I's first throws
       - evaluate.n_bootstrap     # the paired margin over the zero-action base
       - evaluate.bootstrap_seed
     outs:

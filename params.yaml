@@ -176,8 +176,7 @@ train:                       # train_rl stage (SPEC 4): PPO, MlpPolicy, VecNorma
   n_val_throws: 150           # best checkpoint by these (seed val_seed, never the test throws)
   select_by: score            # keep the checkpoint by the validation score (success: plain success)
   val_seed: 777
-  n_test_throws: 300
-  test_seed: 2024
+  n_test_throws: 300         # the first of evaluate.test_seed's throws (Table I's test set)
   cartesian_lin_m_s: 1.5
   cartesian_ang_rad_s: 3.0
   dls_damping: 0.05
@@ -293,8 +292,8 @@ evaluate:                    # evaluate stage (SPEC 8): Table I on the test thro
     online_opt: [12]          # one IPOPT solve after a 12-step window
   methods: [baseline, residual_rl, ours, ours_refined, ours_stiff, ours_no_geo, ours_replan, ours_corrected,
             ours_replan_corrected, nearest, promp, online_opt]
-  n_test_throws: 300         # the same seeded test throws as train.test_seed (never trained on)
-  test_seed: 2024
+  n_test_throws: 300         # Table I's test throws (never trained on, validated on or tuned on)
+  test_seed: 2024            # the one test seed: train_rl's test episodes are its first train.n_test_throws
   n_bootstrap: 2000
   bootstrap_seed: 7
   promp_basis: 12

@@ -7,7 +7,7 @@
   (0,-pi/2,76) (97,0,0) mm, so link7's frame equals DH frame 7 (tests/test_kinematics.py).
 
   Gains, damping and contact parameters that the experiments vary are *overwritten* from
-  params.yaml by kinocatch.assets.build_model; the values here are only sane defaults so the
+  params.yaml by kinocatch.world.assets.build_model; the values here are only sane defaults so the
   file also loads on its own (e.g. in MuJoCo's viewer).
 
   Collision groups: robot geoms contype=1 conaffinity=0 (no self-collision), the object

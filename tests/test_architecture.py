@@ -1,10 +1,12 @@
-"""The package's layout holds: imports go down the layers, no cycles, small modules, and
+"""The package's layout holds: imports go down the layers, no cycles, short functions, and
 dvc.yaml lists exactly the source files each stage runs."""
+
+import ast
 
 import yaml
 from architecture import LAYERS, ROOT, graph, layer, modules, stage_deps
 
-MAX_LINES = 450
+MAX_FUNCTION_LINES = 80
 
 
 def test_every_module_is_in_a_layer_and_imports_only_downward():
@@ -39,11 +41,15 @@ def test_no_import_cycles():
     assert not cycles, "\n".join(cycles)
 
 
-def test_modules_are_small():
-    long = {
-        m: n for m, p in modules().items() if (n := len(p.read_text().splitlines())) > MAX_LINES
-    }
-    assert not long, long
+def test_functions_are_short():
+    long = []
+    for m, p in modules().items():
+        for node in ast.walk(ast.parse(p.read_text())):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                n = node.end_lineno - node.lineno + 1
+                if n > MAX_FUNCTION_LINES:
+                    long.append(f"{m}.{node.name}: {n} lines")
+    assert not long, "\n".join(long)
 
 
 def test_dvc_deps_are_the_files_each_stage_runs():

@@ -317,19 +317,8 @@ def train(
     venv_raw = make_vec_env(params, seed=params.seed)
     ckpt = latest_checkpoint(ckpt_dir, cfg_hash) if resume else None
     fingerprint = behaviour_fingerprint(params)
-    if ckpt is not None:
-        stored = json.loads((ckpt / CONFIG_FILE).read_text()).get("behaviour_fingerprint")
-        if stored is None:
-            warnings.warn(
-                f"checkpoint {ckpt} records no behaviour fingerprint (written before it was "
-                "kept): resuming without checking that the env code is unchanged; delete "
-                f"{ckpt_dir} to retrain",
-                stacklevel=2,
-            )
-        elif stored != fingerprint:
-            if verbose:
-                print(f"the training env behaves differently from {ckpt.name}'s: training anew")
-            ckpt = None
+    if ckpt is not None and not _same_behaviour(ckpt, fingerprint, verbose):
+        ckpt = None
     if ckpt is None:
         if ckpt_dir.exists():  # stale checkpoints of another config
             shutil.rmtree(ckpt_dir)
@@ -357,16 +346,7 @@ def train(
         cb._validate()  # final policy is a candidate too
     save_checkpoint(model, ckpt_dir, history, cfg_hash, fingerprint)
     venv.close()
-    best = ckpt_dir / "best"
-    if not best.exists():
-        raise RuntimeError(f"no validated policy in {best}")
-    out_dir.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out_dir.with_name(out_dir.name + ".tmp")
-    shutil.rmtree(tmp, ignore_errors=True)
-    shutil.copytree(best, tmp)
-    if out_dir.exists():
-        shutil.rmtree(out_dir)
-    os.replace(tmp, out_dir)
+    _publish(ckpt_dir / "best", out_dir)
     summary = {
         "total_timesteps": int(model.num_timesteps),
         "train_wall_s": history.wall_s,
@@ -376,3 +356,32 @@ def train(
         "best_val_success_rate": history.best_val_success,
     }
     return history, summary
+
+
+def _same_behaviour(ckpt: Path, fingerprint: str, verbose: int) -> bool:
+    """Whether checkpoint ``ckpt`` was written by an env that behaves as today's does."""
+    stored = json.loads((ckpt / CONFIG_FILE).read_text()).get("behaviour_fingerprint")
+    if stored is None:
+        warnings.warn(
+            f"checkpoint {ckpt} records no behaviour fingerprint (written before it was "
+            "kept): resuming without checking that the env code is unchanged; delete "
+            f"{ckpt.parent} to retrain",
+            stacklevel=3,
+        )
+        return True
+    if stored != fingerprint and verbose:
+        print(f"the training env behaves differently from {ckpt.name}'s: training anew")
+    return stored == fingerprint
+
+
+def _publish(best: Path, out_dir: Path) -> None:
+    """Copy the kept checkpoint ``best`` to ``out_dir`` (whole or not at all)."""
+    if not best.exists():
+        raise RuntimeError(f"no validated policy in {best}")
+    out_dir.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out_dir.with_name(out_dir.name + ".tmp")
+    shutil.rmtree(tmp, ignore_errors=True)
+    shutil.copytree(best, tmp)
+    if out_dir.exists():
+        shutil.rmtree(out_dir)
+    os.replace(tmp, out_dir)

@@ -75,6 +75,97 @@ def palm_targets(ds: Dataset, cfg: ManifoldParams, fk) -> tuple[torch.Tensor, to
     return ks, palm
 
 
+def model_config(ds: Dataset, cfg: ManifoldParams, train_idx: np.ndarray, use_geo: bool) -> dict:
+    """The JSON config saved beside the weights (network sizes, time base, condition stats)."""
+    return {
+        "dim": int(ds.xi.shape[1]),
+        "latent_dim": cfg.latent_dim,
+        "enc_hidden": list(cfg.enc_hidden),
+        "dec_hidden": list(cfg.dec_hidden),
+        "map_hidden": list(cfg.map_hidden),
+        "out_rank": cfg.out_rank,
+        "horizon_pre": ds.horizon_pre,
+        "horizon_post": ds.horizon_post,
+        "post_window_s": ds.post_window_s,
+        "interpolation": ds.interpolation,  # how the trajectories were resampled (ds.grid)
+        "use_geo": use_geo,
+        "variants": ds.variants,
+        "w_q": cfg.w_q,
+        "w_qd": cfg.w_qd,
+        # training-condition statistics: out-of-distribution flag of the synthesis API
+        "cond_mean": ds.cond[train_idx].mean(axis=0).tolist(),
+        "cond_cov": np.cov(ds.cond[train_idx].T).tolist()
+        if len(train_idx) > 6
+        else np.eye(6).tolist(),
+    }
+
+
+class Objective:
+    """The loss terms of SPEC 6 on the normalized dataset, and their weighted sum.
+
+    ``terms(idx, pair_idx)`` evaluates every term on the samples ``idx`` (the geometry terms on
+    the neighbour pairs ``pair_idx``, when given and switched on); ``total`` weights them with
+    the ``manifold`` params (``l_geo``/``l_tan`` are 0 in the ``no_geo`` ablation).
+    """
+
+    def __init__(self, model: ManifoldModel, ds: Dataset, cfg: ManifoldParams, use_geo: bool, fk):
+        self.model, self.net, self.ds, self.cfg, self.fk = model, model.net, ds, cfg, fk
+        norm = model.norm
+        self.w = channel_weights(ds.horizon, cfg.w_q, cfg.w_qd)
+        self.X = model.norm_xi(torch.as_tensor(ds.xi.astype(np.float64)))
+        self.C = model.norm_c(torch.as_tensor(ds.cond, dtype=torch.float64))
+        self.TC = torch.as_tensor(ds.t_c, dtype=torch.float64)
+        self.TCn = (self.TC - norm.tc_mean) / norm.tc_std
+        self.l3 = cfg.l_geo if use_geo else 0.0
+        self.l4 = cfg.l_tan if use_geo else 0.0
+        self.palm = palm_targets(ds, cfg, fk)
+
+    def terms(self, idx: np.ndarray, pair_idx: np.ndarray | None) -> dict[str, torch.Tensor]:
+        net, model, cfg, ds, w = self.net, self.model, self.cfg, self.ds, self.w
+        xi, c, tcn = self.X[idx], self.C[idx], self.TCn[idx]
+        z = net.encode(xi, c)
+        xi_hat, tc_hat = net.decode(z, c)
+        zm = net.condition_map(c)
+        xi_gen, tc_gen = net.decode(zm, c)
+        out = {
+            "rec": loss_rec(xi, xi_hat, w) + cfg.w_tc * (tc_hat - tcn).pow(2).mean(),
+            "gen": loss_rec(xi, xi_gen, w) + cfg.w_tc * (tc_gen - tcn).pow(2).mean(),
+            "map": (zm - z.detach()).pow(2).mean(),
+            "latent": z.pow(2).mean(),
+        }
+        q_r, qd_r = model.split(model.denorm_xi(torch.cat([xi_hat, xi_gen])))
+        tc2 = torch.cat([self.TC[idx], self.TC[idx]])
+        dt = time_steps(tc2, ds.horizon_pre, ds.horizon_post, ds.post_window_s)
+        out["smooth"] = loss_smooth(model.split(torch.cat([xi_hat, xi_gen]))[0])
+        out["dyn"] = loss_dyn(q_r, qd_r, dt, model.lim, model.lim.qd_max)
+        if self.palm is not None:
+            ks, p_data = self.palm[0], self.palm[1][idx]  # rec and gen rows against the same data
+            p2 = torch.cat([p_data, p_data])
+            out["palm"] = loss_palm(self.fk, q_r, p2, ks, cfg.palm_scale_m)
+        if pair_idx is not None and len(pair_idx) and (self.l3 > 0 or self.l4 > 0):
+            a, b = pair_idx[:, 0], pair_idx[:, 1]
+            X, C = self.X, self.C
+            if self.l3 > 0:
+                out["geo"] = loss_geo(net, X[a], C[a], X[b], C[b], w, cfg.geo_segments)
+            if self.l4 > 0:
+                out["tan"] = loss_tan(net, X[a], C[a], X[b], C[b], w)
+        return out
+
+    def total(self, t: dict[str, torch.Tensor]) -> torch.Tensor:
+        cfg, zero = self.cfg, torch.zeros((), dtype=torch.float64)
+        return (
+            t["rec"]
+            + cfg.w_gen * t["gen"]
+            + cfg.w_map * t["map"]
+            + cfg.w_latent * t["latent"]
+            + cfg.l_smooth * t["smooth"]
+            + cfg.l_dyn * t["dyn"]
+            + self.l3 * t.get("geo", zero)
+            + self.l4 * t.get("tan", zero)
+            + cfg.w_palm * t.get("palm", zero)
+        )
+
+
 def fit(
     ds: Dataset,
     cfg: ManifoldParams,
@@ -96,27 +187,7 @@ def fit(
     torch.manual_seed(seed)
     rng = np.random.default_rng(seed)
     norm = Normalizer.fit(ds, train_idx)
-    config = {
-        "dim": int(ds.xi.shape[1]),
-        "latent_dim": cfg.latent_dim,
-        "enc_hidden": list(cfg.enc_hidden),
-        "dec_hidden": list(cfg.dec_hidden),
-        "map_hidden": list(cfg.map_hidden),
-        "out_rank": cfg.out_rank,
-        "horizon_pre": ds.horizon_pre,
-        "horizon_post": ds.horizon_post,
-        "post_window_s": ds.post_window_s,
-        "interpolation": ds.interpolation,  # how the trajectories were resampled (ds.grid)
-        "use_geo": use_geo,
-        "variants": ds.variants,
-        "w_q": cfg.w_q,
-        "w_qd": cfg.w_qd,
-        # training-condition statistics: out-of-distribution flag of the synthesis API
-        "cond_mean": ds.cond[train_idx].mean(axis=0).tolist(),
-        "cond_cov": np.cov(ds.cond[train_idx].T).tolist()
-        if len(train_idx) > 6
-        else np.eye(6).tolist(),
-    }
+    config = model_config(ds, cfg, train_idx, use_geo)
     net = CondAutoencoder(
         config["dim"],
         cfg.latent_dim,
@@ -126,63 +197,12 @@ def fit(
         cfg.out_rank,
     )
     model = ManifoldModel(net, norm, lim, config)
-    w = channel_weights(ds.horizon, cfg.w_q, cfg.w_qd)
-    f64 = torch.float64
-    X = model.norm_xi(torch.as_tensor(ds.xi.astype(np.float64)))
-    C = model.norm_c(torch.as_tensor(ds.cond, dtype=f64))
-    TC = torch.as_tensor(ds.t_c, dtype=f64)
-    TCn = (TC - norm.tc_mean) / norm.tc_std
-    pairs = knn_pairs(X[train_idx].numpy(), C[train_idx].numpy(), cfg.n_neighbors)
+    obj = Objective(model, ds, cfg, use_geo, fk)
+    pairs = knn_pairs(obj.X[train_idx].numpy(), obj.C[train_idx].numpy(), cfg.n_neighbors)
     pairs = train_idx[pairs] if len(pairs) else pairs
-    l3 = cfg.l_geo if use_geo else 0.0
-    l4 = cfg.l_tan if use_geo else 0.0
-    palm = palm_targets(ds, cfg, fk)
     opt = torch.optim.Adam(net.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     n_batches = max(1, int(np.ceil(len(train_idx) / cfg.batch_size)))
     sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=cfg.epochs * n_batches)
-    qd_scale = lim.qd_max
-
-    def terms(idx: np.ndarray, pair_idx: np.ndarray | None) -> dict[str, torch.Tensor]:
-        xi, c, tcn = X[idx], C[idx], TCn[idx]
-        z = net.encode(xi, c)
-        xi_hat, tc_hat = net.decode(z, c)
-        zm = net.condition_map(c)
-        xi_gen, tc_gen = net.decode(zm, c)
-        out = {
-            "rec": loss_rec(xi, xi_hat, w) + cfg.w_tc * (tc_hat - tcn).pow(2).mean(),
-            "gen": loss_rec(xi, xi_gen, w) + cfg.w_tc * (tc_gen - tcn).pow(2).mean(),
-            "map": (zm - z.detach()).pow(2).mean(),
-            "latent": z.pow(2).mean(),
-        }
-        q_r, qd_r = model.split(model.denorm_xi(torch.cat([xi_hat, xi_gen])))
-        dt = time_steps(
-            torch.cat([TC[idx], TC[idx]]), ds.horizon_pre, ds.horizon_post, ds.post_window_s
-        )
-        out["smooth"] = loss_smooth(model.split(torch.cat([xi_hat, xi_gen]))[0])
-        out["dyn"] = loss_dyn(q_r, qd_r, dt, lim, qd_scale)
-        if palm is not None:
-            ks, p_data = palm[0], palm[1][idx]  # rec and gen rows against the same data
-            out["palm"] = loss_palm(fk, q_r, torch.cat([p_data, p_data]), ks, cfg.palm_scale_m)
-        if pair_idx is not None and len(pair_idx) and (l3 > 0 or l4 > 0):
-            a, b = pair_idx[:, 0], pair_idx[:, 1]
-            if l3 > 0:
-                out["geo"] = loss_geo(net, X[a], C[a], X[b], C[b], w, cfg.geo_segments)
-            if l4 > 0:
-                out["tan"] = loss_tan(net, X[a], C[a], X[b], C[b], w)
-        return out
-
-    def total(t: dict[str, torch.Tensor]) -> torch.Tensor:
-        return (
-            t["rec"]
-            + cfg.w_gen * t["gen"]
-            + cfg.w_map * t["map"]
-            + cfg.w_latent * t["latent"]
-            + cfg.l_smooth * t["smooth"]
-            + cfg.l_dyn * t["dyn"]
-            + l3 * t.get("geo", torch.zeros((), dtype=f64))
-            + l4 * t.get("tan", torch.zeros((), dtype=f64))
-            + cfg.w_palm * t.get("palm", torch.zeros((), dtype=f64))
-        )
 
     history: list[dict] = []
     best, best_state = np.inf, None
@@ -198,8 +218,8 @@ def fit(
         for b in range(n_batches):
             idx = perm[b * cfg.batch_size : (b + 1) * cfg.batch_size]
             pi = pairs[rng.integers(len(pairs), size=cfg.pairs_per_batch)] if len(pairs) else None
-            t = terms(idx, pi)
-            loss = total(t)
+            t = obj.terms(idx, pi)
+            loss = obj.total(t)
             opt.zero_grad()
             loss.backward()
             opt.step()
@@ -208,7 +228,7 @@ def fit(
                 sums[k] = sums.get(k, 0.0) + float(v.detach()) / n_batches
         net.eval()
         with torch.no_grad():
-            vt = terms(val_idx if len(val_idx) else train_idx, None)
+            vt = obj.terms(val_idx if len(val_idx) else train_idx, None)
         row = {"epoch": epoch, **{f"train_{k}": v for k, v in sums.items()}}
         row.update({f"val_{k}": float(v) for k, v in vt.items()})
         history.append(row)

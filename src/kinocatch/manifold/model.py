@@ -6,11 +6,11 @@
   (:class:`Normalizer`): ``xi`` by a per-sample-point mean and one scale per channel (each joint's
   position and velocity), ``c`` and ``t_c`` by mean / std.  In the normalized space the channel
   weighting ``W`` is diagonal with ``w_q`` on positions and ``w_qd`` on velocities.
-* Losses, each its own function: :func:`loss_rec`, :func:`loss_smooth`, :func:`loss_dyn`,
-  :func:`loss_geo` (K-segment pullback length over neighbor pairs), :func:`loss_tan` (one
-  forward-mode JVP per pair, ``torch.func.jvp`` on the batch).
-* :func:`fit` trains with Adam; :class:`ManifoldModel` saves/loads as weights + a small versioned
-  JSON config (no training state needed to load).
+* :class:`ManifoldModel` saves/loads as weights + a small versioned JSON config (no training
+  state needed to load).
+* The losses live in :mod:`kinocatch.manifold.losses` (reconstruction, smoothness, dynamics,
+  the K-segment pullback length and the tangent term by ``torch.func.jvp``), the training
+  loop in :mod:`kinocatch.manifold.fit`.
 """
 
 from __future__ import annotations

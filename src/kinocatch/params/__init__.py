@@ -149,6 +149,14 @@ class Params(_Strict):
         TrainParams.model_validate(self._residual_train())
         return self
 
+    @model_validator(mode="after")
+    def _validation_is_not_test(self):
+        if self.train.val_seed == self.evaluate.test_seed:
+            raise ValueError(
+                "train.val_seed must differ from evaluate.test_seed (validation != test throws)"
+            )
+        return self
+
     def _residual_train(self) -> dict[str, Any]:
         return {**self.train.model_dump(), **self.train_residual, "action_mode": "residual"}
 

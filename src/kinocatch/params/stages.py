@@ -47,8 +47,7 @@ class TrainParams(_Strict):
     n_val_throws: PosInt
     val_seed: NonNegInt
     select_by: Literal["success", "score"]  # which validation measure keeps a checkpoint
-    n_test_throws: PosInt
-    test_seed: NonNegInt
+    n_test_throws: PosInt  # train_rl's test episodes: the first ones of evaluate.test_seed
     cartesian_lin_m_s: PosFloat
     cartesian_ang_rad_s: PosFloat
     dls_damping: PosFloat
@@ -71,8 +70,6 @@ class TrainParams(_Strict):
                 f"batch_size {self.batch_size} exceeds the rollout size n_steps*n_envs "
                 f"= {self.n_steps * self.n_envs}"
             )
-        if len({self.val_seed, self.test_seed}) < 2:
-            raise ValueError("val_seed and test_seed must differ (validation != test throws)")
         return self
 
 

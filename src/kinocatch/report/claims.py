@@ -127,6 +127,34 @@ def paper_claims(train: dict, ev: dict, sens: dict):
     """(claim, paper, this reproduction, verdict) rows of what the paper states, from the
     stages' metrics: its Table I, its contrast, its sensitivity sentence and "real-time
     synthesis without online nonlinear optimization" (a plan within one control period)."""
+    claims = table1_claims(ev) + contrast_claims(ev)
+    ours = ev["methods"].get("ours", {})
+    top = sens["methods"].get("ours", {}).get("success_mean", [None])[-1]
+    claims.append(
+        (
+            "Sensitivity: ours above 70 % at the largest perturbation (0.05 m, 0.3 m/s)",
+            "> 70 %",
+            "-" if top is None else f"{top:.1%}",
+            verdict(None if top is None else top > 0.7),
+        )
+    )
+    lat = ours.get("plan_latency_ms")
+    control_period_ms = ev.get("control_period_ms", float("nan"))
+    claims.append(
+        (
+            "Real-time synthesis without online nonlinear optimization (ours plans within one "
+            f"{control_period_ms:g} ms control period)",
+            "real time",
+            "-" if lat is None else f"{lat:.3f} ms per plan",
+            verdict(None if lat is None else lat <= control_period_ms),
+        )
+    )
+    return claims
+
+
+def table1_claims(ev: dict) -> list[tuple[str, str, str, str]]:
+    """The rows of the paper's Table I: the baseline's and ours' numbers, and ours against the
+    baseline (95 % intervals apart)."""
     M = ev["methods"]
     ours, base = M.get("ours", {}), M.get("baseline", {})
     paper = ev.get("paper", {})
@@ -188,27 +216,6 @@ def paper_claims(train: dict, ev: dict, sens: dict):
             "32.1 vs 120.7 N",
             "yes" if beats_baseline("peak_contact_force_n") else "no",
             verdict(beats_baseline("peak_contact_force_n")),
-        )
-    )
-    claims += contrast_claims(ev)
-    top = sens["methods"].get("ours", {}).get("success_mean", [None])[-1]
-    claims.append(
-        (
-            "Sensitivity: ours above 70 % at the largest perturbation (0.05 m, 0.3 m/s)",
-            "> 70 %",
-            "-" if top is None else f"{top:.1%}",
-            verdict(None if top is None else top > 0.7),
-        )
-    )
-    lat = ours.get("plan_latency_ms")
-    control_period_ms = ev.get("control_period_ms", float("nan"))
-    claims.append(
-        (
-            "Real-time synthesis without online nonlinear optimization (ours plans within one "
-            f"{control_period_ms:g} ms control period)",
-            "real time",
-            "-" if lat is None else f"{lat:.3f} ms per plan",
-            verdict(None if lat is None else lat <= control_period_ms),
         )
     )
     return claims

@@ -67,19 +67,18 @@ def stage_durations(root: Path, started_after: datetime | None = None) -> dict[s
 
 
 def build_report(root: Path = REPO_ROOT) -> str:
-    env = _load(root, "metrics/env_check.json")
+    """REPORT.md's text from the metrics under ``root``."""
     train = _load(root, "metrics/train.json")
-    residual = _load_if_present(root, "metrics/train_residual.json")
-    data = _load(root, "metrics/dataset.json")
-    man = _load(root, "metrics/manifold.json")
     ev = _load(root, "metrics/eval.json")
     sens = _load(root, "metrics/sensitivity.json")
     syn = _load_if_present(root, "benchmarks/results/synthesis.json")
-    runs = _load_if_present(root, "benchmarks/results/train_rerun.json")
     claims = paper_claims(train, ev, sens)
-    targets = artifact_targets(residual, ev, syn, runs)
-    M = ev["methods"]
-    base = M.get("baseline", {})
+    targets = artifact_targets(
+        _load_if_present(root, "metrics/train_residual.json"),
+        ev,
+        syn,
+        _load_if_present(root, "benchmarks/results/train_rerun.json"),
+    )
     lines = [
         "# Reproduction report",
         "",
@@ -87,6 +86,17 @@ def build_report(root: Path = REPO_ROOT) -> str:
         "do not edit by hand.",
         f"Profile: `{ev.get('profile')}`; test throws per method: {ev.get('n_test_throws')}.",
         "",
+    ]
+    lines += _tables_section(root, claims, targets)
+    lines += _additions_section(ev, sens, syn)
+    lines += _pipeline_section(root, train)
+    lines += _figures_section(root)
+    return "\n".join(lines) + "\n"
+
+
+def _tables_section(root: Path, claims: list, targets: list) -> list[str]:
+    """The claims, the artifact's targets, Table I and where the reproduction falls short."""
+    lines = [
         "## The paper's claims",
         "",
         "| claim | paper | this reproduction (95 % CI) | verdict |",
@@ -115,7 +125,14 @@ def build_report(root: Path = REPO_ROOT) -> str:
         lines += [f"- {c[0]}: paper {c[1]}, here {c[2]}." for c in short]
     else:
         lines.append("- Every claim above is reproduced.")
-    lines += [
+    return lines
+
+
+def _additions_section(ev: dict, sens: dict, syn: dict) -> list[str]:
+    """What the artifact adds: ablations, extra baselines, latencies, the transient analysis."""
+    M = ev["methods"]
+    base = M.get("baseline", {})
+    lines = [
         "",
         "See docs/design.md for why, and for what was tried.",
         "",
@@ -164,7 +181,16 @@ def build_report(root: Path = REPO_ROOT) -> str:
             f"Success at the largest level: {at_max(tr)} (error for the whole episode: "
             f"{at_max(sens)})."
         )
-    lines += [
+    return lines
+
+
+def _pipeline_section(root: Path, train: dict) -> list[str]:
+    """The stages' own numbers and their wall times."""
+    env = _load(root, "metrics/env_check.json")
+    residual = _load_if_present(root, "metrics/train_residual.json")
+    data = _load(root, "metrics/dataset.json")
+    man = _load(root, "metrics/manifold.json")
+    lines = [
         "",
         "## Pipeline numbers",
         "",
@@ -214,7 +240,12 @@ def build_report(root: Path = REPO_ROOT) -> str:
         ]
         lines += [f"| {k} | {v / 60:.1f} |" for k, v in dur.items()]
         lines.append(f"| total | {sum(dur.values()) / 60:.1f} |")
-    lines += ["", "## Figures", ""]
+    return lines
+
+
+def _figures_section(root: Path) -> list[str]:
+    """The catch GIFs and the figures, each with its caption."""
+    lines = ["", "## Figures", ""]
     gifs = [m for m in ("baseline", "ours") if (root / "figures" / f"catch_{m}.gif").is_file()]
     if gifs:
         lines += ["**A caught test throw, close up (slow motion)**", ""]
@@ -232,7 +263,7 @@ def build_report(root: Path = REPO_ROOT) -> str:
     ):
         if (root / "figures" / f"{fig}.png").is_file():
             lines += [f"**{cap}**", "", f"![{cap}](figures/{fig}.png)", ""]
-    return "\n".join(lines) + "\n"
+    return lines
 
 
 TABLE1_START = "<!-- table1:start (tables/table1.md; python -m kinocatch.report --sync-readme) -->"

@@ -72,7 +72,17 @@ def build_spec(params: Params, variant: ObjectVariant | None) -> mujoco.MjSpec:
     spec.option.cone = _CONES[e.cone]
     spec.option.impratio = e.impratio
     spec.option.gravity = list(e.gravity)
+    _set_robot(spec, params)
+    _add_scene(spec)
+    if variant is not None:
+        _add_object(spec, params, variant)
+        _add_substep_sensors(spec)
+    return spec
 
+
+def _set_robot(spec: mujoco.MjSpec, params: Params) -> None:
+    """Arm servos and limits, hand synergy actuators and the hand's contact parameters."""
+    e = params.env
     # arm: impedance servos, torque limits, velocity limits are enforced by the env / controller
     arm = e.arm
     for i, jn in enumerate(ARM_JOINTS):
@@ -110,7 +120,9 @@ def build_spec(params: Params, variant: ObjectVariant | None) -> mujoco.MjSpec:
             g.solimp = _pad(list(c.hand_solimp), 5)[:5]
             g.friction = list(c.hand_friction)
 
-    # scene: floor, lights, cameras
+
+def _add_scene(spec: mujoco.MjSpec) -> None:
+    """The floor, the lights and the cameras."""
     spec.add_texture(
         name="grid",
         type=mujoco.mjtTexture.mjTEXTURE_2D,
@@ -145,25 +157,26 @@ def build_spec(params: Params, variant: ObjectVariant | None) -> mujoco.MjSpec:
         fovy=28.0,
     )
 
-    if variant is not None:
-        body = wb.add_body(name=OBJECT_BODY, pos=[2.5, 0.0, 1.0])
-        body.add_freejoint(name="object_free")
-        body.add_geom(
-            name=OBJECT_GEOM,
-            type=_GEOMS[variant.geom_type],
-            size=_pad(variant.mj_size, 3)[:3],
-            mass=NOMINAL_OBJECT_MASS,
-            rgba=list(variant.rgba),
-            contype=2,
-            conaffinity=1,
-            condim=c.object_condim,
-            friction=list(c.object_friction),
-            solref=list(c.object_solref),
-            solimp=_pad(list(c.object_solimp), 5)[:5],
-        )
-        body.add_site(name="object_center", size=[0.004, 0, 0], rgba=[0, 0, 1, 1], group=4)
-        _add_substep_sensors(spec)
-    return spec
+
+def _add_object(spec: mujoco.MjSpec, params: Params, variant: ObjectVariant) -> None:
+    """The thrown object: a free body with one geom of ``variant``'s shape."""
+    c = params.env.contact
+    body = spec.worldbody.add_body(name=OBJECT_BODY, pos=[2.5, 0.0, 1.0])
+    body.add_freejoint(name="object_free")
+    body.add_geom(
+        name=OBJECT_GEOM,
+        type=_GEOMS[variant.geom_type],
+        size=_pad(variant.mj_size, 3)[:3],
+        mass=NOMINAL_OBJECT_MASS,
+        rgba=list(variant.rgba),
+        contype=2,
+        conaffinity=1,
+        condim=c.object_condim,
+        friction=list(c.object_friction),
+        solref=list(c.object_solref),
+        solimp=_pad(list(c.object_solimp), 5)[:5],
+    )
+    body.add_site(name="object_center", size=[0.004, 0, 0], rgba=[0, 0, 1, 1], group=4)
 
 
 # the sensors every physics substep is read through (the env's contact and palm records):

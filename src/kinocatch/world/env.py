@@ -290,6 +290,41 @@ class CatchEnv(gym.Env):
 
     def _advance(self, qd_new: np.ndarray, synergy):
         """Move the joint target with velocity ``qd_new`` for one control period and simulate."""
+        peak, hand, arm, floor = self._simulate(qd_new, synergy)
+        obj = self.object_state()
+        palm, normal = self.palm_pose()
+        palm_vel = self.palm_velocity()
+        stage, in_buffer = self._track(obj, palm, normal, palm_vel)
+        terminated = bool(floor or self.unstable or obj[0] < -self.params.env.far_terminate_m)
+        truncated = bool(self.steps >= self.max_steps and not terminated)
+        metrics = None
+        if terminated or truncated:  # computed once, used by the reward and the info
+            metrics = episode_metrics(
+                self.rec.arrays(), self.rec.first_contact_t, self.params.success
+            )
+        success = bool(truncated and metrics["success"])
+        reward = self._reward(
+            stage, in_buffer, obj, palm, normal, palm_vel, peak, arm, floor, success
+        )
+        self._last_contact = (hand, arm, floor)
+
+        obs = self._perceive(obj, palm, normal, palm_vel)
+        info: dict[str, Any] = {"stage": stage, "peak_force_n": peak}
+        if metrics is not None:
+            metrics["max_joint_torque_nm"] = self.rec.max_torque_nm
+            metrics["unstable"] = self.unstable
+            metrics["variant"] = self.scene.variant.name
+            info["metrics"] = metrics
+            info["is_success"] = bool(metrics["success"]) and truncated
+            info["reward_terms"] = dict(self.reward_sums)
+        return obs, reward, terminated, truncated, info
+
+    def _simulate(self, qd_new: np.ndarray, synergy) -> tuple[float, bool, bool, bool]:
+        """Write the command, run one control period's substeps and record them.
+
+        Returns the period's peak hand-object force and whether the hand, the arm and the floor
+        touched the object.
+        """
         sc, m, d = self.scene, self.model, self.data
         syn = np.asarray(synergy, dtype=float)
         if syn.shape not in ((), (5,)):
@@ -300,7 +335,6 @@ class CatchEnv(gym.Env):
         cmd[:7], cmd[7:14], cmd[14:] = self.q_target, qd_new, syn
         self._write_ctrl(self.ctrl_rand.command(cmd, n_backlash=7))
 
-        cfg_s = self.params.success
         # the substeps run in C; their states and sensor readings come back as rows.  While the
         # object is far from the palm and touches nothing, substeps are only simulated; near the
         # palm (soft zone) or once in contact every substep is recorded
@@ -317,37 +351,40 @@ class CatchEnv(gym.Env):
         # a NaN/inf anywhere makes the sum non-finite (MuJoCo resets states beyond 1e10 itself)
         if not math.isfinite(d.qpos.sum() + d.qvel.sum()) or d.warning.number.any():
             self.unstable = True
+        return peak, hand, arm, floor
 
-        # ---- reward -----------------------------------------------------------------------
-        obj = self.object_state()
-        palm, normal = self.palm_pose()
-        palm_vel = self.palm_velocity()
+    def _track(self, obj, palm, normal, palm_vel) -> tuple[int, bool]:
+        """Update the interception point, the per-step record and the near flag; return the
+        reward stage (1 approach, 2 soft zone or contact buffer, 3 after it) and whether the
+        contact buffer is on."""
+        d, env = self.data, self.params.env
         t_contact = self.rec.first_contact_t
         if t_contact is None:
             self.incoming_vel = obj[3:].copy()
             self.intercept, _ = self._approach(obj, palm)
         dist = vector_norm(obj[:3] - palm)
-        rel_speed = vector_norm(obj[3:] - palm_vel)
-        self._near = dist < self.params.env.soft_zone_m
+        self._near = dist < env.soft_zone_m
         if not self.rec.t or self.rec.t[-1] < d.time:  # keep one sample per control step
             rel_n = -float((obj[3:] - palm_vel).dot(normal))
+            rel_speed = vector_norm(obj[3:] - palm_vel)
             self.rec.add(
                 d.time, NO_CONTACT, float(obj[5]), rel_speed, dist, rel_n, vector_norm(obj[3:])
             )
-        intercept_dist = vector_norm(self.intercept - palm)
-        in_buffer = t_contact is not None and d.time - t_contact <= self.params.env.drag_buffer_s
+        in_buffer = t_contact is not None and d.time - t_contact <= env.drag_buffer_s
         if t_contact is None:
-            stage = 1 if dist > self.params.env.soft_zone_m else 2
+            stage = 1 if dist > env.soft_zone_m else 2
         else:
             stage = 2 if in_buffer else 3
-        tips = d.site_xpos[sc.tips]
-        q = d.qpos[sc.arm_q]
-        terminated = bool(floor or self.unstable or obj[0] < -self.params.env.far_terminate_m)
-        truncated = bool(self.steps >= self.max_steps and not terminated)
-        metrics = None
-        if terminated or truncated:  # computed once, used by the reward and the info
-            metrics = episode_metrics(self.rec.arrays(), t_contact, cfg_s)
-        success = bool(truncated and metrics["success"])
+        return stage, in_buffer
+
+    def _reward(
+        self, stage, in_buffer, obj, palm, normal, palm_vel, peak, arm, floor, success
+    ) -> float:
+        """The step's reward (world.reward), its terms summed over the episode."""
+        sc, d = self.scene, self.data
+        t_contact = self.rec.first_contact_t
+        rel_speed = vector_norm(obj[3:] - palm_vel)
+        intercept_dist = vector_norm(self.intercept - palm)
         # relative contact speed, once: in the step whose substeps saw the first contact
         contact_speed = 0.0
         if t_contact is not None and not self._contact_rewarded:
@@ -367,11 +404,11 @@ class CatchEnv(gym.Env):
             in_contact_buffer=in_buffer,
             peak_force_n=peak,
             force_change_n=peak - self.prev_force,
-            tip_dists_m=np.linalg.norm(tips - obj[:3], axis=1),
+            tip_dists_m=np.linalg.norm(d.site_xpos[sc.tips] - obj[:3], axis=1),
             rel_speed_m_s=rel_speed,
             arm_contact=arm,
             floor_contact=floor,
-            q=q,
+            q=d.qpos[sc.arm_q],
             q_lo=sc.q_lo,
             q_hi=sc.q_hi,
             success=success,
@@ -383,18 +420,7 @@ class CatchEnv(gym.Env):
         self.prev_intercept_dist = intercept_dist
         for k, v in terms.items():
             self.reward_sums[k] = self.reward_sums.get(k, 0.0) + v
-        self._last_contact = (hand, arm, floor)
-
-        obs = self._perceive(obj, palm, normal, palm_vel)
-        info: dict[str, Any] = {"stage": stage, "peak_force_n": peak}
-        if metrics is not None:
-            metrics["max_joint_torque_nm"] = self.rec.max_torque_nm
-            metrics["unstable"] = self.unstable
-            metrics["variant"] = self.scene.variant.name
-            info["metrics"] = metrics
-            info["is_success"] = bool(metrics["success"]) and truncated
-            info["reward_terms"] = dict(self.reward_sums)
-        return obs, reward, terminated, truncated, info
+        return reward
 
     def sensed_touch(self, threshold_n: float) -> float | None:
         """Time of the first substep of the last control step at which the hand's tactile
