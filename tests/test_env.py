@@ -211,3 +211,26 @@ def test_free_flight_follows_the_ballistic_prediction_whatever_the_mass(params):
         # the gravity tilt of the control randomization (at most 0.2 deg)
         assert err < 0.008, (mass, err)
     e.close()
+
+
+def test_observation_layout_is_the_docstring_table(params):
+    """The entries CatchEnv's docstring lists, read back from the simulator (no noise)."""
+    env = CatchEnv(params, randomize=False)
+    obs, _ = env.reset(seed=4)
+    for _ in range(5):  # past the proprioception and vision delays
+        obs, *_ = env.step(np.zeros(ACT_DIM, dtype=np.float32))
+    sc, d = env.scene, env.data
+    palm, normal = env.palm_pose()
+    tol = dict(atol=1e-4)
+    np.testing.assert_allclose(obs[43:50], env.q_target - d.qpos[sc.arm_q], **tol)
+    np.testing.assert_allclose(obs[30:33], obs[0:3] - palm, **tol)
+    np.testing.assert_allclose(obs[33:36], obs[3:6] - env.palm_velocity(), **tol)
+    v = obs[3:6]
+    np.testing.assert_allclose(obs[36], normal @ -v / np.linalg.norm(v), **tol)
+    assert obs[41] == pytest.approx(env.steps / env.max_steps)
+    assert obs[42] in (0.0, 1.0)
+    # arm joints and fingers, as read (delayed) by the proprioception
+    proprio = env._proprio()
+    assert proprio.shape == (24,)
+    assert np.all(np.abs(obs[6:13]) <= np.pi * 2) and np.all(np.isfinite(obs[20:30]))
+    assert "## Observation space" in CatchEnv.__doc__ and "| 43-49 |" in CatchEnv.__doc__

@@ -44,7 +44,86 @@ ACT_DIM = 8
 
 
 class CatchEnv(gym.Env):
-    """xArm7 + compliant hand catching a thrown object (see module docstring)."""
+    """xArm7 + compliant hand catching a thrown object (id ``kinocatch/Catch-v0``).
+
+    ## Action space
+    ``Box(-1, 1, (8,), float32)``; values outside are clipped, NaN/inf raise ``ValueError``.
+
+    | index | meaning | scaling |
+    |---|---|---|
+    | 0-6 | joint-target increments | x ``env.arm.vel_limit_rad_s`` x period, then limited |
+    | 7 | grasp synergy | -1 ``env.hand.open_synergy`` to +1 ``closed_synergy`` |
+
+    The increments are acceleration-limited by ``env.arm.acc_limit_rad_s2``.
+
+    The learned policies use wrappers of it (:mod:`kinocatch.learn.actions`); the planners call
+    :meth:`step_command` with joint targets directly.
+
+    ## Observation space
+    ``Box(-inf, inf, (50,), float32)``, what the robot perceives (``randomization.observation``
+    draws the noise and delays per episode; off when ``randomize=False``):
+
+    | index | meaning | unit | noise / delay |
+    |---|---|---|---|
+    | 0-2 | object position estimate (world) | m | ``object_pos_noise_m``, vision (below) |
+    | 3-5 | object velocity estimate | m/s | ``object_vel_noise_m_s``, as above |
+    | 6-12 | arm joint positions | rad | ``arm_q_noise_rad``, ``proprio_delay_steps`` old |
+    | 13-19 | arm joint velocities | rad/s | ``arm_qd_noise_rad_s``, as above |
+    | 20-24 | finger tendon lengths | m | ``hand_q_noise_rad``, as above |
+    | 25-29 | finger tendon velocities | m/s | ``hand_qd_noise_rad_s``, as above |
+    | 30-32 | object estimate minus palm position | m | the estimate's |
+    | 33-35 | object estimate minus palm velocity | m/s | the estimate's |
+    | 36 | cosine between the palm normal and the incoming direction | - | the estimate's |
+    | 37-39 | ballistic closest approach to the palm, minus the palm | m | the estimate's |
+    | 40 | time to that closest approach | s | the estimate's |
+    | 41 | episode progress (step / max steps) | - | none |
+    | 42 | touching flag (hand or arm touched the object last step) | 0/1 | none |
+    | 43-49 | joint target minus joint position | rad | none |
+
+    Vision: a new object reading every ``vision_period_steps``, ``vision_delay_steps`` old,
+    dropped with ``vision_dropout_prob``, then propagated ballistically to now.
+
+    ## Rewards
+    Three stages (``info["stage"]``): 1 before the soft zone (``env.soft_zone_m``), 2 inside it
+    and during the contact buffer (``env.drag_buffer_s`` after first contact), 3 after it.
+    Each term is a weight ``reward.weights.<w>`` times a shaped function
+    (:mod:`kinocatch.world.reward`):
+
+    | term | stage | weight | shaped by |
+    |---|---|---|---|
+    | ``s1_dist`` palm to interception point | 1 | ``dist`` | ``dist_scale_m`` |
+    | ``s1_align`` palm normal against the flight | 1 | ``align`` | - |
+    | ``s1_progress`` closing on the interception point | 1 | ``progress`` | ``dist_scale_m``|
+    | ``s2_vel`` palm velocity matching the object's | 2 | ``vel`` | ``match_scale_m_s`` |
+    | ``s2_drag`` giving with the incoming velocity | 2, buffer | ``drag`` | - |
+    | ``s2_contact`` contact speed (once) | any | ``contact_speed`` | ``match_scale_m_s`` |
+    | ``s2_impact`` contact force | any | ``impact`` | ``force_threshold_n``, ``force_scale_n`` |
+    | ``s3_grasp`` fingertips around the object | 3 | ``grasp`` | ``enclosure_radius_m`` |
+    | ``s3_stable`` object at rest in the hand | 3 | ``stable`` | ``vel_scale_m_s`` |
+    | ``pen_impulse`` force jumps | any | ``impulse`` | ``impulse_scale_n`` |
+    | ``pen_collision`` arm touching the object | any | ``collision`` | - |
+    | ``pen_limit`` joints near their limits | any | ``limit`` | ``limit_margin_rad`` |
+    | ``pen_drop`` object on the floor | any | ``drop`` | - |
+    | ``success`` strict success at truncation | end | ``success`` | ``success_impact_share`` |
+
+    Of the success bonus, the share ``success_impact_share`` is paid only for an episode peak
+    force within ``gentle_force_n``.
+
+    ## Episode end
+    Terminated when the object touches the floor, flies ``env.far_terminate_m`` behind the
+    robot or the simulation goes unstable; truncated after ``env.max_episode_s``.  Success
+    (``info["is_success"]``) needs truncation and the ``success`` criteria of SPEC 3.7.
+
+    ## Info
+    ``reset``: ``variant`` (object name), ``x0`` (launch state, 6), ``mass`` (kg).  Every
+    ``step``: ``stage`` and ``peak_force_n`` (this step's peak hand-object force).  The last
+    step also: ``metrics`` (:func:`~kinocatch.world.metrics.episode_metrics`: ``success``,
+    ``peak_contact_force_n``, ``net_force_n``, ``peak_velocity_mm_s``, ``force_pulse_width_s``,
+    ``first_contact_time_s``, ``interception_error_m``, ``time_to_stabilize_s``,
+    ``duration_s``, ``arm_contact``, ``floor_contact``, plus ``max_joint_torque_nm``,
+    ``unstable``, ``variant``), ``is_success`` and ``reward_terms`` (the terms summed over the
+    episode).
+    """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 50}
 
