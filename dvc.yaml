@@ -37,11 +37,12 @@ stages:
       - src/kinocatch/params/world.py
       - src/kinocatch/report/__init__.py
       - src/kinocatch/report/plotting.py
+      - src/kinocatch/runtime/__init__.py
+      - src/kinocatch/runtime/episodes.py
+      - src/kinocatch/runtime/fanout.py
       - src/kinocatch/world/__init__.py
       - src/kinocatch/world/assets.py
       - src/kinocatch/world/env.py
-      - src/kinocatch/world/episodes.py
-      - src/kinocatch/world/fanout.py
       - src/kinocatch/world/kinematics.py
       - src/kinocatch/world/metrics.py
       - src/kinocatch/world/objects.py
@@ -107,6 +108,8 @@ stages:
       - src/kinocatch/learn/policy.py
       - src/kinocatch/learn/training.py
       - src/kinocatch/learn/vec.py
+      - src/kinocatch/methods/__init__.py
+      - src/kinocatch/methods/policy.py
       - src/kinocatch/notebook.py
       - src/kinocatch/params/__init__.py
       - src/kinocatch/params/stages.py
@@ -114,11 +117,12 @@ stages:
       - src/kinocatch/params/world.py
       - src/kinocatch/report/__init__.py
       - src/kinocatch/report/plotting.py
+      - src/kinocatch/runtime/__init__.py
+      - src/kinocatch/runtime/episodes.py
+      - src/kinocatch/runtime/fanout.py
       - src/kinocatch/world/__init__.py
       - src/kinocatch/world/assets.py
       - src/kinocatch/world/env.py
-      - src/kinocatch/world/episodes.py
-      - src/kinocatch/world/fanout.py
       - src/kinocatch/world/kinematics.py
       - src/kinocatch/world/metrics.py
       - src/kinocatch/world/objects.py
@@ -187,6 +191,8 @@ stages:
       - src/kinocatch/learn/policy.py
       - src/kinocatch/learn/training.py
       - src/kinocatch/learn/vec.py
+      - src/kinocatch/methods/__init__.py
+      - src/kinocatch/methods/policy.py
       - src/kinocatch/notebook.py
       - src/kinocatch/params/__init__.py
       - src/kinocatch/params/stages.py
@@ -194,11 +200,12 @@ stages:
       - src/kinocatch/params/world.py
       - src/kinocatch/report/__init__.py
       - src/kinocatch/report/plotting.py
+      - src/kinocatch/runtime/__init__.py
+      - src/kinocatch/runtime/episodes.py
+      - src/kinocatch/runtime/fanout.py
       - src/kinocatch/world/__init__.py
       - src/kinocatch/world/assets.py
       - src/kinocatch/world/env.py
-      - src/kinocatch/world/episodes.py
-      - src/kinocatch/world/fanout.py
       - src/kinocatch/world/kinematics.py
       - src/kinocatch/world/metrics.py
       - src/kinocatch/world/objects.py
@@ -266,6 +273,8 @@ stages:
       - src/kinocatch/manifold/__init__.py
       - src/kinocatch/manifold/dataset.py
       - src/kinocatch/manifold/impact_filter.py
+      - src/kinocatch/methods/__init__.py
+      - src/kinocatch/methods/policy.py
       - src/kinocatch/notebook.py
       - src/kinocatch/params/__init__.py
       - src/kinocatch/params/stages.py
@@ -273,11 +282,12 @@ stages:
       - src/kinocatch/params/world.py
       - src/kinocatch/report/__init__.py
       - src/kinocatch/report/plotting.py
+      - src/kinocatch/runtime/__init__.py
+      - src/kinocatch/runtime/episodes.py
+      - src/kinocatch/runtime/fanout.py
       - src/kinocatch/world/__init__.py
       - src/kinocatch/world/assets.py
       - src/kinocatch/world/env.py
-      - src/kinocatch/world/episodes.py
-      - src/kinocatch/world/fanout.py
       - src/kinocatch/world/kinematics.py
       - src/kinocatch/world/metrics.py
       - src/kinocatch/world/objects.py
@@ -351,10 +361,11 @@ stages:
       - src/kinocatch/params/world.py
       - src/kinocatch/report/__init__.py
       - src/kinocatch/report/manifold_plots.py
+      - src/kinocatch/runtime/__init__.py
+      - src/kinocatch/runtime/fanout.py
       - src/kinocatch/world/__init__.py
       - src/kinocatch/world/assets.py
       - src/kinocatch/world/env.py
-      - src/kinocatch/world/fanout.py
       - src/kinocatch/world/metrics.py
       - src/kinocatch/world/objects.py
       - src/kinocatch/world/perception.py
@@ -438,6 +449,8 @@ stages:
       - src/kinocatch/methods/__init__.py
       - src/kinocatch/methods/baselines.py
       - src/kinocatch/methods/online_opt.py
+      - src/kinocatch/methods/policy.py
+      - src/kinocatch/methods/reference.py
       - src/kinocatch/methods/registry.py
       - src/kinocatch/notebook.py
       - src/kinocatch/params/__init__.py
@@ -447,12 +460,13 @@ stages:
       - src/kinocatch/report/__init__.py
       - src/kinocatch/report/eval_plots.py
       - src/kinocatch/report/tables.py
+      - src/kinocatch/runtime/__init__.py
+      - src/kinocatch/runtime/episodes.py
+      - src/kinocatch/runtime/fanout.py
       - src/kinocatch/world/__init__.py
       - src/kinocatch/world/assets.py
       - src/kinocatch/world/control.py
       - src/kinocatch/world/env.py
-      - src/kinocatch/world/episodes.py
-      - src/kinocatch/world/fanout.py
       - src/kinocatch/world/kinematics.py
       - src/kinocatch/world/metrics.py
       - src/kinocatch/world/objects.py
@@ -554,18 +568,21 @@ stages:
       - src/kinocatch/methods/__init__.py
       - src/kinocatch/methods/baselines.py
       - src/kinocatch/methods/online_opt.py
+      - src/kinocatch/methods/policy.py
+      - src/kinocatch/methods/reference.py
       - src/kinocatch/methods/registry.py
       - src/kinocatch/notebook.py
       - src/kinocatch/params/__init__.py
       - src/kinocatch/params/stages.py
       - src/kinocatch/params/types.py
       - src/kinocatch/params/world.py
+      - src/kinocatch/runtime/__init__.py
+      - src/kinocatch/runtime/episodes.py
+      - src/kinocatch/runtime/fanout.py
       - src/kinocatch/world/__init__.py
       - src/kinocatch/world/assets.py
       - src/kinocatch/world/control.py
       - src/kinocatch/world/env.py
-      - src/kinocatch/world/episodes.py
-      - src/kinocatch/world/fanout.py
       - src/kinocatch/world/kinematics.py
       - src/kinocatch/world/metrics.py
       - src/kinocatch/world/objects.py

@@ -22,9 +22,9 @@ from validation import VALIDATION_SEED
 
 from kinocatch.io import write_json
 from kinocatch.params import REPO_ROOT, load_params
+from kinocatch.runtime.episodes import episode_seeds
+from kinocatch.runtime.fanout import local_cores, single_threaded
 from kinocatch.world.env import CatchEnv
-from kinocatch.world.episodes import episode_seeds
-from kinocatch.world.fanout import local_cores, single_threaded
 
 OFFSETS_M = [0.0, 0.02, 0.04, 0.06]
 

@@ -52,7 +52,7 @@ from kinocatch.io import save_figure, write_json
 from kinocatch.learn.envs import make_vec_env
 from kinocatch.learn.training import build_model, normalized
 from kinocatch.params import REPO_ROOT, load_params
-from kinocatch.world.fanout import local_cores, machine_info
+from kinocatch.runtime.fanout import local_cores, machine_info
 
 SPEC = mujoco.mjtState.mjSTATE_FULLPHYSICS
 TODAY_PPO = 913.0  # the reference: PPO env steps/s of the one-process path

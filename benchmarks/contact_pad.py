@@ -31,9 +31,9 @@ from validation import VALIDATION_SEED
 
 from kinocatch.evaluation.statistics import contact_forces
 from kinocatch.io import write_json
-from kinocatch.learn.policy import PolicyMethod, ZeroActionMethod
+from kinocatch.methods.policy import PolicyMethod, ZeroActionMethod
 from kinocatch.params import REPO_ROOT, Params, load_params
-from kinocatch.world.episodes import episode_seeds, run_episodes
+from kinocatch.runtime.episodes import episode_seeds, run_episodes
 from kinocatch.world.objects import make_variants
 from kinocatch.world.probes import settle_in_palm
 

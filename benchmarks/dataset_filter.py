@@ -25,10 +25,10 @@ import torch
 from validation import VALIDATION_SEED
 
 from kinocatch.io import write_json
-from kinocatch.learn.policy import PolicyMethod
 from kinocatch.manifold.impact_filter import contact_ratio, impact_filter
+from kinocatch.methods.policy import PolicyMethod
 from kinocatch.params import REPO_ROOT, load_params
-from kinocatch.world.episodes import episode_seeds, run_episodes
+from kinocatch.runtime.episodes import episode_seeds, run_episodes
 
 DEFAULT_QUANTILES = {"ratio_quantile": 0.75, "force_quantile": 0.90}
 SWEEP = REPO_ROOT / "benchmarks" / "results" / "filter_sweep.json"

@@ -35,8 +35,8 @@ from kinocatch.manifold.fk_torch import ArmFK  # noqa: E402
 from kinocatch.manifold.model import ManifoldModel  # noqa: E402
 from kinocatch.manifold.synthesis import Synthesizer  # noqa: E402
 from kinocatch.params import REPO_ROOT, load_params  # noqa: E402
+from kinocatch.runtime.episodes import episode_seeds  # noqa: E402
 from kinocatch.world.env import CatchEnv  # noqa: E402
-from kinocatch.world.episodes import episode_seeds  # noqa: E402
 
 WIDTHS = [[128, 128, 128], [256, 256, 128], [256, 256]]
 

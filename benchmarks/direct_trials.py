@@ -21,8 +21,9 @@ import time
 
 from kinocatch.io import write_json
 from kinocatch.learn.training import History, train
+from kinocatch.methods.policy import PolicyMethod
 from kinocatch.params import REPO_ROOT, load_params
-from kinocatch.world.fanout import machine_info
+from kinocatch.runtime.fanout import machine_info
 
 
 def main(mode: str, steps: int | None, from_checkpoint: bool = False) -> dict:
@@ -44,7 +45,9 @@ def main(mode: str, steps: int | None, from_checkpoint: bool = False) -> dict:
             "best_val_success_rate": hist.best_val_success,
         }
     else:
-        hist, summary = train(p, ckpt, ckpt / "policy_out", progress=True)
+        hist, summary = train(
+            p, ckpt, ckpt / "policy_out", progress=True, policy_method=PolicyMethod
+        )
     out = {
         "action_mode": mode,
         "budget_timesteps": p.train.total_timesteps,

@@ -21,8 +21,8 @@ import numpy as np
 
 from kinocatch.io import write_json
 from kinocatch.params import REPO_ROOT, load_params
+from kinocatch.runtime.fanout import machine_info
 from kinocatch.world.env import CatchEnv
-from kinocatch.world.fanout import machine_info
 from kinocatch.world.throughput import measure_env_throughput
 
 

@@ -20,10 +20,11 @@ from validation import VALIDATION_SEED
 
 from kinocatch.io import write_json
 from kinocatch.manifold import dataset as kd
-from kinocatch.methods.registry import ReferenceMethod, build_methods
+from kinocatch.methods.reference import ReferenceMethod
+from kinocatch.methods.registry import build_methods
 from kinocatch.params import REPO_ROOT, load_params
+from kinocatch.runtime.episodes import episode_seeds, run_episodes
 from kinocatch.world.env import CatchEnv
-from kinocatch.world.episodes import episode_seeds, run_episodes
 from kinocatch.world.throws import ballistic_state, fit_launch_state
 
 SEED = VALIDATION_SEED

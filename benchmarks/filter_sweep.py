@@ -35,7 +35,6 @@ from palm_term import palm_and_limits
 from validation import VALIDATION_SEED
 
 from kinocatch.io import write_json
-from kinocatch.learn.policy import PolicyMethod
 from kinocatch.manifold import dataset as kd
 from kinocatch.manifold.fit import fit, heldout_metrics, split_indices
 from kinocatch.manifold.impact_filter import (
@@ -45,9 +44,10 @@ from kinocatch.manifold.impact_filter import (
     kept_speeds,
     quantile_bins,
 )
+from kinocatch.methods.policy import PolicyMethod
 from kinocatch.methods.registry import build_methods
 from kinocatch.params import REPO_ROOT, load_params
-from kinocatch.world.episodes import episode_seeds, run_episodes
+from kinocatch.runtime.episodes import episode_seeds, run_episodes
 from kinocatch.world.objects import make_variants
 
 SEED = VALIDATION_SEED

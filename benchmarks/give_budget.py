@@ -21,8 +21,8 @@ from validation import VALIDATION_SEED
 
 from kinocatch.io import write_json
 from kinocatch.params import REPO_ROOT, load_params
+from kinocatch.runtime.episodes import episode_seeds
 from kinocatch.world.env import CatchEnv
-from kinocatch.world.episodes import episode_seeds
 from kinocatch.world.scripted import ScriptedCatcher
 
 SPEEDS = [1.0, 1.75, 2.5, 3.0]

@@ -20,9 +20,9 @@ from validation import VALIDATION_SEED
 from kinocatch.io import write_json
 from kinocatch.manifold.impact_filter import contact_ratio
 from kinocatch.params import REPO_ROOT, load_params
+from kinocatch.runtime.episodes import episode_seeds
 from kinocatch.world.control import CompliantController
 from kinocatch.world.env import CatchEnv
-from kinocatch.world.episodes import episode_seeds
 from kinocatch.world.scripted import ScriptedCatcher
 
 SPEEDS = [0.0, 1.0, 1.5, 1.75, 2.0, 2.5]

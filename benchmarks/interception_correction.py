@@ -35,10 +35,10 @@ from kinocatch.manifold.fk_torch import ArmFK
 from kinocatch.manifold.interception import interception_target
 from kinocatch.manifold.model import ManifoldModel
 from kinocatch.manifold.synthesis import Reference, Synthesizer
-from kinocatch.methods.registry import ReferenceMethod, palm_object_offset
+from kinocatch.methods.reference import ReferenceMethod, palm_object_offset
 from kinocatch.params import REPO_ROOT, load_params
+from kinocatch.runtime.episodes import episode_seeds, run_episodes
 from kinocatch.world.env import CatchEnv
-from kinocatch.world.episodes import episode_seeds, run_episodes
 
 
 class MeasuredPlanner:

@@ -26,8 +26,8 @@ from kinocatch.manifold.fk_torch import ArmFK
 from kinocatch.manifold.model import ManifoldModel
 from kinocatch.methods.registry import build_methods
 from kinocatch.params import REPO_ROOT, load_params
+from kinocatch.runtime.episodes import episode_seeds, run_episodes
 from kinocatch.world.env import CatchEnv
-from kinocatch.world.episodes import episode_seeds, run_episodes
 
 SEED = VALIDATION_SEED
 METHODS = ["ours", "ours_replan"]

@@ -29,7 +29,7 @@ from kinocatch.io import write_json
 from kinocatch.manifold import dataset as kd
 from kinocatch.methods.registry import build_methods
 from kinocatch.params import REPO_ROOT, load_params
-from kinocatch.world.episodes import episode_seeds, run_episodes
+from kinocatch.runtime.episodes import episode_seeds, run_episodes
 
 N_BOOT = 2000
 BOOT_SEED = 7

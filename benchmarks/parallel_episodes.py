@@ -26,7 +26,7 @@ import pandas as pd
 
 from kinocatch.io import write_json
 from kinocatch.params import REPO_ROOT
-from kinocatch.world.fanout import machine_info
+from kinocatch.runtime.fanout import machine_info
 
 GOAL_RATIO = 0.6
 REPEATS = 2
@@ -38,7 +38,7 @@ def _part(part: str, workers: int, n_test: int, n_sens: int, out: Path) -> None:
     from kinocatch.manifold import dataset as kd  # noqa: PLC0415
     from kinocatch.methods.registry import build_methods  # noqa: PLC0415
     from kinocatch.notebook import setup  # noqa: PLC0415
-    from kinocatch.world.episodes import episode_seeds, run_episodes  # noqa: PLC0415
+    from kinocatch.runtime.episodes import episode_seeds, run_episodes  # noqa: PLC0415
 
     P, root = setup("paper", torch_threads=1)
     P = P.model_copy(

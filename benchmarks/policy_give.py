@@ -20,9 +20,9 @@ import torch
 from validation import VALIDATION_SEED
 
 from kinocatch.io import write_json
-from kinocatch.learn.policy import PolicyMethod, ZeroActionMethod
+from kinocatch.methods.policy import PolicyMethod, ZeroActionMethod
 from kinocatch.params import REPO_ROOT, load_params
-from kinocatch.world.episodes import episode_seeds, run_episodes
+from kinocatch.runtime.episodes import episode_seeds, run_episodes
 
 SEED = VALIDATION_SEED
 OFFSETS_M_S = (-0.25, 0.0, 0.25, 0.5)

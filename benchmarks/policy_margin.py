@@ -30,10 +30,10 @@ from validation import VALIDATION_SEED
 
 from kinocatch.evaluation.statistics import check_same_throws, contact_forces, paired_difference
 from kinocatch.io import write_json
-from kinocatch.learn.policy import PolicyMethod, ZeroActionMethod
+from kinocatch.methods.policy import PolicyMethod, ZeroActionMethod
 from kinocatch.params import REPO_ROOT, load_params
 from kinocatch.report.claims import MARGIN_FORCE_FRACTION, MARGIN_SUCCESS_POINTS
-from kinocatch.world.episodes import episode_seeds, run_episodes
+from kinocatch.runtime.episodes import episode_seeds, run_episodes
 
 N_BOOT = 2000
 BOOT_SEED = 7

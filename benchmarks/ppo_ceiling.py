@@ -41,7 +41,7 @@ from kinocatch.io import write_json
 from kinocatch.learn.envs import make_env, make_vec_env
 from kinocatch.learn.training import build_model, normalized
 from kinocatch.params import REPO_ROOT, load_params
-from kinocatch.world.fanout import local_cores, machine_info
+from kinocatch.runtime.fanout import local_cores, machine_info
 
 
 class StandInVecEnv(VecEnv):

@@ -34,7 +34,7 @@ from kinocatch.io import write_json
 from kinocatch.learn.envs import make_env, make_vec_env
 from kinocatch.learn.training import build_model, normalized
 from kinocatch.params import REPO_ROOT, load_params, policy_params
-from kinocatch.world.fanout import machine_info
+from kinocatch.runtime.fanout import machine_info
 
 
 def _time_env(env, n_steps: int, action_fn) -> float:

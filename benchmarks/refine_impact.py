@@ -27,7 +27,7 @@ from kinocatch.io import write_json
 from kinocatch.manifold import dataset as kd
 from kinocatch.methods.registry import build_methods
 from kinocatch.params import REPO_ROOT, load_params
-from kinocatch.world.episodes import episode_seeds, run_episodes
+from kinocatch.runtime.episodes import episode_seeds, run_episodes
 
 WEIGHTS = [0.0, 1e-3, 3e-3, 5e-3, 1e-2]
 STEPS = [3, 6]

@@ -36,8 +36,8 @@ from kinocatch.manifold.model import ManifoldModel
 from kinocatch.manifold.synthesis import Synthesizer
 from kinocatch.methods.registry import build_methods
 from kinocatch.params import REPO_ROOT, load_params
+from kinocatch.runtime.episodes import episode_seeds, run_episodes
 from kinocatch.world.control import CompliantController
-from kinocatch.world.episodes import episode_seeds, run_episodes
 
 SEED = VALIDATION_SEED
 

@@ -31,9 +31,9 @@ from validation import VALIDATION_SEED
 
 from kinocatch.io import write_json
 from kinocatch.learn.envs import CONFIG_FILE
-from kinocatch.learn.policy import PolicyMethod
+from kinocatch.methods.policy import PolicyMethod
 from kinocatch.params import REPO_ROOT, load_params
-from kinocatch.world.episodes import episode_seeds
+from kinocatch.runtime.episodes import episode_seeds
 
 SEED = VALIDATION_SEED
 OUT = REPO_ROOT / "benchmarks" / "results" / "residual_trials.json"

@@ -22,10 +22,10 @@ import torch
 from validation import VALIDATION_SEED
 
 from kinocatch.io import write_json
-from kinocatch.learn.policy import PolicyMethod, ZeroActionMethod
 from kinocatch.learn.training import train
+from kinocatch.methods.policy import PolicyMethod, ZeroActionMethod
 from kinocatch.params import REPO_ROOT, load_params
-from kinocatch.world.episodes import episode_seeds, run_episodes
+from kinocatch.runtime.episodes import episode_seeds, run_episodes
 
 VARIANTS = {
     "committed": {},

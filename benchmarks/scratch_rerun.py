@@ -30,7 +30,7 @@ from train_rerun import KEYS as TRAIN_KEYS
 from kinocatch.io import write_json
 from kinocatch.params import REPO_ROOT
 from kinocatch.report.document import stage_durations
-from kinocatch.world.fanout import machine_info
+from kinocatch.runtime.fanout import machine_info
 
 OUT = REPO_ROOT / "benchmarks" / "results" / "scratch_rerun.json"
 DATASET_KEYS = ("n_trajectories", "median_rel_contact_speed_m_s", "median_incoming_speed_m_s")

@@ -178,8 +178,8 @@ def test_scripted_reference_reaches_the_give_velocity_before_t_c(params):
 def test_contact_is_sensed_by_the_hand_near_the_recorded_first_contact(params):
     """The tactile reading that methods react to fires within a control step of the
     simulator's recorded first contact, and not before it."""
+    from kinocatch.methods.scripted import ScriptedMethod
     from kinocatch.world.env import CatchEnv
-    from kinocatch.world.episodes import ScriptedMethod
 
     env = CatchEnv(params, variants=["sphere_larger"])
     method = ScriptedMethod(params)

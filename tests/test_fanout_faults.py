@@ -7,7 +7,7 @@ import sys
 import pytest
 from ray import cloudpickle
 
-from kinocatch.world.fanout import Recipe, map_chunks
+from kinocatch.runtime.fanout import Recipe, map_chunks
 
 
 class _Counter:
@@ -63,7 +63,7 @@ def test_an_error_inside_a_chunk_stops_the_call_at_once():
 
 _CHILD = """
 import sys, time
-from kinocatch.world.fanout import Recipe, _init_ray, map_chunks
+from kinocatch.runtime.fanout import Recipe, _init_ray, map_chunks
 import ray
 
 def slow(obj, x):

@@ -2,9 +2,9 @@
 
 import numpy as np
 
+from kinocatch.methods.scripted import ScriptedMethod
 from kinocatch.report import eval_plots
 from kinocatch.world.env import CatchEnv
-from kinocatch.world.episodes import ScriptedMethod
 
 
 def test_record_episode_films_each_camera_inside_the_window(params):

@@ -24,11 +24,13 @@ from kinocatch.manifold.interception import interception_target, velocity_frame,
 from kinocatch.manifold.limits import limit_violations
 from kinocatch.manifold.model import Limits
 from kinocatch.manifold.synthesis import Reference
-from kinocatch.methods.registry import ReferenceMethod, build_methods
+from kinocatch.methods.policy import PolicyMethod
+from kinocatch.methods.reference import ReferenceMethod
+from kinocatch.methods.registry import build_methods
 from kinocatch.params import PLANNING_METHODS, load_params, policy_params
 from kinocatch.report.tables import table1, to_latex, to_markdown
+from kinocatch.runtime.episodes import episode_seeds, run_episodes
 from kinocatch.world.env import CatchEnv
-from kinocatch.world.episodes import episode_seeds, run_episodes
 from kinocatch.world.throws import ballistic_state, ballistic_states
 
 ALL = ["baseline", "residual_rl", *PLANNING_METHODS]
@@ -61,10 +63,22 @@ def _dataset(params, n=60, seed=0):
 def artifacts(tmp_path_factory):
     root = tmp_path_factory.mktemp("root")
     p = load_params(profile="ci")
-    training.train(p, root / "ckpt", root / "models" / "policy", progress=False, verbose=0)
+    training.train(
+        p,
+        root / "ckpt",
+        root / "models" / "policy",
+        progress=False,
+        verbose=0,
+        policy_method=PolicyMethod,
+    )
     res = policy_params(p, "residual")
     training.train(
-        res, root / "ckpt_res", root / "models" / "residual_policy", progress=False, verbose=0
+        res,
+        root / "ckpt_res",
+        root / "models" / "residual_policy",
+        progress=False,
+        verbose=0,
+        policy_method=PolicyMethod,
     )
     ds = _dataset(p)
     m = p.manifold
@@ -310,8 +324,20 @@ def test_method_registry_matches_the_planning_method_names():
 
 
 # --------------------------------------------------------------------------------------------
-# episodes fanned out over Ray workers (world.fanout): the same rows for any worker count
+# episodes fanned out over Ray workers (runtime.fanout): the same rows for any worker count
 # --------------------------------------------------------------------------------------------
+def test_every_method_is_a_catch_method(artifacts):
+    from kinocatch.methods.policy import ZeroActionMethod
+    from kinocatch.methods.scripted import ScriptedMethod
+    from kinocatch.runtime.method import CatchMethod
+
+    p, root, ds = artifacts
+    methods = [*build_methods(p, root, ds, ALL).values(), ScriptedMethod(p), ZeroActionMethod(p)]
+    bad = [getattr(m, "name", m) for m in methods if not isinstance(m, CatchMethod)]
+    assert not bad, f"not CatchMethods: {bad}"
+    assert all(isinstance(m.log_attrs, tuple) for m in methods)
+
+
 @pytest.fixture(scope="module")
 def from_disk(artifacts):
     """The artifacts with the dataset read back from disk, so every method has a recipe."""
@@ -359,7 +385,7 @@ def test_sensitivity_rows_are_the_same_for_one_and_two_workers(from_disk):
 
 
 def test_recorded_commands_come_back_from_the_workers(params):
-    from kinocatch.world.episodes import ScriptedMethod
+    from kinocatch.methods.scripted import ScriptedMethod
 
     seeds = episode_seeds(5, 8)
     recs = [kd.CommandRecorder(ScriptedMethod(params)) for _ in range(2)]
@@ -378,7 +404,7 @@ def test_recorded_commands_come_back_from_the_workers(params):
 
 
 def test_a_failing_worker_stops_the_call_with_its_error(params):
-    from kinocatch.world.episodes import ScriptedMethod
+    from kinocatch.methods.scripted import ScriptedMethod
 
     seeds = episode_seeds(4, 8)
     with pytest.raises(KeyError, match="unknown or unloaded object variant 'nope'"):

@@ -8,8 +8,9 @@ import torch
 
 from kinocatch.manifold import dataset as kd
 from kinocatch.manifold.losses import loss_rec, loss_smooth
+from kinocatch.methods.scripted import ScriptedMethod
 from kinocatch.report import document as report
-from kinocatch.world.episodes import ScriptedMethod, episode_seeds, run_episodes
+from kinocatch.runtime.episodes import episode_seeds, run_episodes
 from kinocatch.world.objects import make_variants
 
 

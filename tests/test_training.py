@@ -6,8 +6,10 @@ import pytest
 import torch
 
 from kinocatch.learn import training
+from kinocatch.methods.policy import PolicyMethod
+from kinocatch.methods.scripted import ScriptedMethod
 from kinocatch.params import load_params
-from kinocatch.world.episodes import ScriptedMethod, episode_seeds, run_episodes
+from kinocatch.runtime.episodes import episode_seeds, run_episodes
 
 
 @pytest.fixture(scope="module")
@@ -32,7 +34,7 @@ def test_resume_after_interruption_continues_from_checkpoint(tiny, tmp_path, mon
 
     monkeypatch.setattr(training, "save_checkpoint", save_then_die)
     with pytest.raises(_Interrupt):
-        training.train(tiny, ckpt, out, progress=False, verbose=0)
+        training.train(tiny, ckpt, out, progress=False, verbose=0, policy_method=PolicyMethod)
     monkeypatch.setattr(training, "save_checkpoint", orig)
     saved = training.latest_checkpoint(ckpt, training.train_config_hash(tiny) + "-1024")
     assert saved is not None and saved.name == "step_000000512"
@@ -48,7 +50,9 @@ def test_resume_after_interruption_continues_from_checkpoint(tiny, tmp_path, mon
         return m
 
     monkeypatch.setattr(training.PPO, "load", spy_load)
-    hist, summary = training.train(tiny, ckpt, out, progress=False, verbose=0)
+    hist, summary = training.train(
+        tiny, ckpt, out, progress=False, verbose=0, policy_method=PolicyMethod
+    )
     assert loaded[0][0] == 512
     for name, t in saved_params.items():
         torch.testing.assert_close(loaded[0][1][name], t)
@@ -63,7 +67,7 @@ def test_resume_after_interruption_continues_from_checkpoint(tiny, tmp_path, mon
 
 def test_checkpoint_of_a_differently_behaving_env_is_not_resumed(tiny, tmp_path, monkeypatch):
     ckpt, out = tmp_path / "ckpt", tmp_path / "policy"
-    training.train(tiny, ckpt, out, progress=False, verbose=0)
+    training.train(tiny, ckpt, out, progress=False, verbose=0, policy_method=PolicyMethod)
     final = training.latest_checkpoint(ckpt, training.train_config_hash(tiny) + "-1024")
     cfg = json.loads((final / training.CONFIG_FILE).read_text())
     assert cfg["behaviour_fingerprint"] == training.behaviour_fingerprint(tiny)  # deterministic
@@ -76,11 +80,15 @@ def test_checkpoint_of_a_differently_behaving_env_is_not_resumed(tiny, tmp_path,
         return orig_load(path, *a, **k)
 
     monkeypatch.setattr(training.PPO, "load", counting_load)
-    training.train(tiny, ckpt, out, progress=False, verbose=0)  # same behaviour: resumes
+    training.train(
+        tiny, ckpt, out, progress=False, verbose=0, policy_method=PolicyMethod
+    )  # same behaviour: resumes
     assert loads == [1]
     # the env now behaves differently (another fingerprint): trained anew, not resumed
     monkeypatch.setattr(training, "behaviour_fingerprint", lambda params: "changed")
-    _, summary = training.train(tiny, ckpt, out, progress=False, verbose=0)
+    _, summary = training.train(
+        tiny, ckpt, out, progress=False, verbose=0, policy_method=PolicyMethod
+    )
     assert loads == [1] and summary["total_timesteps"] == 1024
     cfg = json.loads((final / training.CONFIG_FILE).read_text())
     assert cfg["behaviour_fingerprint"] == "changed"
@@ -94,13 +102,18 @@ def test_stale_checkpoint_of_other_config_is_not_resumed(tiny, tmp_path):
 
 
 def test_policy_evaluation_is_deterministic_and_loads(tiny, tmp_path):
-    training.train(tiny, tmp_path / "ckpt", tmp_path / "policy", progress=False, verbose=0)
-    method = training.PolicyMethod.load(tmp_path / "policy", tiny)
+    training.train(
+        tiny,
+        tmp_path / "ckpt",
+        tmp_path / "policy",
+        progress=False,
+        verbose=0,
+        policy_method=PolicyMethod,
+    )
+    method = PolicyMethod.load(tmp_path / "policy", tiny)
     seeds = episode_seeds(3, 99)
     a = run_episodes(tiny, method, seeds, progress=False)
-    b = run_episodes(
-        tiny, training.PolicyMethod.load(tmp_path / "policy", tiny), seeds, progress=False
-    )
+    b = run_episodes(tiny, PolicyMethod.load(tmp_path / "policy", tiny), seeds, progress=False)
     pd.testing.assert_frame_equal(
         a.drop(columns="plan_latency_ms"), b.drop(columns="plan_latency_ms")
     )
@@ -109,11 +122,18 @@ def test_policy_evaluation_is_deterministic_and_loads(tiny, tmp_path):
 
 def test_policy_load_errors(tiny, tmp_path):
     with pytest.raises(FileNotFoundError, match="train_rl"):
-        training.PolicyMethod.load(tmp_path, tiny)
-    training.train(tiny, tmp_path / "ckpt", tmp_path / "p", progress=False, verbose=0)
+        PolicyMethod.load(tmp_path, tiny)
+    training.train(
+        tiny,
+        tmp_path / "ckpt",
+        tmp_path / "p",
+        progress=False,
+        verbose=0,
+        policy_method=PolicyMethod,
+    )
     (tmp_path / "p" / training.POLICY_FILE).write_bytes(b"truncated")
     with pytest.raises(ValueError, match="cannot load"):
-        training.PolicyMethod.load(tmp_path / "p", tiny)
+        PolicyMethod.load(tmp_path / "p", tiny)
 
 
 def test_run_episodes_given_states_and_variants(params):
@@ -282,7 +302,9 @@ def test_validation_leaves_the_training_random_streams_alone(tiny, tmp_path):
     dummy = tiny.model_copy(update={"train": tiny.train.model_copy(update={"vec_env": "dummy"})})
     venv = training.normalized(dummy, make_vec_env(dummy, seed=1))
     model = training.build_model(tiny, venv, seed=1)
-    cb = training.TrainingCallback(tiny, tmp_path / "ckpt", training.History(), "hash")
+    cb = training.TrainingCallback(
+        tiny, tmp_path / "ckpt", training.History(), "hash", policy_method=PolicyMethod
+    )
     cb.init_callback(model)
     cb.verbose = 0
     # as after some training: away from the state right after the model was built (loading a

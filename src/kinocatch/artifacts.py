@@ -5,7 +5,7 @@ Each artifact is a file or folder under a profile's artifact root
 stage (or the command line) is about to read before any work starts: that the files exist, are
 not truncated (zip archives pass their CRC check, JSON parses) and match the params (a policy
 of the configured action mode).  The message names the file and the stage that makes it.  The
-loaders (:meth:`kinocatch.learn.policy.PolicyMethod.load`, :func:`kinocatch.manifold.dataset.load`,
+loaders (:func:`kinocatch.learn.policy.load_policy`, :func:`kinocatch.manifold.dataset.load`,
 :meth:`kinocatch.manifold.model.ManifoldModel.load`) check more, later.
 """
 

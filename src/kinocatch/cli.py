@@ -158,7 +158,7 @@ def main(argv: list[str] | None = None) -> int:
     from kinocatch.manifold import dataset as kd
     from kinocatch.methods.registry import build_methods
     from kinocatch.params import artifact_root
-    from kinocatch.world.episodes import run_episodes
+    from kinocatch.runtime.episodes import run_episodes
 
     root = artifact_root(params.profile)
     ds = kd.load(root / "data" / "dataset.npz")

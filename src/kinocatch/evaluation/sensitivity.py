@@ -29,7 +29,7 @@ import numpy as np
 import pandas as pd
 
 from kinocatch.params import Params
-from kinocatch.world.episodes import EpisodeJob, episode_seeds, run_episode_jobs
+from kinocatch.runtime.episodes import EpisodeJob, episode_seeds, run_episode_jobs
 
 
 class PerturbedPerception(gym.Wrapper):

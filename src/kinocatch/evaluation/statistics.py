@@ -1,7 +1,7 @@
 """Table I and friends: bootstrap intervals, method tables (md / csv / tex), paper numbers.
 
 Every number in a table comes from the per-episode DataFrame of
-:func:`kinocatch.world.episodes.run_episodes`; nothing is typed by hand except the paper's own
+:func:`kinocatch.runtime.episodes.run_episodes`; nothing is typed by hand except the paper's own
 reported values (:data:`PAPER_TABLE1`), shown beside ours.
 """
 

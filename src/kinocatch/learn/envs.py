@@ -17,8 +17,8 @@ from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecEnv
 from kinocatch.learn.actions import wrap_action_mode
 from kinocatch.learn.vec import BlockVecEnv
 from kinocatch.params import Params
+from kinocatch.runtime.fanout import local_cores
 from kinocatch.world.env import CatchEnv
-from kinocatch.world.fanout import local_cores
 
 POLICY_FILE = "policy.zip"
 

@@ -9,8 +9,9 @@
    policy on a fixed validation throw set and keeps the best checkpoint by ``train.select_by``:
    validation success (ties to the higher score), or the validation score, the mean of the
    reward's success bonus (success, worth less the harder the catch).
-3. :class:`PolicyMethod` loads a saved policy + statistics and acts through the common evaluation
-   interface (:func:`kinocatch.world.episodes.run_episodes`).
+3. The validation episodes run through the same method as Table I's: the caller passes the
+   policy's method class (:class:`kinocatch.methods.policy.PolicyMethod`), which acts through
+   the common episode runner (:func:`kinocatch.runtime.episodes.run_episodes`).
 
 Resume is not bit-identical to an uninterrupted run: SB3 checkpoints hold the policy, optimizer,
 normalization statistics and step counter, not the mid-episode simulator states or the worker
@@ -43,9 +44,10 @@ from kinocatch.learn.envs import (
     make_vec_env,
     train_config_hash,
 )
-from kinocatch.learn.policy import PolicyMethod, save_policy
+from kinocatch.learn.policy import save_policy
 from kinocatch.params import Params
-from kinocatch.world.fanout import Recipe
+from kinocatch.runtime.episodes import episode_seeds, run_episodes
+from kinocatch.runtime.fanout import Recipe
 from kinocatch.world.reward import gentle_fraction
 
 REWARD_GROUPS = ("s1", "s2", "s3", "pen", "success")  # prefixes of the reward term names
@@ -138,9 +140,11 @@ class TrainingCallback(BaseCallback):
         history: History,
         cfg_hash: str,
         fingerprint: str | None = None,
+        policy_method: type | None = None,
     ):
         super().__init__()
         self.fingerprint = fingerprint
+        self.policy_method = policy_method
         self.params, self.ckpt_dir, self.history, self.cfg_hash = (
             params,
             ckpt_dir,
@@ -189,16 +193,17 @@ class TrainingCallback(BaseCallback):
             )
 
     def _validate(self) -> None:
-        from kinocatch.world.episodes import episode_seeds, run_episodes  # noqa: PLC0415
-
         # the candidate goes to disk and its recipe points there, so its episodes fan out to
         # the workers (the env processes wait meanwhile).  Only the workers load it: loading
         # a PPO model here would re-seed torch's global generator, which the training samples
         # its actions from.  A folder per step, so no worker reuses an earlier candidate.
         cand = self.ckpt_dir / f"val_{int(self.num_timesteps):09d}"
         save_policy(self.model, self.model.get_env(), cand, self.params)
-        recipe = Recipe(PolicyMethod.load, (str(cand.resolve()), self.params))
-        method = PolicyMethod(self.model, self.model.get_env(), self.params, recipe=recipe)
+        cls = self.policy_method
+        if cls is None:
+            raise ValueError("validation needs the policy's method class (policy_method)")
+        recipe = Recipe(cls.load, (str(cand.resolve()), self.params))
+        method = cls(self.model, self.model.get_env(), self.params, recipe=recipe)
         seeds = episode_seeds(self.cfg.n_val_throws, self.cfg.val_seed)
         df = run_episodes(self.params, method, seeds, progress=False)
         sr = float(df["success"].mean())
@@ -303,10 +308,16 @@ def train(
     progress: bool = True,
     resume: bool = True,
     verbose: int = 1,
+    *,
+    policy_method: type,
 ) -> tuple[History, dict[str, Any]]:
     """Train (or resume) PPO; write the best-by-validation policy to ``out_dir``.
 
-    Returns the learning history and a summary (timesteps, wall time, env steps/s).
+    ``policy_method``: the class that runs a policy as a catching method
+    (:class:`kinocatch.methods.policy.PolicyMethod`); the validation episodes run through it,
+    as Table I's do (built as ``cls(model, vecnorm, params, recipe)``, rebuilt on a worker by
+    ``cls.load(folder, params)``).  Returns the learning history and a summary (timesteps,
+    wall time, env steps/s).
     """
     cfg = params.train
     total = int(total_timesteps or cfg.total_timesteps)
@@ -332,7 +343,7 @@ def train(
         history = History.from_json(json.loads((ckpt / "history.json").read_text()))
         if verbose:
             print(f"resuming from {ckpt.name} ({model.num_timesteps} steps)")
-    cb = TrainingCallback(params, ckpt_dir, history, cfg_hash, fingerprint)
+    cb = TrainingCallback(params, ckpt_dir, history, cfg_hash, fingerprint, policy_method)
     cb.verbose = verbose
     remaining = total - model.num_timesteps
     if remaining > 0:

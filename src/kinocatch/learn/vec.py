@@ -23,7 +23,7 @@ import numpy as np
 from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv
 from stable_baselines3.common.vec_env.base_vec_env import CloudpickleWrapper, VecEnvIndices
 
-from kinocatch.world.fanout import single_threaded
+from kinocatch.runtime.fanout import single_threaded
 
 
 def _worker(remote, parent_remote, fns_wrapper: CloudpickleWrapper) -> None:

@@ -30,7 +30,7 @@ import pandas as pd
 from scipy.interpolate import CubicHermiteSpline
 
 from kinocatch.params import DatasetFilterParams, DatasetParams
-from kinocatch.world.fanout import Recipe
+from kinocatch.runtime.fanout import Recipe
 
 N_JOINTS = 7
 DATASET_VERSION = 2  # 2: times on the control clock (1: physics time)

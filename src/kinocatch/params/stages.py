@@ -180,7 +180,7 @@ class ControlParams(_Strict):
 # --------------------------------------------------------------------------------------------
 # evaluate stage (SPEC 8) and the online-optimization baseline
 # --------------------------------------------------------------------------------------------
-# the methods that plan from a launch-state estimate (kinocatch.methods.registry.ReferenceMethod)
+# the methods that plan from a launch-state estimate (kinocatch.methods.reference.ReferenceMethod)
 PLANNING_METHODS = (
     "ours",
     "ours_refined",

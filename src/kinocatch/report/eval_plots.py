@@ -11,7 +11,7 @@ import warnings
 import matplotlib.pyplot as plt
 import numpy as np
 
-from kinocatch.world.episodes import run_episodes
+from kinocatch.runtime.episodes import run_episodes
 from kinocatch.world.metrics import contact_approach, pulse_width
 
 METHOD_COLORS = {"baseline": "tab:red", "ours": "tab:blue"}

@@ -1,3 +1,3 @@
 """The simulated world: robot and hand model, objects, throws, randomization, the catching
-env with its reward and metrics, kinematics, the compliant controller, the scripted base
-planner, and the episode runner every stage uses."""
+env with its reward and metrics, kinematics, the compliant controller and the scripted base
+planner."""

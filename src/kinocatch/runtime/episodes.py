@@ -1,4 +1,5 @@
-"""Running methods on seeded throws, and their statistics (shared by the stages)."""
+"""Running a catching method (:class:`kinocatch.runtime.method.CatchMethod`) on seeded throws:
+one row of episode metrics per throw, in this process or fanned out over Ray workers."""
 
 from __future__ import annotations
 
@@ -11,41 +12,20 @@ import pandas as pd
 from tqdm.auto import tqdm
 
 from kinocatch.params import Params
-from kinocatch.world.env import CatchEnv
-from kinocatch.world.fanout import (
-    Recipe,
+from kinocatch.runtime.fanout import (
     chunk_size,
     map_chunks,
     resolve_workers,
     single_threaded,
 )
-from kinocatch.world.scripted import ScriptedCatcher, run_scripted_episode
+from kinocatch.world.env import CatchEnv
+from kinocatch.world.scripted import run_scripted_episode
 from kinocatch.world.throws import sample_throws
 
 
 def episode_seeds(n: int, seed: int) -> np.ndarray:
     """``n`` episode seeds derived from one seed (the same seed gives the same list)."""
     return np.random.default_rng(seed).integers(0, 2**31 - 1, size=n)
-
-
-class ScriptedMethod:
-    """The scripted catcher (perfect launch state) behind the common method interface."""
-
-    name = "scripted"
-
-    def __init__(self, params: Params):
-        self.catcher = ScriptedCatcher(params.scripted)
-        self.recipe = Recipe(ScriptedMethod, (params,))
-
-    def make_env(self, params: Params, randomize: bool = True, render_mode: str | None = None):
-        return CatchEnv(params, randomize=randomize, render_mode=render_mode)
-
-    def reset(self, env, obs: np.ndarray, info: dict) -> None:
-        self.catcher.reset(env.unwrapped, info["x0"])
-
-    def step(self, env, obs: np.ndarray):
-        q, syn, qd = self.catcher.command(env.unwrapped)
-        return env.unwrapped.step_command(q, syn, qd)
 
 
 @dataclass
@@ -101,7 +81,8 @@ def run_episodes(
     and ``variants`` (n names), when given, override the throw and variant of each episode (the
     randomization draws still come from the seed).  ``method`` implements ``make_env(params,
     randomize)``, ``reset(env, obs, info)`` and ``step(env, obs) -> gymnasium step tuple``
-    (see :class:`ScriptedMethod`, :class:`kinocatch.learn.policy.PolicyMethod`).  Planning latency
+    (:class:`~kinocatch.runtime.method.CatchMethod`; the methods are in :mod:`kinocatch.methods`).
+    Planning latency
     per episode: a method that keeps a ``plan_ms`` list reports its own planning query there
     (NaN for an episode that added none, e.g. the policy); otherwise ``reset`` is timed.
     With ``record`` the arm's measured ``q``/``qdot`` per control step are returned too, as a
@@ -109,7 +90,7 @@ def run_episodes(
     each of its steps (rendering frames, logging); an env passed as ``env`` is left open, so
     ``env.unwrapped.rec`` still holds the last episode's substep record afterwards.
 
-    The episodes fan out over Ray workers (:mod:`kinocatch.world.fanout`) when the method has a
+    The episodes fan out over Ray workers (:mod:`kinocatch.runtime.fanout`) when the method has a
     ``recipe``, neither ``env`` nor ``on_step`` is given, there are ``compute.min_episodes``
     or more and ``workers`` (default ``compute.workers``) is above 1; the rows are the same
     either way.

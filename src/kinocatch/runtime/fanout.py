@@ -1,6 +1,6 @@
 """Independent pieces of work fanned out over Ray workers, results back in submission order.
 
-Episodes are independent given their seeds, so :func:`kinocatch.world.episodes.run_episodes`
+Episodes are independent given their seeds, so :func:`kinocatch.runtime.episodes.run_episodes`
 splits them into chunks and hands the chunks to :func:`map_chunks`.  What travels:
 
 * the method as a :class:`Recipe`: a module-level function and its (picklable) arguments that
