@@ -15,13 +15,17 @@ def test_sync_readme_table_replaces_only_the_marked_block():
         sync_readme_table("no markers", "x")
 
 
-def test_readme_table1_is_the_committed_table():
-    """The README's copy of Table I is the pipeline's tables/table1.md, not a stale paste."""
-    readme = (REPO_ROOT / "README.md").read_text()
-    table = (REPO_ROOT / "tables" / "table1.md").read_text()
-    assert sync_readme_table(readme, table) == readme, (
-        "README Table I differs from tables/table1.md; run python -m kinocatch.report --sync-readme"
-    )
+def test_docs_keep_their_shape():
+    """The README stays a five-minute read; design.md is the design, not a lab notebook."""
+    import re
+
+    words = len((REPO_ROOT / "README.md").read_text().split())
+    assert words <= 1500, f"README.md has {words} words (at most 1500)"
+    design = (REPO_ROOT / "docs" / "design.md").read_text()
+    assert len(design.splitlines()) <= 300, "docs/design.md has more than 300 lines"
+    hashes = re.findall(r"(?<![0-9a-zA-Z_./-])[0-9a-f]{7,40}(?![0-9a-zA-Z_])", design)
+    hashes = [h for h in hashes if re.search("[a-f]", h)]
+    assert not hashes, f"commit hashes in docs/design.md: {hashes}"
 
 
 def test_interval_above_needs_the_whole_interval_above():

@@ -288,12 +288,13 @@ def claims_table(report: str) -> str:
 def synced_docs(root: Path) -> dict[Path, str]:
     """README.md and docs/*.md as they should read: generated blocks and marked values filled.
 
-    The README takes Table I and the claims table of REPORT.md; every page takes the values of
-    its ``<!--v ...-->`` markers (:mod:`kinocatch.report.docsync`).
+    The README takes the claims table of REPORT.md (and Table I, where it has its markers);
+    every page takes the values of its ``<!--v ...-->`` markers (:mod:`kinocatch.report.docsync`).
     """
     readme = root / "README.md"
     text = readme.read_text()
-    text = sync_readme_table(text, (root / "tables" / "table1.md").read_text())
+    if TABLE1_START in text:  # the README may carry Table I, or only link to it
+        text = sync_readme_table(text, (root / "tables" / "table1.md").read_text())
     text = sync_block(text, "claims", claims_table((root / "REPORT.md").read_text()))
     out = {readme: sync_values(text, root)}
     for page in sorted((root / "docs").rglob("*.md")):
