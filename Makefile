@@ -27,7 +27,7 @@ repro: setup
 	$(RUN) dvc repro
 
 test: setup
-	$(RUN) ruff check src tests benchmarks notebooks
+	$(RUN) ruff check src tests benchmarks studies notebooks
 	$(RUN) $(PY) -m pytest -q
 
 lab: setup

@@ -549,6 +549,7 @@ stages:
       - src/kinocatch/artifacts.py
       - src/kinocatch/evaluation/__init__.py
       - src/kinocatch/evaluation/sensitivity.py
+      - src/kinocatch/evaluation/statistics.py
       - src/kinocatch/io.py
       - src/kinocatch/learn/__init__.py
       - src/kinocatch/learn/actions.py
@@ -658,7 +659,7 @@ stages:
       - metrics/eval.json
       - metrics/sensitivity.json
       - benchmarks/results/synthesis.json  # read for the latency claim (written by make bench)
-      - benchmarks/results/train_rerun.json  # other train_rl runs, for the policy-margin claim
+      - studies/results/train_rerun.json  # other train_rl runs, for the policy-margin claim
       - tables/table1.md
       - notebooks/executed/00_env_check.ipynb
       - notebooks/executed/01_train_rl.ipynb

@@ -151,7 +151,7 @@ env_check:
   seed: 12345
 
 train:                       # train_rl stage (SPEC 4): PPO, MlpPolicy, VecNormalize
-  action_mode: joint         # the direct policy: joint | cartesian (benchmarks/direct_trials.py); residual: train_residual
+  action_mode: joint         # the direct policy: joint | cartesian (studies/direct_trials.py); residual: train_residual
   total_timesteps: 1200000
   n_envs: 8
   vec_env: block              # one process per core, each stepping a block of the envs (docs/design.md)
@@ -180,11 +180,11 @@ train:                       # train_rl stage (SPEC 4): PPO, MlpPolicy, VecNorma
   cartesian_lin_m_s: 1.5
   cartesian_ang_rad_s: 3.0
   dls_damping: 0.05
-  residual_scale_rad: 0.1    # joint corrections, rad per unit of action (benchmarks/residual_trials.py, docs/design.md)
+  residual_scale_rad: 0.1    # joint corrections, rad per unit of action (studies/residual_trials.py, docs/design.md)
   residual_synergy: 1.0
   residual_give_m_s: 1.0     # 9th action: palm speed of the give, +-1 m/s around the base's
   replan_steps: [3, 6, 10, 15, 20, 25]
-  residual_fit_obs: true     # the policy also sees the base's launch fit (benchmarks/fit_features.py)
+  residual_fit_obs: true     # the policy also sees the base's launch fit (studies/fit_features.py)
   fit_obs: true              # joint / cartesian: the policy sees the readings' launch fit (phi_k)
 
 train_residual:              # train_residual stage: residual_rl, the train section with these keys changed
@@ -194,18 +194,18 @@ train_residual:              # train_residual stage: residual_rl, the train sect
 
 dataset:                     # build_dataset stage (SPEC 5)
   teacher: direct            # direct: train_rl's policy (the paper's); residual: train_residual's
-  n_throws: 5000             # enough left after the impact-aware filter (benchmarks/filter_sweep.py)
+  n_throws: 5000             # enough left after the impact-aware filter (studies/filter_sweep.py)
   seed: 31337
   horizon_pre: 35            # samples over [0, t_c]
   horizon_post: 15           # samples over [t_c, t_c + post_window_s]  -> H = 50, D = 700
   post_window_s: 0.3
   retime_tol_rad: 0.01
   interpolation: linear      # keeps the recorded reference inside the velocity/acceleration limits
-  filter:                    # impact-aware filter of the successes (benchmarks/dataset_filter.py)
+  filter:                    # impact-aware filter of the successes (studies/dataset_filter.py)
     max_rel_contact_ratio: null  # relative contact speed / incoming speed, one bound for all throws
     max_peak_force_n: null
     local_ratio_quantile: 0.6    # the ratio judged among the 40 most similar throws' successes
-    local_neighbours: 40         #   (benchmarks/filter_sweep.py: keeps the flat throws' gentler catches)
+    local_neighbours: 40         #   (studies/filter_sweep.py: keeps the flat throws' gentler catches)
     min_trajectories: 2000       # fewer left: build_dataset stops
 
 manifold:                    # fit_manifold stage (SPEC 6): conditional autoencoder + geometry
@@ -249,7 +249,7 @@ manifold:                    # fit_manifold stage (SPEC 6): conditional autoenco
   refine_lambda: 1.0e-2
   refine_beta: 0.1
   refine_fd_eps: 1.0e-3
-  refine_impact_weight: 3.0e-3  # its relative-contact-speed^2 term at t_c (benchmarks/refine_impact.py)
+  refine_impact_weight: 3.0e-3  # its relative-contact-speed^2 term at t_c (studies/refine_impact.py)
   correct_ik_iters: 20       # interception correction of the *_corrected methods (IK at t_c)
   correct_ik_damping: 0.05
   correct_rest_weight: 0.02  # pull towards the decoded catch pose
@@ -283,7 +283,7 @@ evaluate:                    # evaluate stage (SPEC 8): Table I on the test thro
   plan_steps: [0, 4, 8, 12, 16, 20, 24, 28]  # a planning method queries its planner at these control steps,
                              # each time on the LS launch-state fit of every observation so far: it
                              # starts moving at launch and refines its reference as the fit improves;
-                             # chosen on validation throws (benchmarks/validation_sweep.py; best for ours)
+                             # chosen on validation throws (studies/validation_sweep.py; best for ours)
   plan_steps_per_method:      # the best schedule per method in the same sweep; others: plan_steps
     ours_replan: [0]          # (and then every step until contact)
     ours_replan_corrected: [0]

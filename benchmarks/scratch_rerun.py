@@ -76,7 +76,7 @@ def rerun_durations(run_dir: Path) -> dict[str, float]:
     return stage_durations(run_dir, started_after=cloned)
 
 
-def summarize(run_dir: Path, repro_wall_s: float | None, note: str | None = None) -> dict:
+def rerun_record(run_dir: Path, repro_wall_s: float | None, note: str | None = None) -> dict:
     dur = rerun_durations(run_dir)
     return {
         "note": note,
@@ -100,10 +100,10 @@ def main() -> None:
     ap.add_argument("--note", help="what else to record of the run (e.g. what ran beside it)")
     args = ap.parse_args()
     if args.from_dir is not None:
-        out = summarize(args.from_dir, args.repro_wall_s, args.note)
+        out = rerun_record(args.from_dir, args.repro_wall_s, args.note)
     else:
         workdir = args.dir or Path(tempfile.mkdtemp(prefix="kinocatch-rerun-")) / "repo"
-        out = summarize(workdir, rerun(workdir), args.note)
+        out = rerun_record(workdir, rerun(workdir), args.note)
     for stage, s in out["stage_wall_s"].items():
         print(f"{stage:<14} {s / 60:6.1f} min")
     print(f"{'stages total':<14} {out['stages_total_s'] / 60:6.1f} min")

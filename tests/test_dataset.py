@@ -266,12 +266,12 @@ def test_build_keeps_only_the_filtered_successes():
 
 
 def test_filter_thresholds_are_the_ones_chosen_on_validation_throws():
-    """params.yaml's dataset.filter equals benchmarks/dataset_filter.py's choice."""
+    """params.yaml's dataset.filter equals studies/dataset_filter.py's choice."""
     import json
 
     from kinocatch.params import REPO_ROOT, load_params
 
-    chosen = json.loads((REPO_ROOT / "benchmarks/results/dataset_filter.json").read_text())[
+    chosen = json.loads((REPO_ROOT / "studies/results/dataset_filter.json").read_text())[
         "chosen"
     ]
     f = load_params(profile="paper").dataset.filter
@@ -281,13 +281,13 @@ def test_filter_thresholds_are_the_ones_chosen_on_validation_throws():
 
 
 def test_filter_quantiles_are_the_ones_the_filter_sweep_chose():
-    """benchmarks/dataset_filter.py used the quantiles benchmarks/filter_sweep.py chose, and the
+    """studies/dataset_filter.py used the quantiles studies/filter_sweep.py chose, and the
     sweep's choice is its best allowed setting on the stage's rollout count."""
     import json
 
     from kinocatch.params import REPO_ROOT, load_params
 
-    res = REPO_ROOT / "benchmarks" / "results"
+    res = REPO_ROOT / "studies" / "results"
     used = json.loads((res / "dataset_filter.json").read_text())
     sweep = json.loads((res / "filter_sweep.json").read_text())
     keys = ("ratio_quantile", "force_quantile", "local_quantile")

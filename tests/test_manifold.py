@@ -358,13 +358,6 @@ def test_palm_term_trains_and_its_bad_settings_are_named(cfg):
     assert "train_palm" not in hist[-1]
 
 
-def test_palm_term_is_the_validation_choice():
-    """params.yaml's palm term equals benchmarks/palm_term.py's best setting."""
-    best = json.loads((REPO_ROOT / "benchmarks/results/palm_term.json").read_text())["best"]
-    m = load_params(profile="paper").manifold
-    assert (m.w_palm, list(m.palm_window)) == (best["w_palm"], best["palm_window"])
-
-
 def test_limits_of_the_arm_come_from_its_range_and_the_params():
     from kinocatch.world.env import CatchEnv  # noqa: PLC0415
 
@@ -405,8 +398,8 @@ def test_refinement_impact_term_measures_and_lowers_the_contact_speed(fitted):
 
 
 def test_refinement_impact_setting_is_the_validation_choice():
-    """params.yaml's impact-aware refinement equals benchmarks/refine_impact.py's choice."""
-    res = json.loads((REPO_ROOT / "benchmarks/results/refine_impact.json").read_text())
+    """params.yaml's impact-aware refinement equals studies/refine_impact.py's choice."""
+    res = json.loads((REPO_ROOT / "studies/results/refine_impact.json").read_text())
     m = load_params(profile="paper").manifold
     best = res["best"]
     assert (m.refine_impact_weight, m.refine_steps) == (

@@ -418,10 +418,10 @@ def test_an_in_memory_dataset_keeps_the_methods_in_process(artifacts):
 
 
 def test_plan_schedules_are_the_validation_sweeps_choice():
-    """params.yaml's query schedules equal benchmarks/validation_sweep.py's best per method."""
+    """params.yaml's query schedules equal studies/validation_sweep.py's best per method."""
     from kinocatch.params import REPO_ROOT
 
-    best = json.loads((REPO_ROOT / "benchmarks/results/validation_sweep.json").read_text())
+    best = json.loads((REPO_ROOT / "studies/results/validation_sweep.json").read_text())
     p = load_params(profile="paper")
     for method, steps in best["best_plan_steps"].items():
         assert p.evaluate.plan_steps_of(method) == steps, method

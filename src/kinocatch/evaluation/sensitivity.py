@@ -28,6 +28,7 @@ import gymnasium as gym
 import numpy as np
 import pandas as pd
 
+from kinocatch.evaluation.statistics import method_summary
 from kinocatch.params import Params
 from kinocatch.runtime.episodes import EpisodeJob, episode_seeds, run_episode_jobs
 
@@ -107,12 +108,17 @@ def run_sensitivity(
                     "method": name,
                     "level": float(levels[li]),
                     "eval_seed": k,
-                    "success_rate": float(df["success"].mean()),
-                    "peak_contact_force_n": float(df["peak_contact_force_n"].mean()),
+                    **_cell(df),
                     "n": int(len(df)),
                 }
             )
     return pd.DataFrame(rows)
+
+
+def _cell(df: pd.DataFrame) -> dict:
+    """One cell's success rate and peak contact force (the one summary, point estimates)."""
+    (row,) = method_summary(df, n_boot=0, seed=0).values()
+    return {k: row[k] for k in ("success_rate", "peak_contact_force_n")}
 
 
 def summarize(df: pd.DataFrame) -> dict:

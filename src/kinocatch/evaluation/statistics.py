@@ -40,11 +40,14 @@ PAPER_METRICS = METRICS[:4]  # the paper reports no contact speed
 def bootstrap_ci(
     x: np.ndarray, n_boot: int, seed: int, stat=np.mean, level: float = 0.95
 ) -> tuple[float, float, float]:
-    """Point estimate and percentile bootstrap interval of ``stat`` over the finite values."""
+    """Point estimate and percentile bootstrap interval of ``stat`` over the finite values
+    (``n_boot`` = 0: the point estimate alone, the interval NaN)."""
     x = np.asarray(x, dtype=float)
     x = x[np.isfinite(x)]
     if x.size == 0:
         return float("nan"), float("nan"), float("nan")
+    if n_boot == 0:
+        return float(stat(x)), float("nan"), float("nan")
     rng = np.random.default_rng(seed)
     idx = rng.integers(0, x.size, size=(n_boot, x.size))
     boots = stat(x[idx], axis=1)
@@ -100,11 +103,17 @@ def paired_difference(
 def method_summary(df: pd.DataFrame, n_boot: int, seed: int) -> dict:
     """Per method: each Table-I metric with its 95 % bootstrap interval, plus latency.
 
+    The one summary of episode rows (:func:`kinocatch.runtime.episodes.run_episodes`'s):
+    Table I, train_rl's test numbers, the sensitivity cells and the studies all use it, so the
+    same method on the same throws gives the same numbers everywhere.  ``n_boot`` = 0 gives
+    the point estimates alone (intervals NaN).
+
     Success is over all episodes (an unstable episode is a failure).  Peak and net contact
     force are over the episodes with contact, the peak (rebound) velocity over the successful
     catches: after a miss it measures the object falling past the hand, not the impact.
     Episodes flagged unstable (MuJoCo bad-velocity warning) are left out of the force and
-    velocity statistics; their count is reported.
+    velocity statistics; their count is reported.  Also: the share of episodes with contact
+    and with a drop, and the median contact speed and give (:func:`_contact_shares`).
     """
     out = {}
     for name, g in df.groupby("method", sort=False):
@@ -127,7 +136,30 @@ def method_summary(df: pd.DataFrame, n_boot: int, seed: int) -> dict:
         lat = g["plan_latency_ms"].to_numpy()
         row["plan_latency_ms"], *ci = bootstrap_ci(lat, n_boot, seed, stat=np.median)
         row["plan_latency_ms_ci95"] = ci
+        row.update(_contact_shares(g, touched))
         out[str(name)] = row
+    return out
+
+
+def _contact_shares(g: pd.DataFrame, touched: pd.DataFrame) -> dict:
+    """How often the object was touched and dropped, and how gently it was met (medians over
+    the episodes with contact; the give is the contact speed over the incoming speed)."""
+    out = {
+        "contact_rate": len(touched) / len(g) if len(g) else float("nan"),
+        "floor_rate": float(g["floor_contact"].mean()) if "floor_contact" in g else float("nan"),
+    }
+    for key, x in (
+        ("rel_contact_speed_m_s_median", touched.get("rel_contact_speed_m_s")),
+        (
+            "rel_over_incoming_median",
+            touched["rel_contact_speed_m_s"] / touched["incoming_speed_m_s"]
+            if {"rel_contact_speed_m_s", "incoming_speed_m_s"} <= set(touched)
+            else None,
+        ),
+    ):
+        vals = np.asarray([] if x is None else x, dtype=float)
+        vals = vals[np.isfinite(vals)]
+        out[key] = float(np.median(vals)) if vals.size else float("nan")
     return out
 
 

@@ -33,6 +33,9 @@ def train_config_hash(params: Params) -> str:
     """Hash of everything that shapes training (a checkpoint is resumed only on a match)."""
     keys = ("seed", "env", "objects", "throws", "randomization", "reward", "success", "train")
     dump = {k: params.model_dump()[k] for k in keys}
+    # the test seed no longer lives in the train section (it is evaluate.test_seed, which
+    # shapes no training); the hash still sees it there, so checkpoints keep resuming
+    dump["train"]["test_seed"] = params.evaluate.test_seed
     # how the envs are spread over processes changes no number (tests/test_vec.py)
     dump["train"].pop("vec_env")
     dump["train"].pop("vec_local_envs")

@@ -15,7 +15,7 @@ pass every criterion of ``dataset.filter``:
   the gentler catches of every kind of throw.
 
 Each criterion is off when its param is ``None``.  The thresholds are chosen on validation
-throws (``benchmarks/dataset_filter.py``, ``benchmarks/filter_sweep.py``), never on the test
+throws (``studies/dataset_filter.py``, ``studies/filter_sweep.py``), never on the test
 throws.  :func:`impact_filter` returns the mask and how many episodes each criterion
 removed; :func:`check_enough` stops the stage when too few remain for the manifold.
 """

@@ -48,7 +48,7 @@ def other_runs(reruns: dict, scale: float | None = None) -> str:
         ("" if s == scale else f"with {s:g} rad joint corrections: ") + ", ".join(runs)
         for s, runs in sorted(groups.items(), key=lambda g: g[0] != scale)
     ]
-    where = "; the margin in other train_rl runs (benchmarks/results/train_rerun.json): "
+    where = "; the margin in other residual-policy runs (studies/results/train_rerun.json): "
     return where + "; ".join(parts) + " points" if parts else ""
 
 

@@ -1,7 +1,8 @@
-"""docs/diagnostics.md: every benchmark and diagnostic result, rendered from its JSON.
+"""docs/diagnostics.md: every benchmark and study result, rendered from its JSON.
 
-The benchmark scripts in ``benchmarks/`` write ``benchmarks/results/<name>.json``; this module
-renders all of them into one page, so no number is copied by hand.  Each section opens with the
+The benchmark scripts in ``benchmarks/`` write ``benchmarks/results/<name>.json``, the studies
+in ``studies/`` write ``studies/results/<name>.json``; this module renders all of them into
+one page, so no number is copied by hand.  Each section opens with the
 first paragraph of its script's docstring (what it measures), then the scalar results as a
 table, lists of runs as tables, and a ``note`` the JSON carries (for instance, that it was
 measured on an earlier version of the world).  ``python -m kinocatch.report --diagnostics``
@@ -16,10 +17,11 @@ from pathlib import Path
 
 HEADER = (
     "# Diagnostics\n\n"
-    "Generated from `benchmarks/results/*.json` by `python -m kinocatch.report --diagnostics`; "
-    "do not edit by hand. Each section is one script of `benchmarks/` (run it to refresh its "
-    "JSON). Diagnostics that choose settings run on the validation throws "
-    "(`benchmarks/validation.py`), never on the test throws of Table I.\n"
+    "Generated from `benchmarks/results/*.json` and `studies/results/*.json` by "
+    "`python -m kinocatch.report --diagnostics`; do not edit by hand. Each section is one "
+    "results file of a script in `benchmarks/` (speed and scale) or `studies/` (run it to "
+    "refresh its JSON). Studies run on validation throws (`studies/harness.py`), never on the "
+    "test throws of Table I.\n"
 )
 
 
@@ -80,15 +82,29 @@ def script_summary(path: Path) -> str:
     return " ".join(doc.split("\n\n")[0].split())
 
 
+FOLDERS = ("benchmarks", "studies")
+
+
+def script_of(root: Path, folder: str, stem: str) -> str:
+    """The script that writes ``<folder>/results/<stem>.json``: ``<stem>.py``, or the script
+    whose name ``stem`` extends (``direct_trials_joint`` is ``direct_trials.py``'s)."""
+    parts = stem.split("_")
+    for k in range(len(parts), 0, -1):
+        name = "_".join(parts[:k])
+        if (root / folder / f"{name}.py").is_file():
+            return f"{folder}/{name}.py"
+    return f"{folder}/{stem}.py"
+
+
 def build_diagnostics(root: Path) -> str:
-    results = sorted((root / "benchmarks" / "results").glob("*.json"))
+    results = [(f, p) for f in FOLDERS for p in sorted((root / f / "results").glob("*.json"))]
     lines = [HEADER]
     lines += ["| result | script |", "|---|---|"]
-    lines += [f"| [{p.stem}](#{p.stem}) | `benchmarks/{p.stem}.py` |" for p in results]
-    for p in results:
+    lines += [f"| [{p.stem}](#{p.stem}) | `{script_of(root, f, p.stem)}` |" for f, p in results]
+    for folder, p in results:
         d = json.loads(p.read_text())
         lines += ["", f"## {p.stem}", ""]
-        summary = script_summary(root / "benchmarks" / f"{p.stem}.py")
+        summary = script_summary(root / script_of(root, folder, p.stem))
         if summary:
             lines += [summary, ""]
         note = d.pop("note", None) if isinstance(d, dict) else None

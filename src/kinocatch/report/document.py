@@ -77,7 +77,7 @@ def build_report(root: Path = REPO_ROOT) -> str:
         _load_if_present(root, "metrics/train_residual.json"),
         ev,
         syn,
-        _load_if_present(root, "benchmarks/results/train_rerun.json"),
+        _load_if_present(root, "studies/results/train_rerun.json"),
     )
     lines = [
         "# Reproduction report",
@@ -316,7 +316,7 @@ def main(argv: list[str] | None = None) -> int:
     """``python -m kinocatch.report [ROOT]`` writes REPORT.md (the report stage);
     ``--sync-readme`` also refreshes the README's Table I and claims blocks and every marked
     number in README.md and docs/ (:mod:`kinocatch.report.docsync`), and ``--diagnostics``
-    rewrites docs/diagnostics.md from benchmarks/results/*.json."""
+    rewrites docs/diagnostics.md from benchmarks/results/*.json and studies/results/*.json."""
     args = list(argv or [])
     sync = "--sync-readme" in args
     diag = "--diagnostics" in args

@@ -3,8 +3,8 @@
 The hand's contact parameters (``env.contact``) must hold a caught object without letting it
 sink into the palm or fingers (SPEC 3.4: less than 2 mm in a closed hand), and they set the
 first impact's force.  These probes measure both on one object at a time, without a throw:
-the unit tests check the world against SPEC 3.4 with them, and
-``benchmarks/contact_pad.py`` measures what softer pads would do.
+the unit tests check the world against SPEC 3.4 with them (a retired study, ``contact_pad``
+at the git tag ``lab-notebook-studies``, measured what softer pads would do).
 """
 
 from __future__ import annotations

@@ -1,0 +1,99 @@
+"""The harness every study uses: validation throws, methods run on them, the one metrics
+summary, and a results file that records what the study chose.
+
+A study answers a question that sets a params value (or explains a result the report states).
+It runs the named methods on the validation throws (:data:`VALIDATION_SEED`, never the test
+throws of Table I, ``evaluate.test_seed``), summarizes each run with
+:func:`kinocatch.evaluation.statistics.method_summary` (the summary Table I uses) and writes
+``studies/results/<name>.json`` with the params it chose under ``"chose"``.  The studies run
+as scripts from this folder (``python studies/<name>.py``) and import this module as
+``import harness``.
+"""
+
+from __future__ import annotations
+
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from kinocatch.evaluation.statistics import method_summary
+from kinocatch.io import write_json
+from kinocatch.learn.training import train
+from kinocatch.manifold.fk_torch import ArmFK
+from kinocatch.manifold.model import Limits
+from kinocatch.methods.policy import PolicyMethod
+from kinocatch.params import REPO_ROOT, Params, load_params
+from kinocatch.runtime.episodes import episode_seeds, run_episodes
+from kinocatch.runtime.fanout import machine_info
+from kinocatch.world.env import CatchEnv
+
+VALIDATION_SEED = 4242  # the studies' throws: not train.val_seed, not evaluate.test_seed
+RESULTS = REPO_ROOT / "studies" / "results"
+# the throws of train.val_seed that pick a short trial's checkpoint: fixed here, so the trials
+# keep their design when the full run's train.n_val_throws changes
+N_SELECT = 150
+
+
+def validation_seeds(n: int) -> np.ndarray:
+    """The first ``n`` validation throws of the studies."""
+    return episode_seeds(n, VALIDATION_SEED)
+
+
+def table1_metrics(df: pd.DataFrame | list[dict], n_boot: int = 0, seed: int = 0) -> dict[str, Any]:
+    """One run's episode rows (a DataFrame of ``run_episodes``, or the ``info["metrics"]`` of
+    episodes a study stepped itself, with ``success``) summarized as Table I's; ``n_boot`` > 0
+    adds 95 % intervals."""
+    df = pd.DataFrame(df)
+    if df.empty:
+        raise ValueError("no episode rows to summarize")
+    if "plan_latency_ms" not in df:  # episodes stepped by the study itself plan nothing timed
+        df = df.assign(plan_latency_ms=np.nan)
+    (row,) = method_summary(df.assign(method="run"), n_boot, seed).values()
+    return row
+
+
+def run(params: Params, method, seeds, **kwargs) -> dict[str, Any]:
+    """``method`` on the throws ``seeds``, summarized (:func:`table1_metrics`)."""
+    return table1_metrics(run_episodes(params, method, seeds, **kwargs))
+
+
+def short_trial(overrides: dict, steps: int, seeds, **kwargs) -> dict[str, Any]:
+    """Train PPO for ``steps`` with ``overrides`` (paper profile otherwise), keep the checkpoint
+    that does best on :data:`N_SELECT` throws of ``train.val_seed``, and summarize it on
+    ``seeds``; plus the kept step and the wall time."""
+    p = load_params(
+        profile="paper",
+        overrides={
+            **overrides,
+            "train.eval_every": 50_000,
+            "train.checkpoint_every": steps,
+            "train.n_val_throws": N_SELECT,
+        },
+    )
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        hist, _ = train(
+            p, Path(tmp) / "ckpt", Path(tmp) / "policy", steps, progress=False,
+            policy_method=PolicyMethod,
+        )  # fmt: skip
+        policy = PolicyMethod.load(Path(tmp) / "policy", p)
+        res = run(p, policy, seeds, progress=False, **kwargs)
+    return res | {"best_step": int(hist.best_step), "wall_s": time.perf_counter() - t0}
+
+
+def palm_and_limits(params: Params) -> tuple[ArmFK, Limits]:
+    """The palm kinematics and joint limits the fit_manifold stage fits with."""
+    ix = CatchEnv(params, variants=None).scene.ix
+    return ArmFK.palm(ix), Limits.of_arm(ix, params)
+
+
+def write_results(name: str, results: dict[str, Any], chose: dict[str, Any]) -> Path:
+    """``studies/results/<name>.json``: the study's results, the params values it chose
+    (dotted keys; empty when it only explains) and the machine it ran on."""
+    path = RESULTS / f"{name}.json"
+    write_json(path, {**results, "chose": chose, "machine": machine_info()})
+    return path

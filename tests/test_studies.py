@@ -1,0 +1,60 @@
+"""The studies keep their shape: one harness, one summary, a page each."""
+
+import importlib
+import re
+import sys
+
+import pytest
+
+from kinocatch.methods.scripted import ScriptedMethod
+from kinocatch.params import REPO_ROOT, load_params
+
+STUDIES = REPO_ROOT / "studies"
+SCRIPTS = sorted(p.stem for p in STUDIES.glob("*.py") if p.stem != "harness")
+
+
+@pytest.fixture(scope="module")
+def harness():
+    sys.path.insert(0, str(STUDIES))
+    try:
+        yield importlib.import_module("harness")
+    finally:
+        sys.path.remove(str(STUDIES))
+
+
+def test_every_study_has_a_page_in_the_index():
+    index = (REPO_ROOT / "docs" / "experiments" / "README.md").read_text()
+    pages = {p.name: p.read_text() for p in (REPO_ROOT / "docs" / "experiments").glob("*.md")}
+    for name in SCRIPTS:
+        assert f"`studies/{name}.py`" in index, f"studies/{name}.py is not in the index"
+        assert any(f"studies/{name}.py" in t for n, t in pages.items() if n != "README.md"), (
+            f"studies/{name}.py has no page"
+        )
+
+
+def test_no_script_defines_its_own_summary():
+    for folder in ("studies", "benchmarks"):
+        for p in (REPO_ROOT / folder).glob("*.py"):
+            assert not re.search(r"^def summar", p.read_text(), re.M), f"{p} defines a summary"
+
+
+@pytest.mark.parametrize("name", SCRIPTS)
+def test_each_study_imports_on_the_harness(harness, name):
+    mod = importlib.import_module(name)
+    assert callable(getattr(mod, "main", None))
+    assert "harness" in (STUDIES / f"{name}.py").read_text()
+
+
+def test_harness_runs_methods_and_writes_what_it_chose(harness, tmp_path, monkeypatch):
+    p = load_params(profile="ci")
+    seeds = harness.validation_seeds(2)
+    res = harness.run(p, ScriptedMethod(p), seeds, progress=False, workers=1)
+    for key in ("success_rate", "peak_contact_force_n", "contact_rate", "n_episodes"):
+        assert key in res
+    assert res["n_episodes"] == 2
+    monkeypatch.setattr(harness, "RESULTS", tmp_path)
+    path = harness.write_results("probe", {"x": 1}, {"control.soft_scale": 1.0})
+    text = path.read_text()
+    assert '"chose"' in text and '"control.soft_scale"' in text and '"machine"' in text
+    with pytest.raises(ValueError, match="no episode rows"):
+        harness.table1_metrics([])
