@@ -67,17 +67,20 @@ def stage_durations(root: Path, started_after: datetime | None = None) -> dict[s
 
 
 def build_report(root: Path = REPO_ROOT) -> str:
-    """REPORT.md's text from the metrics under ``root``."""
-    train = _load(root, "metrics/train.json")
+    """REPORT.md's text from the metrics under ``root`` (every file read before any text)."""
+    m = {
+        "env": _load(root, "metrics/env_check.json"),
+        "train": _load(root, "metrics/train.json"),
+        "residual": _load_if_present(root, "metrics/train_residual.json"),
+        "data": _load(root, "metrics/dataset.json"),
+        "man": _load(root, "metrics/manifold.json"),
+    }
     ev = _load(root, "metrics/eval.json")
     sens = _load(root, "metrics/sensitivity.json")
     syn = _load_if_present(root, "benchmarks/results/synthesis.json")
-    claims = paper_claims(train, ev, sens)
+    claims = paper_claims(m["train"], ev, sens)
     targets = artifact_targets(
-        _load_if_present(root, "metrics/train_residual.json"),
-        ev,
-        syn,
-        _load_if_present(root, "studies/results/train_rerun.json"),
+        m["residual"], ev, syn, _load_if_present(root, "studies/results/train_rerun.json")
     )
     lines = [
         "# Reproduction report",
@@ -89,7 +92,7 @@ def build_report(root: Path = REPO_ROOT) -> str:
     ]
     lines += _tables_section(root, claims, targets)
     lines += _additions_section(ev, sens, syn)
-    lines += _pipeline_section(root, train)
+    lines += _pipeline_section(root, m)
     lines += _figures_section(root)
     return "\n".join(lines) + "\n"
 
@@ -184,12 +187,10 @@ def _additions_section(ev: dict, sens: dict, syn: dict) -> list[str]:
     return lines
 
 
-def _pipeline_section(root: Path, train: dict) -> list[str]:
-    """The stages' own numbers and their wall times."""
-    env = _load(root, "metrics/env_check.json")
-    residual = _load_if_present(root, "metrics/train_residual.json")
-    data = _load(root, "metrics/dataset.json")
-    man = _load(root, "metrics/manifold.json")
+def _pipeline_section(root: Path, m: dict[str, dict]) -> list[str]:
+    """The stages' own numbers (``m``: the metrics of env_check, train_rl, train_residual,
+    build_dataset and fit_manifold) and their wall times."""
+    env, train, residual, data, man = (m[k] for k in ("env", "train", "residual", "data", "man"))
     lines = [
         "",
         "## Pipeline numbers",
