@@ -81,7 +81,10 @@ def interpolation_figure(
         qg, _ = model.split(model.denorm_xi(xs_g))
         ql, _ = model.split(model.denorm_xi(xs_l))
     qg, ql = qg.numpy(), ql.numpy()
-    fig, ax = plt.subplots(1, len(joints) + 1, figsize=(4 * (len(joints) + 1), 3.4))
+    fig, ax = plt.subplots(
+        1, len(joints) + 1, figsize=(4 * (len(joints) + 1), 3.6), layout="constrained"
+    )
+    fig.suptitle("Latent interpolation between two catches: geodesic (solid) vs linear (dashed)")
     s = np.linspace(0, 1, n_points)
     h = model.h_pre - 1  # the sample at t_c
     for cidx, j in enumerate(joints):
@@ -89,11 +92,7 @@ def interpolation_figure(
             col = plt.cm.coolwarm(s[r])
             ax[cidx].plot(qg[r, :, j], color=col, lw=1.2)
             ax[cidx].plot(ql[r, :, j], color=col, lw=1.0, ls="--")
-        ax[cidx].set(
-            title=f"joint {j + 1}: geodesic (solid) vs linear (dashed)",
-            xlabel="sample",
-            ylabel="q (rad)",
-        )
+        ax[cidx].set(title=f"joint {j + 1}", xlabel="sample", ylabel="q (rad)")
     ax[-1].plot(s, qg[:, h, joints[0]], label=f"geodesic, joint {joints[0] + 1} at t_c")
     ax[-1].plot(s, ql[:, h, joints[0]], "--", label="linear")
     ax[-1].set(
@@ -102,7 +101,6 @@ def interpolation_figure(
         title=f"length: geodesic {g['length']:.3f}, linear {g['straight_length']:.3f}",
     )
     ax[-1].legend(fontsize=7)
-    fig.tight_layout()
     sm = plt.cm.ScalarMappable(cmap=plt.cm.coolwarm, norm=plt.Normalize(0.0, 1.0))
-    fig.colorbar(sm, ax=list(ax[: len(joints)]), label="interpolation parameter", pad=0.01)
+    fig.colorbar(sm, ax=ax[len(joints) - 1], label="interpolation parameter")
     return fig, g
