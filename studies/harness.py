@@ -50,8 +50,6 @@ def table1_metrics(df: pd.DataFrame | list[dict], n_boot: int = 0, seed: int = 0
     df = pd.DataFrame(df)
     if df.empty:
         raise ValueError("no episode rows to summarize")
-    if "plan_latency_ms" not in df:  # episodes stepped by the study itself plan nothing timed
-        df = df.assign(plan_latency_ms=np.nan)
     (row,) = method_summary(df.assign(method="run"), n_boot, seed).values()
     return row
 
@@ -76,10 +74,8 @@ def short_trial(overrides: dict, steps: int, seeds, **kwargs) -> dict[str, Any]:
     )
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
-        hist, _ = train(
-            p, Path(tmp) / "ckpt", Path(tmp) / "policy", steps, progress=False,
-            policy_method=PolicyMethod,
-        )  # fmt: skip
+        ckpt, out = Path(tmp) / "ckpt", Path(tmp) / "policy"
+        hist, _ = train(p, ckpt, out, steps, progress=False, policy_method=PolicyMethod)
         policy = PolicyMethod.load(Path(tmp) / "policy", p)
         res = run(p, policy, seeds, progress=False, **kwargs)
     return res | {"best_step": int(hist.best_step), "wall_s": time.perf_counter() - t0}

@@ -133,7 +133,8 @@ def method_summary(df: pd.DataFrame, n_boot: int, seed: int) -> dict:
                 continue
             row[m], *ci = bootstrap_ci(src[m].to_numpy(), n_boot, seed)
             row[f"{m}_ci95"] = ci
-        lat = g["plan_latency_ms"].to_numpy()
+        # episodes a study steps itself time no planning query
+        lat = g["plan_latency_ms"].to_numpy() if "plan_latency_ms" in g else np.full(len(g), np.nan)
         row["plan_latency_ms"], *ci = bootstrap_ci(lat, n_boot, seed, stat=np.median)
         row["plan_latency_ms_ci95"] = ci
         row.update(_contact_shares(g, touched))

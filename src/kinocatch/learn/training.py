@@ -140,7 +140,8 @@ class TrainingCallback(BaseCallback):
         history: History,
         cfg_hash: str,
         fingerprint: str | None = None,
-        policy_method: type | None = None,
+        *,
+        policy_method: type,
     ):
         super().__init__()
         self.fingerprint = fingerprint
@@ -200,8 +201,6 @@ class TrainingCallback(BaseCallback):
         cand = self.ckpt_dir / f"val_{int(self.num_timesteps):09d}"
         save_policy(self.model, self.model.get_env(), cand, self.params)
         cls = self.policy_method
-        if cls is None:
-            raise ValueError("validation needs the policy's method class (policy_method)")
         recipe = Recipe(cls.load, (str(cand.resolve()), self.params))
         method = cls(self.model, self.model.get_env(), self.params, recipe=recipe)
         seeds = episode_seeds(self.cfg.n_val_throws, self.cfg.val_seed)
@@ -343,7 +342,9 @@ def train(
         history = History.from_json(json.loads((ckpt / "history.json").read_text()))
         if verbose:
             print(f"resuming from {ckpt.name} ({model.num_timesteps} steps)")
-    cb = TrainingCallback(params, ckpt_dir, history, cfg_hash, fingerprint, policy_method)
+    cb = TrainingCallback(
+        params, ckpt_dir, history, cfg_hash, fingerprint, policy_method=policy_method
+    )
     cb.verbose = verbose
     remaining = total - model.num_timesteps
     if remaining > 0:
