@@ -227,7 +227,41 @@ stages:
       - reward
       - success
       - scripted
-      - train
+      # the train section but its action_mode (train_residual trains the residual mode)
+      - train.total_timesteps
+      - train.n_envs
+      - train.vec_env
+      - train.vec_local_envs
+      - train.learning_rate
+      - train.lr_final_fraction
+      - train.n_steps
+      - train.batch_size
+      - train.n_epochs
+      - train.gamma
+      - train.gae_lambda
+      - train.clip_range
+      - train.ent_coef
+      - train.vf_coef
+      - train.max_grad_norm
+      - train.net_arch
+      - train.log_std_init
+      - train.norm_reward
+      - train.clip_obs
+      - train.checkpoint_every
+      - train.eval_every
+      - train.n_val_throws
+      - train.select_by
+      - train.val_seed
+      - train.n_test_throws
+      - train.cartesian_lin_m_s
+      - train.cartesian_ang_rad_s
+      - train.dls_damping
+      - train.residual_scale_rad
+      - train.residual_synergy
+      - train.residual_give_m_s
+      - train.replan_steps
+      - train.residual_fit_obs
+      - train.fit_obs
       - train_residual
       - evaluate.test_seed       # train_rl's test episodes are Table I's first throws
       - evaluate.n_bootstrap     # the paired margin over the zero-action base

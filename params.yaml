@@ -151,7 +151,7 @@ env_check:
   seed: 12345
 
 train:                       # train_rl stage (SPEC 4): PPO, MlpPolicy, VecNormalize
-  action_mode: joint         # the direct policy: joint | cartesian (studies/direct_trials.py); residual: train_residual
+  action_mode: cartesian     # the direct policy: joint | cartesian (chosen by studies/direct_trials.py); residual: train_residual
   total_timesteps: 1200000
   n_envs: 8
   vec_env: block              # one process per core, each stepping a block of the envs (docs/design.md)

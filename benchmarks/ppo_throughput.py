@@ -1,6 +1,6 @@
 """Benchmark: PPO training throughput (SPEC 11 goal: >= 1500 env steps/s on 2 cores).
 
-    python benchmarks/ppo_throughput.py [--steps N] [--profile paper] [--modes joint residual]
+    python benchmarks/ppo_throughput.py [--steps N] [--profile paper] [--modes joint cartesian residual]
 
 For each action mode, in one run (modes alternating, ``--rounds`` times, medians kept): runs
 ``model.learn`` for ``--steps`` env steps with the training stage's settings (same vec env,
@@ -131,7 +131,7 @@ def main() -> None:
     ap.add_argument("--env-steps", type=int, default=3000)
     ap.add_argument("--profile", default=None)
     ap.add_argument("--top", type=int, default=10)
-    ap.add_argument("--modes", nargs="+", default=["joint", "residual"])
+    ap.add_argument("--modes", nargs="+", default=["joint", "cartesian", "residual"])
     ap.add_argument("--rounds", type=int, default=2)
     args = ap.parse_args()
     params = load_params(profile=args.profile)

@@ -192,6 +192,13 @@ def test_action_modes_step(params):
         assert np.all(np.isfinite(obs)) and np.isfinite(r)
         if mode == "residual":
             assert env.layout.size == dim
+        for bad in (np.inf, np.nan):  # clipping must not turn a bad action into a real one
+            a = np.zeros(dim, dtype=np.float32)
+            a[0] = bad
+            with pytest.raises(ValueError, match="NaN/inf"):
+                env.step(a)
+        with pytest.raises(ValueError, match="shape"):
+            env.step(np.zeros(dim + 1, dtype=np.float32))
 
 
 def test_residual_without_joint_corrections_is_the_base_with_its_grasp_and_give(params):

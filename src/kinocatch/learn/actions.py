@@ -88,7 +88,9 @@ class LaunchFitObservation(gym.Wrapper):
 
 
 class CartesianAction(gym.ActionWrapper):
-    """Palm twist + grasp (7-D) -> joint increments + grasp (8-D) by damped least squares."""
+    """Palm twist + grasp (7-D) -> joint increments + grasp (8-D) by damped least squares.
+
+    Values outside [-1, 1] are clipped; NaN/inf raise ``ValueError``, as ``CatchEnv`` does."""
 
     def __init__(self, env: gym.Env, max_lin_m_s: float, max_ang_rad_s: float, damping: float):
         super().__init__(env)
@@ -99,7 +101,12 @@ class CartesianAction(gym.ActionWrapper):
         self._jacr = np.zeros((3, base.model.nv))
 
     def action(self, action):
-        a = np.clip(np.asarray(action, dtype=float).reshape(-1), -1.0, 1.0)
+        a = np.asarray(action, dtype=float).reshape(-1)
+        if a.shape != self.action_space.shape:
+            raise ValueError(f"action must have shape {self.action_space.shape}, got {a.shape}")
+        if not np.isfinite(a).all():  # clipping would turn an inf into a full-speed twist
+            raise ValueError(f"action contains NaN/inf: {a}")
+        a = np.clip(a, -1.0, 1.0)
         base: CatchEnv = self.env.unwrapped
         ix = base.scene.ix
         if self._jacp.shape[1] != base.model.nv:
