@@ -1,6 +1,7 @@
 """Benchmark: PPO training throughput (SPEC 11 goal: >= 1500 env steps/s on 2 cores).
 
-    python benchmarks/ppo_throughput.py [--steps N] [--profile paper] [--modes joint cartesian residual]
+    python benchmarks/ppo_throughput.py [--steps N] [--profile paper]
+        [--modes joint cartesian residual]
 
 For each action mode, in one run (modes alternating, ``--rounds`` times, medians kept): runs
 ``model.learn`` for ``--steps`` env steps with the training stage's settings (same vec env,
