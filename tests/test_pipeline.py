@@ -160,3 +160,13 @@ def test_dvc_repro_ci_profile(tmp_path):
     ), out
     status = _run(["dvc", "status"], work, env)
     assert "up to date" in status, status
+
+
+def test_train_residual_tracks_every_train_key_but_the_direct_action_mode():
+    """dvc.yaml lists train_residual's train keys one by one (DVC cannot leave a key out): every
+    key of params.yaml's train section but action_mode, so a new train key cannot go untracked."""
+    params = yaml.safe_load((REPO_ROOT / "params.yaml").read_text())
+    stage = yaml.safe_load((REPO_ROOT / "dvc.yaml").read_text())["stages"]["train_residual"]
+    listed = {p.removeprefix("train.") for p in stage["params"] if p.startswith("train.")}
+    assert "train" not in stage["params"]
+    assert listed == set(params["train"]) - {"action_mode"}
