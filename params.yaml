@@ -280,7 +280,7 @@ online_opt:                  # the CasADi + IPOPT direct-transcription baseline 
   tol: 1.0e-4
 
 evaluate:                    # evaluate stage (SPEC 8): Table I on the test throws
-  plan_steps: [0, 4, 8, 12, 16, 20, 24, 28]  # a planning method queries its planner at these control steps,
+  plan_steps: [0, 8, 16, 24]  # a planning method queries its planner at these control steps,
                              # each time on the LS launch-state fit of every observation so far: it
                              # starts moving at launch and refines its reference as the fit improves;
                              # chosen on validation throws (studies/validation_sweep.py; best for ours)

@@ -417,12 +417,6 @@ def test_an_in_memory_dataset_keeps_the_methods_in_process(artifacts):
     assert build_methods(p, root, ds, ["ours"])["ours"].recipe is None
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="ours' schedule re-swept on the Cartesian policy's manifold prefers [0, 8, 16, 24]; "
-    "evaluate.plan_steps is not switched yet (evaluate and sensitivity need a rerun, issue 37, "
-    "docs/experiments/query_schedules.md); strict: passing again fails until this mark goes",
-)
 def test_plan_schedules_are_the_validation_sweeps_choice():
     """params.yaml's query schedules equal studies/validation_sweep.py's best per method."""
     from kinocatch.params import REPO_ROOT
