@@ -271,9 +271,7 @@ def test_filter_thresholds_are_the_ones_chosen_on_validation_throws():
 
     from kinocatch.params import REPO_ROOT, load_params
 
-    chosen = json.loads((REPO_ROOT / "studies/results/dataset_filter.json").read_text())[
-        "chosen"
-    ]
+    chosen = json.loads((REPO_ROOT / "studies/results/dataset_filter.json").read_text())["chosen"]
     f = load_params(profile="paper").dataset.filter
     assert f.max_rel_contact_ratio == chosen["max_rel_contact_ratio"]
     assert f.max_peak_force_n == chosen["max_peak_force_n"]

@@ -39,7 +39,7 @@ import numpy as np
 from gymnasium import spaces
 
 from kinocatch.params import ScriptedParams
-from kinocatch.world.env import CatchEnv
+from kinocatch.world.env import CatchEnv, checked_action
 from kinocatch.world.throws import ballistic_state, fit_launch_state
 
 ACTION_MODES = ("joint", "cartesian", "residual")
@@ -101,12 +101,7 @@ class CartesianAction(gym.ActionWrapper):
         self._jacr = np.zeros((3, base.model.nv))
 
     def action(self, action):
-        a = np.asarray(action, dtype=float).reshape(-1)
-        if a.shape != self.action_space.shape:
-            raise ValueError(f"action must have shape {self.action_space.shape}, got {a.shape}")
-        if not np.isfinite(a).all():  # clipping would turn an inf into a full-speed twist
-            raise ValueError(f"action contains NaN/inf: {a}")
-        a = np.clip(a, -1.0, 1.0)
+        a = checked_action(action, self.action_space.shape[0])
         base: CatchEnv = self.env.unwrapped
         ix = base.scene.ix
         if self._jacp.shape[1] != base.model.nv:
@@ -192,12 +187,7 @@ class ResidualScripted(gym.Wrapper):
         return self._observe(obs), info
 
     def step(self, action):
-        a = np.asarray(action, dtype=float).reshape(-1)
-        if a.shape != self.action_space.shape:
-            raise ValueError(f"action must have shape {self.action_space.shape}, got {a.shape}")
-        if not np.isfinite(a).all():
-            raise ValueError(f"action contains NaN/inf: {a}")
-        a = np.clip(a, -1.0, 1.0)
+        a = checked_action(action, self.action_space.shape[0])
         base: CatchEnv = self.env.unwrapped
         lay = self.layout
         if lay.give is not None:

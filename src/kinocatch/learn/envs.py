@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-from pathlib import Path
 
 import numpy as np
 import torch
@@ -30,37 +29,29 @@ CONFIG_FILE = "config.json"
 
 
 def train_config_hash(params: Params) -> str:
-    """Hash of everything that shapes training (a checkpoint is resumed only on a match)."""
+    """Hash of the params that shape training (a checkpoint is resumed only on a match).
+
+    Code is not hashed: what the env, its action interface and, in residual mode, the scripted
+    base *do* is :func:`behaviour_fingerprint`'s, which a checkpoint must match too.
+    """
     keys = ("seed", "env", "objects", "throws", "randomization", "reward", "success", "train")
     dump = {k: params.model_dump()[k] for k in keys}
-    # the test seed no longer lives in the train section (it is evaluate.test_seed, which
-    # shapes no training); the hash still sees it there, so checkpoints keep resuming
-    dump["train"]["test_seed"] = params.evaluate.test_seed
     # how the envs are spread over processes changes no number (tests/test_vec.py)
     dump["train"].pop("vec_env")
     dump["train"].pop("vec_local_envs")
+    if params.train.action_mode == "residual":  # the base plans with the scripted section
+        dump["scripted"] = params.scripted.model_dump()
     blob = json.dumps(dump, sort_keys=True, default=str)
-    # the code of the action interface shapes training too, and the scripted base's in
-    # residual mode (the direct modes never run it)
-    from kinocatch.learn import actions  # noqa: PLC0415
-    from kinocatch.world import scripted
-
-    mods = [actions]
-    if params.train.action_mode == "residual":
-        blob += json.dumps(params.scripted.model_dump(), sort_keys=True)
-        mods.append(scripted)
-    for mod in mods:
-        blob += hashlib.sha256(Path(mod.__file__).read_bytes()).hexdigest()
     return hashlib.sha256(blob.encode()).hexdigest()[:16]
 
 
 def behaviour_fingerprint(params: Params, n_episodes: int = 2) -> str:
     """Hash of a short seeded rollout of the training env (random actions, randomization on).
 
-    The config hash covers the params and the action/scripted code; this covers what the env,
-    reward, randomization and kinematics code *do*.  A checkpoint is resumed only if the
-    fingerprint it was written with matches, so a change that alters the training env retrains,
-    while a refactor that keeps every number resumes.
+    The config hash covers the params; this covers what the code does: the env, its action
+    interface (the scripted base too, in residual mode), reward, randomization and kinematics.
+    A checkpoint is resumed only if the fingerprint it was written with matches, so a change
+    that alters the training env retrains, while a refactor that keeps every number resumes.
     """
     env = make_env(params)
     rng = np.random.default_rng(0)

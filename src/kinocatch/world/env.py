@@ -43,6 +43,20 @@ from kinocatch.world.throws import ClosestApproach, Throw, sample_throw, validat
 ACT_DIM = 8
 
 
+def checked_action(action, size: int) -> np.ndarray:
+    """``action`` as a float vector of ``size`` entries, clipped to [-1, 1].
+
+    Raises ``ValueError`` for another shape, and for NaN/inf: clipping would turn an inf into a
+    full-scale command.  Every action interface checks its actions with this.
+    """
+    a = np.asarray(action, dtype=float).reshape(-1)
+    if a.shape != (size,):
+        raise ValueError(f"action must have shape ({size},), got {a.shape}")
+    if not np.isfinite(a).all():
+        raise ValueError(f"action contains NaN/inf: {a}")
+    return np.minimum(np.maximum(a, -1.0), 1.0)  # == np.clip, without its Python wrapper
+
+
 class CatchEnv(gym.Env):
     """xArm7 + compliant hand catching a thrown object (id ``kinocatch/Catch-v0``).
 
@@ -335,12 +349,7 @@ class CatchEnv(gym.Env):
     # step
     # ------------------------------------------------------------------------------------
     def step(self, action):
-        a = np.asarray(action, dtype=float).reshape(-1)
-        if a.shape != (ACT_DIM,):
-            raise ValueError(f"action must have shape ({ACT_DIM},), got {a.shape}")
-        if not np.isfinite(a).all():
-            raise ValueError(f"action contains NaN/inf: {a}")
-        a = np.minimum(np.maximum(a, -1.0), 1.0)  # == np.clip, without its Python wrapper
+        a = checked_action(action, ACT_DIM)
         h = self.params.env.hand
         syn = h.open_synergy + 0.5 * (a[7] + 1.0) * (h.closed_synergy - h.open_synergy)
         qd = a[:7] * self.dq_max / self.dt
