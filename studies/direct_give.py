@@ -1,0 +1,136 @@
+"""Can the direct policy learn to give?  Fine-tuning it under a reward that pays for a soft catch.
+
+The committed direct policy (``models/policy``) meets the object with its palm nearly at rest
+(``metrics/dataset.json``: relative contact speed about 0.97 of the incoming), so the manifold
+distilled from it has no soft catch to copy.  A scripted palm that moves with the object at
+contact lowers the peak force by about a quarter (``studies/give_sweep.py``), so a give is
+there to be found.  This study continues PPO from the committed policy (its weights, optimizer
+state and observation statistics; the step count and the learning-rate schedule start again)
+for ``steps`` more steps under a reward variant, keeps the checkpoint with the best validation
+score on ``train.val_seed``'s throws (as the pipeline does) and runs it, and the committed policy,
+on the studies' validation throws: success, peak force, and the relative contact speed over
+the incoming one.  ``committed`` fine-tunes with the committed reward, so the extra steps alone
+are measured too; ``soft_match_explore`` also resets the policy's exploration noise.
+
+Usage: ``python studies/direct_give.py VARIANT [steps [n_throws]]``; writes
+``studies/results/direct_give_<VARIANT>.json`` and keeps the checkpoints and the fine-tuned
+policy in ``checkpoints/direct_give_<VARIANT>/`` (git-ignored).  It chose nothing: the
+pipeline trains its policy from scratch, and a reward change would be decided by a
+full-budget run.
+"""
+
+from __future__ import annotations
+
+import shutil
+import sys
+import time
+from pathlib import Path
+
+import harness
+import torch
+from stable_baselines3 import PPO
+
+from kinocatch.io import write_json
+from kinocatch.learn.envs import behaviour_fingerprint, train_config_hash
+from kinocatch.learn.training import History, train
+from kinocatch.methods.policy import PolicyMethod
+from kinocatch.params import REPO_ROOT, load_params
+
+VARIANTS = {
+    "committed": {},
+    # the strongest variant of studies/reward_trials.py: the whole success bonus is paid for
+    # softness (full at 20 N, none at 40 N), and three times the contact-speed term
+    "all_bonus_soft_contact_speed": {
+        "reward.success_impact_share": 1.0,
+        "reward.gentle_force_n": [20.0, 40.0],
+        "reward.weights.contact_speed": 6.0,
+    },
+    # that, ten times the stage-2 velocity matching, and more exploration (below)
+    "soft_match_explore": {
+        "reward.success_impact_share": 1.0,
+        "reward.gentle_force_n": [20.0, 40.0],
+        "reward.weights.contact_speed": 6.0,
+        "reward.weights.vel": 5.0,
+    },
+}
+# the policy's log standard deviation reset to this at the start of fine-tuning (the committed
+# policy explores with about train.log_std_init = -2 after training)
+LOG_STD = {"soft_match_explore": -1.0}
+KEYS = ("success_rate", "peak_contact_force_n", "rel_over_incoming_median", "floor_rate")
+
+
+def seed_checkpoint(
+    policy_dir: Path, ckpt_dir: Path, params, total: int, log_std: float | None = None
+) -> None:
+    """A checkpoint at step 0 in ``ckpt_dir`` holding the policy in ``policy_dir``, written
+    for ``params`` and a budget of ``total`` steps, so that :func:`train` resumes from it;
+    ``log_std`` resets the policy's exploration noise."""
+    step = ckpt_dir / f"step_{0:09d}"
+    step.mkdir(parents=True)
+    model = PPO.load(policy_dir / "policy.zip", device="cpu")
+    model.num_timesteps = 0  # the schedule runs over the fine-tuning budget
+    if log_std is not None:
+        with torch.no_grad():
+            model.policy.log_std.fill_(log_std)
+    model.save(step / "policy.zip")
+    shutil.copy(policy_dir / "vecnormalize.pkl", step / "vecnormalize.pkl")
+    write_json(step / "history.json", History().to_json())
+    cfg = {
+        "config_hash": train_config_hash(params) + f"-{total}",
+        "num_timesteps": 0,
+        "behaviour_fingerprint": behaviour_fingerprint(params),
+    }
+    write_json(step / "config.json", cfg)
+
+
+def main(variant: str, steps: int = 300_000, n: int = 150) -> dict:
+    torch.set_num_threads(1)
+    overrides = VARIANTS[variant]
+    p = load_params(
+        profile="paper",
+        overrides={
+            **overrides,
+            "compute.workers": 1,
+            "train.eval_every": 50_000,
+            "train.checkpoint_every": 50_000,
+            "train.n_val_throws": harness.N_SELECT,
+        },
+    )
+    seeds = harness.validation_seeds(n)
+    committed = REPO_ROOT / "models" / "policy"
+    before = harness.run(p, PolicyMethod.load(committed, p), seeds, progress=False)
+    # the fine-tuned policy is kept (git-ignored) for a longer run or a closer look
+    ckpt = REPO_ROOT / "checkpoints" / f"direct_give_{variant}"
+    out = ckpt / "policy_out"
+    shutil.rmtree(ckpt, ignore_errors=True)
+    seed_checkpoint(committed, ckpt, p, steps, LOG_STD.get(variant))
+    t0 = time.perf_counter()
+    hist, summary = train(p, ckpt, out, steps, progress=True, policy_method=PolicyMethod)
+    wall = time.perf_counter() - t0
+    after = harness.run(p, PolicyMethod.load(out, p), seeds, progress=False)
+    res = {
+        "variant": variant,
+        "overrides": overrides,
+        "log_std_reset": LOG_STD.get(variant),
+        "steps": steps,
+        "n_throws": n,
+        "seed": harness.VALIDATION_SEED,
+        "committed_policy": before,
+        "fine_tuned": after | {"best_step": int(hist.best_step), "wall_s": wall},
+        "validation": hist.val,
+        "learning_curve": [
+            {k: r[k] for k in ("step", "success_rate", "peak_force_n", "ep_return")}
+            for r in hist.train
+        ],
+    }
+    harness.write_results(f"direct_give_{variant}", res, {})
+    print(f"{variant}, {steps} steps, {n} validation throws")
+    for name, r in (("committed policy", before), ("fine-tuned", after)):
+        print(f"{name:<18}" + "  ".join(f"{k} {r[k]:.3f}" for k in KEYS))
+    return res
+
+
+if __name__ == "__main__":
+    if len(sys.argv) < 2 or sys.argv[1] not in VARIANTS:
+        sys.exit(f"usage: python studies/direct_give.py {{{'|'.join(VARIANTS)}}} [steps [n]]")
+    main(sys.argv[1], *[int(a) for a in sys.argv[2:4]])
