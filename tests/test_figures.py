@@ -12,6 +12,10 @@ def test_record_episode_films_each_camera_inside_the_window(params):
     env = CatchEnv(
         params, variants=["sphere_larger"], render_mode="rgb_array", render_size=(48, 40)
     )
+    # the filming logic is tested, not the looks: no shadow map and no multisampling, which
+    # are most of a frame's cost in software rendering (set before the first frame)
+    env.unwrapped.model.vis.quality.shadowsize = 0
+    env.unwrapped.model.vis.quality.offsamples = 0
     row, rec, frames = eval_plots.record_episode(
         method, env, 5, cameras=("side", "closeup"), window=(-0.06, 0.1)
     )
