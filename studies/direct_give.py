@@ -29,10 +29,16 @@ from pathlib import Path
 import harness
 import torch
 from stable_baselines3 import PPO
+from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
-from kinocatch.io import write_json
-from kinocatch.learn.envs import behaviour_fingerprint, train_config_hash
-from kinocatch.learn.training import History, train
+from kinocatch.learn.envs import (
+    POLICY_FILE,
+    VECNORM_FILE,
+    behaviour_fingerprint,
+    make_env,
+    train_config_hash,
+)
+from kinocatch.learn.training import History, save_checkpoint, train
 from kinocatch.methods.policy import PolicyMethod
 from kinocatch.params import REPO_ROOT, load_params
 
@@ -65,22 +71,17 @@ def seed_checkpoint(
     """A checkpoint at step 0 in ``ckpt_dir`` holding the policy in ``policy_dir``, written
     for ``params`` and a budget of ``total`` steps, so that :func:`train` resumes from it;
     ``log_std`` resets the policy's exploration noise."""
-    step = ckpt_dir / f"step_{0:09d}"
-    step.mkdir(parents=True)
-    model = PPO.load(policy_dir / "policy.zip", device="cpu")
+    venv = VecNormalize.load(
+        str(policy_dir / VECNORM_FILE), DummyVecEnv([lambda: make_env(params)])
+    )
+    model = PPO.load(policy_dir / POLICY_FILE, env=venv, device="cpu")
     model.num_timesteps = 0  # the schedule runs over the fine-tuning budget
     if log_std is not None:
         with torch.no_grad():
             model.policy.log_std.fill_(log_std)
-    model.save(step / "policy.zip")
-    shutil.copy(policy_dir / "vecnormalize.pkl", step / "vecnormalize.pkl")
-    write_json(step / "history.json", History().to_json())
-    cfg = {
-        "config_hash": train_config_hash(params) + f"-{total}",
-        "num_timesteps": 0,
-        "behaviour_fingerprint": behaviour_fingerprint(params),
-    }
-    write_json(step / "config.json", cfg)
+    cfg_hash = train_config_hash(params) + f"-{total}"
+    save_checkpoint(model, ckpt_dir, History(), cfg_hash, behaviour_fingerprint(params))
+    venv.close()
 
 
 def main(variant: str, steps: int = 300_000, n: int = 150) -> dict:
