@@ -11,6 +11,10 @@ score on ``train.val_seed``'s throws (as the pipeline does) and runs it, and the
 on the studies' validation throws: success, peak force, and the relative contact speed over
 the incoming one.  ``committed`` fine-tunes with the committed reward, so the extra steps alone
 are measured too; ``soft_match_explore`` also resets the policy's exploration noise.
+``scratch_soft_match`` trains a new policy from scratch under ``soft_match_explore``'s reward
+instead (the pipeline's hyper-parameters and exploration), so what a fine-tune cannot show,
+whether a run that discovers the catch under this reward discovers a give with it, is measured
+for the steps given.
 
 Usage: ``python studies/direct_give.py VARIANT [steps [n_throws]]``; writes
 ``studies/results/direct_give_<VARIANT>.json`` and keeps the checkpoints and the fine-tuned
@@ -59,6 +63,10 @@ VARIANTS = {
         "reward.weights.vel": 5.0,
     },
 }
+# from scratch under soft_match_explore's reward: the pipeline's training budget's first
+# steps, with no committed policy to start from (``scratch_<variant>``)
+VARIANTS["scratch_soft_match"] = VARIANTS["soft_match_explore"]
+SCRATCH = {"scratch_soft_match"}
 # the policy's log standard deviation reset to this at the start of fine-tuning (the committed
 # policy explores with about train.log_std_init = -2 after training)
 LOG_STD = {"soft_match_explore": -1.0}
@@ -104,13 +112,15 @@ def main(variant: str, steps: int = 300_000, n: int = 150) -> dict:
     ckpt = REPO_ROOT / "checkpoints" / f"direct_give_{variant}"
     out = ckpt / "policy_out"
     shutil.rmtree(ckpt, ignore_errors=True)
-    seed_checkpoint(committed, ckpt, p, steps, LOG_STD.get(variant))
+    if variant not in SCRATCH:
+        seed_checkpoint(committed, ckpt, p, steps, LOG_STD.get(variant))
     t0 = time.perf_counter()
     hist, summary = train(p, ckpt, out, steps, progress=True, policy_method=PolicyMethod)
     wall = time.perf_counter() - t0
     after = harness.run(p, PolicyMethod.load(out, p), seeds, progress=False)
     res = {
         "variant": variant,
+        "from_scratch": variant in SCRATCH,
         "overrides": overrides,
         "log_std_reset": LOG_STD.get(variant),
         "steps": steps,
