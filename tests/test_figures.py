@@ -89,3 +89,21 @@ def test_object_variant_titles_do_not_overlap(params):
             overlap = min(tb.y1, ib.y1) - max(tb.y0, ib.y0)
             xo = min(tb.x1, ib.x1) - max(tb.x0, ib.x0)
             assert overlap <= 0.5 or xo <= 0, "a title overlaps an image"
+
+
+def test_scripted_episode_films_only_the_steps_asked_for(params):
+    from kinocatch.world.scripted import run_scripted_episode
+
+    env = CatchEnv(
+        params, variants=["sphere_larger"], render_mode="rgb_array", render_size=(32, 24)
+    )
+    env.model.vis.quality.shadowsize = 0
+    env.model.vis.quality.offsamples = 0
+    every: list = []
+    info = run_scripted_episode(env, params.scripted, seed=5, frames=every)
+    assert info["n_steps"] == len(every)
+    some: list = []
+    run_scripted_episode(env, params.scripted, seed=5, frames=some, film_steps={2, 7})
+    assert len(some) == 2
+    assert np.array_equal(some[0], every[2]) and np.array_equal(some[1], every[7])
+    env.close()

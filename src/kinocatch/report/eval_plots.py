@@ -30,38 +30,54 @@ def record_episode(
     Returns (its metrics row, the substep record arrays, frames): ``frames`` maps each camera
     to ``(image, time)`` pairs inside ``window`` around first contact (around the object's
     closest approach to the palm without contact), ``n_frames`` evenly spaced ones, or every
-    control step when 0.
+    control step when 0.  Filmed, the episode runs twice: once to find the control steps to
+    film (first contact is known only afterwards), then again with the same seed, rendering
+    only those steps (a frame costs far more than a control step in software rendering).
     """
     base = env.unwrapped
-    shots: dict[str, list] = {c: [] for c in cameras}
     times: list[float] = []
+
+    def clock(_k, e) -> None:
+        times.append(e.unwrapped.data.time)
+
+    df = run_episodes(
+        base.params, method, [seed], env=env, progress=False, on_step=clock if cameras else None
+    )
+    rec = base.rec.arrays()
+    rec["first_contact_t"] = base.rec.first_contact_t
+    if not cameras:
+        return df.iloc[0].to_dict(), rec, {}
+    t = np.asarray(times)
+    t_c = base.rec.first_contact_t
+    if t_c is None:  # a miss without contact: around the object's closest approach
+        t_c = float(rec["t"][np.argmin(rec["palm_dist"])]) if rec["t"].size else t[len(t) // 2]
+    if n_frames:
+        want = np.linspace(t_c + window[0], t_c + window[1], n_frames)
+        pick = [int(np.argmin(np.abs(t - w))) for w in want]
+    else:
+        pick = np.nonzero((t >= t_c + window[0]) & (t <= t_c + window[1]))[0].tolist()
+
+    shots: dict[int, dict[str, np.ndarray]] = {}
+    replay: list[float] = []
 
     def grab(_k, e) -> None:
         u = e.unwrapped
-        for c in cameras:
-            u.camera = c
-            shots[c].append(e.render())
-        times.append(u.data.time)
+        if len(replay) in pick:
+            shots[len(replay)] = {}
+            for c in cameras:
+                u.camera = c
+                shots[len(replay)][c] = e.render()
+        replay.append(u.data.time)
 
     camera = base.camera
-    df = run_episodes(
-        base.params, method, [seed], env=env, progress=False, on_step=grab if cameras else None
-    )
+    run_episodes(base.params, method, [seed], env=env, progress=False, on_step=grab)
     base.camera = camera
-    rec = base.rec.arrays()
-    rec["first_contact_t"] = base.rec.first_contact_t
-    frames: dict[str, list] = {}
-    if cameras:
-        t = np.asarray(times)
-        t_c = base.rec.first_contact_t
-        if t_c is None:  # a miss without contact: around the object's closest approach
-            t_c = float(rec["t"][np.argmin(rec["palm_dist"])]) if rec["t"].size else t[len(t) // 2]
-        if n_frames:
-            want = np.linspace(t_c + window[0], t_c + window[1], n_frames)
-            pick = [int(np.argmin(np.abs(t - w))) for w in want]
-        else:
-            pick = np.nonzero((t >= t_c + window[0]) & (t <= t_c + window[1]))[0].tolist()
-        frames = {c: [(shots[c][k], float(t[k])) for k in pick] for c in cameras}
+    if replay != times:
+        raise RuntimeError(
+            f"record_episode: the replay of throw {seed} diverged from its first run "
+            "(the episode is not deterministic given its seed); cannot film it"
+        )
+    frames = {c: [(shots[k][c], float(t[k])) for k in pick] for c in cameras}
     return df.iloc[0].to_dict(), rec, frames
 
 

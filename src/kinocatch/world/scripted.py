@@ -228,21 +228,28 @@ class ScriptedCatcher:
         return h.closed_synergy if near else c.preshape_synergy
 
 
-def run_scripted_episode(env: CatchEnv, cfg: ScriptedParams, seed: int, options=None, frames=None):
-    """One scripted episode; returns the final ``info`` (with ``metrics``).
+def run_scripted_episode(
+    env: CatchEnv, cfg: ScriptedParams, seed: int, options=None, frames=None, film_steps=None
+):
+    """One scripted episode; returns the final ``info`` (with ``metrics``, and ``n_steps``, its
+    control steps).
 
-    ``frames`` (a list) receives rendered frames if the env renders.
+    ``frames`` (a list) receives rendered frames if the env renders: of every control step, or
+    of the (0-based) control steps in ``film_steps`` only.
     """
     _, info0 = env.reset(seed=seed, options=options)
     catcher = ScriptedCatcher(cfg)
     plan = catcher.reset(env, info0["x0"])
     done = False
     info = {}
+    k = 0
     while not done:
         q, syn, qd = catcher.command(env)
         _, _, term, trunc, info = env.step_command(q, syn, qd)
-        if frames is not None:
+        if frames is not None and (film_steps is None or k in film_steps):
             frames.append(env.render())
+        k += 1
         done = term or trunc
     info["plan"] = plan
+    info["n_steps"] = k
     return info
