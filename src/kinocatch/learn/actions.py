@@ -88,9 +88,8 @@ class LaunchFitObservation(gym.Wrapper):
 
 
 class CartesianAction(gym.ActionWrapper):
-    """Palm twist + grasp (7-D) -> joint increments + grasp (8-D) by damped least squares.
-
-    Values outside [-1, 1] are clipped; NaN/inf raise ``ValueError``, as ``CatchEnv`` does."""
+    """Palm twist + grasp (7-D) -> joint increments + grasp (8-D) by damped least squares
+    (the twist is checked by :func:`~kinocatch.world.env.checked_action` first)."""
 
     def __init__(self, env: gym.Env, max_lin_m_s: float, max_ang_rad_s: float, damping: float):
         super().__init__(env)
