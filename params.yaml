@@ -92,7 +92,7 @@ reward:
     dist: 0.5          # stage 1
     align: 0.3
     progress: 2.0
-    vel: 0.5           # stage 2
+    vel: 5.0           # stage 2 (studies/direct_give.py: scratch_soft_match)
     drag: 0.5
     impact: 1.0
     grasp: 0.5         # stage 3
@@ -102,12 +102,12 @@ reward:
     limit: 0.2
     drop: 20.0
     success: 20.0      # terminal bonus for a strict success (see success_impact_share)
-    contact_speed: 2.0 # once at first contact, per match_scale_m_s of relative contact speed
+    contact_speed: 6.0 # once at first contact, per match_scale_m_s of relative contact speed
   dist_scale_m: 0.15
   vel_scale_m_s: 1.0
   match_scale_m_s: 3.0     # velocity matching and contact speed: a 5 m/s mismatch still has a gradient
-  success_impact_share: 0.5  # this share of the success bonus scales with the catch's softness:
-  gentle_force_n: [25.0, 50.0]  # full at <= 25 N of peak force, none at >= 50 N
+  success_impact_share: 1.0  # this share of the success bonus scales with the catch's softness:
+  gentle_force_n: [20.0, 40.0]  # full at <= 20 N of peak force, none at >= 40 N
   force_threshold_n: 5.0
   force_scale_n: 20.0      # r_impact = -(F_peak - threshold)_+ / scale per control step
   impulse_scale_n: 50.0
@@ -152,7 +152,7 @@ env_check:
 
 train:                       # train_rl stage (SPEC 4): PPO, MlpPolicy, VecNormalize
   action_mode: cartesian     # the direct policy: joint | cartesian (chosen by studies/direct_trials.py); residual: train_residual
-  total_timesteps: 1200000
+  total_timesteps: 600000
   n_envs: 8
   vec_env: block              # one process per core, each stepping a block of the envs (docs/design.md)
   vec_local_envs: 4           #   this many of them stepped by the trainer's own process, one worker fewer
@@ -172,7 +172,7 @@ train:                       # train_rl stage (SPEC 4): PPO, MlpPolicy, VecNorma
   norm_reward: true
   clip_obs: 10.0
   checkpoint_every: 50000
-  eval_every: 100000
+  eval_every: 50000
   n_val_throws: 150           # best checkpoint by these (seed val_seed, never the test throws)
   select_by: score            # keep the checkpoint by the validation score (success: plain success)
   val_seed: 777
