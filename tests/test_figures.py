@@ -7,15 +7,19 @@ from kinocatch.report import eval_plots
 from kinocatch.world.env import CatchEnv
 
 
+def _cheap_frames(env) -> None:
+    """The filming logic is tested, not the looks: no shadow map and no multisampling, which
+    are most of a frame's cost in software rendering (set before the first frame)."""
+    env.unwrapped.model.vis.quality.shadowsize = 0
+    env.unwrapped.model.vis.quality.offsamples = 0
+
+
 def test_record_episode_films_each_camera_inside_the_window(params):
     method = ScriptedMethod(params)
     env = CatchEnv(
         params, variants=["sphere_larger"], render_mode="rgb_array", render_size=(48, 40)
     )
-    # the filming logic is tested, not the looks: no shadow map and no multisampling, which
-    # are most of a frame's cost in software rendering (set before the first frame)
-    env.unwrapped.model.vis.quality.shadowsize = 0
-    env.unwrapped.model.vis.quality.offsamples = 0
+    _cheap_frames(env)
     row, rec, frames = eval_plots.record_episode(
         method, env, 5, cameras=("side", "closeup"), window=(-0.06, 0.1)
     )
@@ -97,8 +101,7 @@ def test_scripted_episode_films_only_the_steps_asked_for(params):
     env = CatchEnv(
         params, variants=["sphere_larger"], render_mode="rgb_array", render_size=(32, 24)
     )
-    env.model.vis.quality.shadowsize = 0
-    env.model.vis.quality.offsamples = 0
+    _cheap_frames(env)
     every: list = []
     info = run_scripted_episode(env, params.scripted, seed=5, frames=every)
     assert info["n_steps"] == len(every)
