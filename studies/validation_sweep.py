@@ -68,6 +68,7 @@ def main(n: int = 100, methods: list[str] | None = None) -> dict:
     out = {"n_throws": n, "seed": SEED, "schedules": SCHEDULES, "success_rate": {}}
     for name in methods or METHODS:
         out["success_rate"][name] = []
+        done: dict[int, dict] = {}  # a replanning method: its result per first query step
         for steps in schedules_of(name):
             # through the params, so that a method rebuilt on a Ray worker has the schedule too
             per_method = {**p.evaluate.plan_steps_per_method, name: steps}
@@ -76,7 +77,13 @@ def main(n: int = 100, methods: list[str] | None = None) -> dict:
             )
             meth = build_methods(ps, REPO_ROOT, ds, [name])[name]
             assert meth.plan_steps == steps
-            res = harness.run(ps, meth, seeds, desc=f"{name} plan_steps={steps}")
+            if getattr(meth, "replan", False) and steps[0] in done:
+                # it re-queries every step after the first query: only the first step matters,
+                # so every schedule with this first step is the same run
+                res = done[steps[0]]
+            else:
+                res = harness.run(ps, meth, seeds, desc=f"{name} plan_steps={steps}")
+                done[steps[0]] = res
             row = {"plan_steps": steps, **res}
             out["success_rate"][name].append(row)
     if methods is not None and path.is_file():  # merge with the other methods' rows
