@@ -191,6 +191,7 @@ train_residual:              # train_residual stage: residual_rl, the train sect
   total_timesteps: 1000000
   eval_every: 50000
   fit_obs: false
+  select_by: success         # under the give-paying reward the score keeps its first, softest checkpoint (docs/experiments/residual_trials.md)
 
 dataset:                     # build_dataset stage (SPEC 5)
   teacher: direct            # direct: train_rl's policy (the paper's); residual: train_residual's
