@@ -281,15 +281,15 @@ online_opt:                  # the CasADi + IPOPT direct-transcription baseline 
   tol: 1.0e-4
 
 evaluate:                    # evaluate stage (SPEC 8): Table I on the test throws
-  plan_steps: [0, 8, 16, 24]  # a planning method queries its planner at these control steps,
+  plan_steps: [0, 4, 8, 12, 16, 20, 24]  # a planning method queries its planner at these steps,
                              # each time on the LS launch-state fit of every observation so far: it
                              # starts moving at launch and refines its reference as the fit improves;
                              # chosen on validation throws (studies/validation_sweep.py; best for ours)
   plan_steps_per_method:      # the best schedule per method in the same sweep; others: plan_steps
-    ours_replan: [12]         # (and then every step until contact)
-    ours_replan_corrected: [12]  # ours_replan's
-    nearest: [0, 8, 16, 24]
-    promp: [0, 4, 8, 12, 16, 20, 24, 28]
+    ours_replan: [5]          # (and then every step until contact)
+    ours_replan_corrected: [5]  # ours_replan's
+    nearest: [8]
+    promp: [0, 4, 8, 12, 16, 20, 24]
     online_opt: [12]          # one IPOPT solve after a 12-step window
   methods: [baseline, residual_rl, ours, ours_refined, ours_stiff, ours_no_geo, ours_replan, ours_corrected,
             ours_replan_corrected, nearest, promp, online_opt]
