@@ -348,3 +348,20 @@ def test_direct_modes_see_the_launch_fit_only_when_asked(params):
     base = env.unwrapped
     x0 = fit_launch_state(np.asarray(t), np.asarray(readings), base.g)
     np.testing.assert_allclose(obs[50:], fit_features(base, x0, readings[-1]), rtol=1e-6)
+
+
+def test_progress_bar_leaves_training_alone():
+    import gymnasium as gym
+    from stable_baselines3 import PPO
+
+    def weights(with_bar: bool) -> list[np.ndarray]:
+        env = gym.make("CartPole-v1")
+        model = PPO("MlpPolicy", env, n_steps=64, batch_size=32, n_epochs=2, seed=3, device="cpu")
+        bar = training.ProgressCallback(mininterval_s=0.0)
+        model.learn(total_timesteps=128, callback=[bar] if with_bar else None)
+        if with_bar:
+            assert bar.bar.n == 128
+        return [v.detach().numpy().copy() for v in model.policy.state_dict().values()]
+
+    for a, b in zip(weights(True), weights(False), strict=True):
+        np.testing.assert_array_equal(a, b)

@@ -34,6 +34,7 @@ import torch
 from stable_baselines3 import PPO
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize
+from tqdm.auto import tqdm
 
 from kinocatch.io import write_json
 from kinocatch.learn.envs import (
@@ -128,6 +129,33 @@ def _episode_row(infos: list[dict]) -> dict | None:
         "unstable_episodes": int(sum(bool(i["metrics"]["unstable"]) for i in eps)),
         **{f"reward_{k}": float(np.mean(v)) for k, v in shares.items()},
     }
+
+
+class ProgressCallback(BaseCallback):
+    """A progress bar over the env steps of one ``learn`` call, redrawn at most every
+    ``mininterval_s`` seconds.
+
+    Used instead of SB3's ``progress_bar=True``, whose rich bar sends a display update to the
+    notebook several times a second for the whole run: over an hour of training that much
+    output can leave papermill waiting for a cell that has already finished.  It touches no
+    random state, so training is the same with or without it (tested).
+    """
+
+    def __init__(self, mininterval_s: float = 5.0):
+        super().__init__()
+        self.mininterval_s = mininterval_s
+        self.bar: tqdm | None = None
+
+    def _on_training_start(self) -> None:
+        left = self.locals["total_timesteps"] - self.model.num_timesteps
+        self.bar = tqdm(total=left, desc="PPO", unit="step", mininterval=self.mininterval_s)
+
+    def _on_step(self) -> bool:
+        self.bar.update(self.training_env.num_envs)
+        return True
+
+    def _on_training_end(self) -> None:
+        self.bar.close()
 
 
 class TrainingCallback(BaseCallback):
@@ -350,9 +378,8 @@ def train(
     if remaining > 0:
         model.learn(
             total_timesteps=remaining,
-            callback=cb,
+            callback=[cb, ProgressCallback()] if progress else cb,
             reset_num_timesteps=ckpt is None,
-            progress_bar=progress,
         )
     if not history.val or history.val[-1]["step"] != model.num_timesteps:
         cb._validate()  # final policy is a candidate too
