@@ -1,9 +1,11 @@
 import json
 
+import gymnasium as gym
 import numpy as np
 import pandas as pd
 import pytest
 import torch
+from stable_baselines3 import PPO
 
 from kinocatch.learn import training
 from kinocatch.methods.policy import PolicyMethod
@@ -351,9 +353,6 @@ def test_direct_modes_see_the_launch_fit_only_when_asked(params):
 
 
 def test_progress_bar_leaves_training_alone():
-    import gymnasium as gym
-    from stable_baselines3 import PPO
-
     def weights(with_bar: bool) -> list[np.ndarray]:
         env = gym.make("CartPole-v1")
         model = PPO("MlpPolicy", env, n_steps=64, batch_size=32, n_epochs=2, seed=3, device="cpu")
