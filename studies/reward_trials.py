@@ -20,8 +20,17 @@ import torch
 from kinocatch.methods.policy import ZeroActionMethod
 from kinocatch.params import load_params, policy_params
 
+# the reward as it stood when the study ran (params now hold the give-paying reward that
+# direct_give.md chose); every variant starts from it, so a rerun measures what the page says
+EARLIER = {
+    "reward.success_impact_share": 0.5,
+    "reward.gentle_force_n": [25.0, 50.0],
+    "reward.weights.contact_speed": 2.0,
+    "reward.weights.vel": 0.5,
+}
+
 VARIANTS = {
-    "committed": {},
+    "committed": {},  # the reward of the time, unchanged
     "all_bonus_soft": {  # the whole success bonus scales with softness, full at 25 N, none at 45
         "reward.success_impact_share": 1.0,
         "reward.gentle_force_n": [25.0, 45.0],
@@ -46,13 +55,13 @@ def main(steps: int = 200_000, n: int = 150) -> dict:
     out = {"steps": steps, "n_throws": n, "seed": harness.VALIDATION_SEED, "variants": {}}
     out["zero_action"] = harness.run(p0, ZeroActionMethod(p0), seeds, progress=False)
     for name, overrides in VARIANTS.items():
-        res = harness.short_trial(RESIDUAL | overrides, steps, seeds)
+        res = harness.short_trial(RESIDUAL | EARLIER | overrides, steps, seeds)
         out["variants"][name] = res | {"overrides": overrides}
     print(f"{'':<30} success  peak force (N)  ({n} validation throws, {steps} steps)")
     rows = {"zero-action base": out["zero_action"]} | out["variants"]
     for name, r in rows.items():
         print(f"{name:<30} {100 * r['success_rate']:6.1f}  {r['peak_contact_force_n']:6.2f}")
-    # the committed reward was kept: its values of the keys the variants change
+    # what params hold now for the keys the variants change (direct_give.md decided them)
     r = p0.reward
     kept = {
         "reward.success_impact_share": r.success_impact_share,
