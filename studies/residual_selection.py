@@ -8,8 +8,9 @@ reward, which pays for softness between ``reward.gentle_force_n``) or plain succ
 broken by the score.  This reads a run's validation curve (``plots/<stage>/validation.csv``,
 both measures at every evaluation; the curve does not depend on the rule, which only picks a
 row) and reports the checkpoint each rule keeps.  Usage:
-``python studies/residual_selection.py [stage]`` (default ``train_residual``); writes
-``studies/results/residual_selection.json``.  No episode is run.
+``python studies/residual_selection.py [stage [name]]`` (default ``train_residual``, the
+stage's curve as it is now); writes ``studies/results/<name>.json`` (default
+``residual_selection``).  No episode is run.
 """
 
 from __future__ import annotations
@@ -35,7 +36,7 @@ def kept_row(curve: pd.DataFrame, select_by: str) -> dict:
     return {k: (int(v) if k == "step" else float(v)) for k, v in best.items()}
 
 
-def main(stage: str = "train_residual") -> dict:
+def main(stage: str = "train_residual", name: str = "residual_selection") -> dict:
     p = load_params(profile="paper")
     curve = pd.read_csv(REPO_ROOT / "plots" / stage / "validation.csv")
     out = {
@@ -52,9 +53,9 @@ def main(stage: str = "train_residual") -> dict:
             f"{100 * row['val_success_rate']:.1f} %, score {row['val_score']:.3f}, "
             f"peak force {row['val_peak_force_n']:.1f} N"
         )
-    harness.write_results("residual_selection", out, {f"{stage}.select_by": "success"})
+    harness.write_results(name, out, {f"{stage}.select_by": "success"})
     return out
 
 
 if __name__ == "__main__":
-    main(*sys.argv[1:2])
+    main(*sys.argv[1:3])
