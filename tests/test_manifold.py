@@ -397,6 +397,33 @@ def test_refinement_impact_term_measures_and_lowers_the_contact_speed(fitted):
     assert refined_speed(1.0) < refined_speed(0.0)
 
 
+def test_refinement_line_search_never_raises_the_cost(fitted):
+    """With step halvings the refined latent costs no more than M(c)'s, even at a step size
+    that makes the fixed-step natural gradient climb."""
+    ds, model, _, _ = fitted
+    syn = Synthesizer(model, ood_threshold=4.5, dtype=np.float64)
+    g = np.array([0.0, 0.0, -9.81])
+    x0 = ds.cond[0]
+    qd_max = model.lim.qd_max
+    decode, last = syn.decode_raw, {}
+
+    def spy(x, z=None):
+        out = decode(x, z)
+        last["xi"], last["tc"] = out[0], out[1]
+        return out
+
+    syn.decode_raw = spy
+
+    def final_cost(halvings):
+        syn.refine(x0, toy_fk, g, np.zeros(3), 4, 1e3, 1e-2, 0.1, 1e-3, 0.0, halvings)
+        return syn._cost(last["xi"], last["tc"], x0, toy_fk, g, np.zeros(3), 0.1, qd_max)[0]
+
+    xi, tc, _ = decode(x0[None])
+    start = syn._cost(xi, tc, x0, toy_fk, g, np.zeros(3), 0.1, qd_max)[0]
+    assert final_cost(0) > start  # the fixed step overshoots
+    assert final_cost(4) <= start
+
+
 def test_refinement_impact_setting_is_the_validation_choice():
     """params.yaml's impact-aware refinement equals studies/refine_impact.py's choice."""
     res = json.loads((REPO_ROOT / "studies/results/refine_impact.json").read_text())

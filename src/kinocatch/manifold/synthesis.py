@@ -353,8 +353,9 @@ class Synthesizer:
         beta: float,
         eps: float,
         impact_weight: float = 0.0,
+        halvings: int = 0,
     ) -> Reference:
-        """Latent refinement z <- z - rho (G(z; c) + lam I)^-1 grad J, one state at a time.
+        """Latent refinement z <- z - t (G(z; c) + lam I)^-1 grad J, one state at a time.
 
         ``J(z) = ||palm(q(t_c)) - (p_obj(t_c) + F(v_obj) target_offset)||^2 + beta * C_dyn
         + impact_weight * ||v_obj(t_c) - v_palm(t_c)||^2`` with the palm from the FK's numpy path
@@ -365,6 +366,11 @@ class Synthesizer:
         decoded joint velocity, by a central difference of the FK along it), which is what sets
         the first impact's peak.  The gradient and the decoder Jacobian (for G = J^T W J) come
         from one batched forward over 2d central differences.
+
+        The step size ``t`` starts at ``rho`` and is halved (at most ``halvings`` times) until
+        the step lowers ``J``; a step that lowers it at no size ends the refinement, so the
+        latent returned is never worse by ``J`` than ``M(c)``.  (Without the search, ``halvings
+        = 0`` takes every full step, as a fixed-step natural gradient does.)
         """
         x = self._check(x0)
         refs = []
@@ -376,6 +382,7 @@ class Synthesizer:
         )
         qd_max = self.model.lim.qd_max
         for row in x:
+            cost_args = (row, fk, g, target_offset, beta, qd_max, impact_weight)
             xr = row[None]
             _, _, z = self.decode_raw(xr)
             z = z.astype(float)
@@ -389,7 +396,11 @@ class Synthesizer:
                 xin = (xi - self.xi_mean) / self.xi_scale
                 Jd = (xin[1 : d + 1] - xin[d + 1 :]).T / (2 * eps)  # (D, d)
                 Gm = (Jd * w[:, None]).T @ Jd / self.D
-                z = z - rho * np.linalg.solve(Gm + lam * np.eye(d), grad)[None]
+                step = np.linalg.solve(Gm + lam * np.eye(d), grad)[None]
+                z_new = self._descend(xr, z, step, cost[0], rho, halvings, cost_args)
+                if z_new is None:
+                    break
+                z = z_new
             xi, tc, _ = self.decode_raw(xr, z)
             refs.append(self._reference(xr, xi, tc))
         return Reference(
@@ -398,6 +409,17 @@ class Synthesizer:
                 for f in ("q", "qd", "t_c", "times", "mahalanobis", "out_of_distribution")
             )
         )
+
+    def _descend(self, xr, z, step, cost0, rho, halvings, cost_args) -> np.ndarray | None:
+        """``z - t step`` for the largest ``t = rho / 2^k`` (``k <= halvings``) whose cost is
+        below ``cost0``; without halvings the full step, taken unchecked; else ``None``."""
+        if halvings == 0:
+            return z - rho * step
+        ts = rho * 0.5 ** np.arange(halvings + 1)
+        zs = z - ts[:, None] * step  # every candidate size in one batched forward
+        xi, tc, _ = self.decode_raw(np.repeat(xr, len(zs), 0), zs)
+        lower = np.flatnonzero(self._cost(xi, tc, *cost_args) < cost0)
+        return zs[lower[0]][None] if len(lower) else None
 
     def _cost(self, xi, tc, x0, fk, g, offset, beta, qd_max, impact_weight=0.0) -> np.ndarray:
         B = xi.shape[0]

@@ -139,6 +139,7 @@ class RefinedPlanner:
             m.refine_beta,
             m.refine_fd_eps,
             m.refine_impact_weight,
+            m.refine_halvings,
         )
 
 

@@ -140,6 +140,7 @@ class ManifoldParams(_Strict):
     refine_beta: NonNegFloat
     refine_fd_eps: PosFloat
     refine_impact_weight: NonNegFloat = 0.0
+    refine_halvings: NonNegInt
     correct_ik_iters: PosInt
     correct_ik_damping: PosFloat
     correct_rest_weight: NonNegFloat
