@@ -227,14 +227,16 @@ def _pipeline_section(root: Path, m: dict[str, dict]) -> list[str]:
     ]
     dur = stage_durations(root)
     if dur:
-        # a resumed train_rl run only re-evaluates: count the accumulated training wall time
-        train_s = float(train.get("train_wall_s", 0.0))
-        if "train_rl" in dur and dur["train_rl"] < train_s:
-            dur["train_rl"] += train_s
+        # a resumed training run's notebook times only its last leg: count the training wall
+        # time accumulated over resumes
+        for stage, metrics in (("train_rl", train), ("train_residual", residual or {})):
+            train_s = float(metrics.get("train_wall_s", 0.0))
+            if stage in dur and dur[stage] < train_s:
+                dur[stage] += train_s
         lines += [
             "",
-            "Stage wall times of the last run of each stage (papermill; train_rl "
-            "includes the training wall time accumulated over resumes):",
+            "Stage wall times of the last run of each stage (papermill; the training stages "
+            "include the training wall time accumulated over resumes):",
             "",
             "| stage | wall time (min) |",
             "|---|---|",
