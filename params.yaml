@@ -251,7 +251,7 @@ manifold:                    # fit_manifold stage (SPEC 6): conditional autoenco
   refine_beta: 0.1
   refine_fd_eps: 1.0e-3
   refine_halvings: 4         # backtracking: a step is halved until it lowers the cost, at most this often
-  refine_impact_weight: 3.0e-3  # its relative-contact-speed^2 term at t_c (studies/refine_impact.py)
+  refine_impact_weight: 5.0e-3  # its relative-contact-speed^2 term at t_c (studies/refine_impact.py)
   correct_ik_iters: 20       # interception correction of the *_corrected methods (IK at t_c)
   correct_ik_damping: 0.05
   correct_rest_weight: 0.02  # pull towards the decoded catch pose
