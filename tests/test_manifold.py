@@ -433,15 +433,17 @@ def test_refinement_impact_setting_is_the_validation_choice():
         best["refine_impact_weight"],
         best["refine_steps"],
     )
-    # the kept setting catches at least as often as ours on the same throws, and softer
+    # the kept setting catches at least as often as ours on the same throws, and no setting
+    # that does so is softer (the study's rule, checked on its own rows)
     row = next(
         r
         for r in res["settings"]
         if (r["refine_impact_weight"], r["refine_steps"])
         == (m.refine_impact_weight, m.refine_steps)
     )
-    assert row["success_rate"] >= res["ours"]["success_rate"]
-    assert row["peak_contact_force_n"] < res["ours"]["peak_contact_force_n"]
+    eligible = [r for r in res["settings"] if r["success_rate"] >= res["ours"]["success_rate"]]
+    assert row in eligible
+    assert row["peak_contact_force_n"] == min(r["peak_contact_force_n"] for r in eligible)
 
 
 def test_interpolation_figure_has_its_labels_and_a_colorbar(fitted):
