@@ -391,7 +391,7 @@ class Synthesizer:
                 E = np.concatenate([np.zeros((1, d)), np.eye(d) * eps, -np.eye(d) * eps])
                 zs = z + E  # (2d+1, d)
                 xi, tc, _ = self.decode_raw(np.repeat(xr, len(zs), 0), zs)
-                cost = self._cost(xi, tc, row, fk, g, target_offset, beta, qd_max, impact_weight)
+                cost = self._cost(xi, tc, *cost_args)
                 grad = (cost[1 : d + 1] - cost[d + 1 :]) / (2 * eps)
                 xin = (xi - self.xi_mean) / self.xi_scale
                 Jd = (xin[1 : d + 1] - xin[d + 1 :]).T / (2 * eps)  # (D, d)
