@@ -1,6 +1,9 @@
+import json
+
 import numpy as np
 import pytest
 
+from kinocatch.params import REPO_ROOT, load_params
 from kinocatch.world.control import CompliantController
 from kinocatch.world.env import CatchEnv
 from kinocatch.world.scripted import hermite, run_scripted_episode, saturated_dls
@@ -195,3 +198,27 @@ def test_contact_is_sensed_by_the_hand_near_the_recorded_first_contact(params):
     assert first is not None and sensed is not None
     assert first <= sensed <= first + env.dt
     assert env.sensed_touch(1e9) is None  # a threshold no touch reaches
+
+
+def test_hand_preshape_is_the_validation_choice():
+    """params.yaml's pre-shape and closing distance are studies/hand_closure.py's choice, and
+    that choice follows the study's rule on its own rows (ours catches most, then softest)."""
+    res = json.loads((REPO_ROOT / "studies/results/hand_closure.json").read_text())
+    c = load_params(profile="paper").control
+    assert (c.preshape_synergy, c.close_distance_m) == (
+        res["best"]["preshape_synergy"],
+        res["best"]["close_distance_m"],
+    )
+    top = max(r["ours"]["success_rate"] for r in res["settings"])
+    kept = [
+        r
+        for r in res["settings"]
+        if (r["preshape_synergy"], r["close_distance_m"])
+        == (c.preshape_synergy, c.close_distance_m)
+    ]
+    assert len(kept) == 1 and kept[0]["ours"]["success_rate"] == top
+    assert kept[0]["ours"]["peak_contact_force_n"] == min(
+        r["ours"]["peak_contact_force_n"]
+        for r in res["settings"]
+        if r["ours"]["success_rate"] == top
+    )
