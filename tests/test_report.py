@@ -87,3 +87,10 @@ def test_marked_values_format_and_fail_loudly(tmp_path):
     assert "-->85.1 %<!--/v-->" in out and "-->500<!--/v-->" in out
     with pytest.raises(KeyError, match="a.c"):
         sync_values("<!--v m.json:a.c:.1f-->1<!--/v-->", tmp_path)
+
+
+def test_report_cli_names_a_bad_argument(capsys):
+    assert report.main(["--help"]) == 0
+    assert "writes REPORT.md" in capsys.readouterr().out
+    with pytest.raises(SystemExit, match="unexpected argument.*--bogus"):
+        report.main(["--bogus"])

@@ -321,9 +321,18 @@ def main(argv: list[str] | None = None) -> int:
     number in README.md and docs/ (:mod:`kinocatch.report.docsync`), and ``--diagnostics``
     rewrites docs/diagnostics.md from benchmarks/results/*.json and studies/results/*.json."""
     args = list(argv or [])
+    if "-h" in args or "--help" in args:
+        print(main.__doc__)
+        return 0
     sync = "--sync-readme" in args
     diag = "--diagnostics" in args
     args = [a for a in args if a not in ("--sync-readme", "--diagnostics")]
+    unknown = [a for a in args if a.startswith("-")]
+    if unknown or len(args) > 1:
+        raise SystemExit(
+            f"kinocatch.report: unexpected argument(s) {unknown or args[1:]}; "
+            "usage: python -m kinocatch.report [ROOT] [--sync-readme] [--diagnostics]"
+        )
     if args:
         root = Path(args[0])
     elif sync or diag:  # the docs belong to the paper profile's results
