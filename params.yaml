@@ -263,9 +263,9 @@ control:                     # compliant tracking controller (SPEC 7)
   contact_scale: 0.2         # after first contact
   recover_s: 0.25            # then back to stiff over recover_ramp_s
   recover_ramp_s: 0.3
-  close_distance_m: 0.12
-  close_lead_s: 0.02
-  preshape_synergy: 1.2
+  close_distance_m: 0.12     # the fingers close fully within this perceived palm-object distance,
+  close_lead_s: 0.02         # ... this long before the reference's t_c, or on sensed contact
+  preshape_synergy: 2.4      # and are half closed on the approach (studies/hand_closure.py)
   touch_threshold_n: 1.0     # contact = the hand's tactile sensor above this (N), never the simulator's record
 
 online_opt:                  # the CasADi + IPOPT direct-transcription baseline (SPEC 8)
