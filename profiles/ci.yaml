@@ -60,4 +60,5 @@ sensitivity:
   n_eval_seeds: 2
   n_throws: 1
 compute:
-  min_episodes: 2            # the tiny calls fan out too, so CI runs the Ray path
+  min_episodes: 12           # build_dataset's 12 rollouts fan out, so the pipeline runs the Ray
+                             # path; the smaller calls run in process (no Ray start per stage)

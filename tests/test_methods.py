@@ -62,7 +62,8 @@ def _dataset(params, n=60, seed=0):
 @pytest.fixture(scope="module")
 def artifacts(tmp_path_factory):
     root = tmp_path_factory.mktemp("root")
-    p = load_params(profile="ci")
+    # the few episodes of these tests fan out over Ray too (the one- against two-worker tests)
+    p = load_params(profile="ci", overrides={"compute.min_episodes": 2})
     training.train(
         p,
         root / "ckpt",
