@@ -1,4 +1,5 @@
 import json
+import tempfile
 
 import gymnasium as gym
 import numpy as np
@@ -24,6 +25,24 @@ def tiny():
 
 class _Interrupt(Exception):
     pass
+
+
+def test_training_leaves_no_log_folder_behind(tiny, tmp_path, monkeypatch):
+    # SB3's default logger makes a /tmp/SB3-<time> folder per learn(); the history is ours
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(scratch))
+    monkeypatch.delenv("SB3_LOGDIR", raising=False)
+    training.train(
+        tiny,
+        tmp_path / "ckpt",
+        tmp_path / "policy",
+        total_timesteps=512,
+        progress=False,
+        verbose=0,
+        policy_method=PolicyMethod,
+    )
+    assert not list(scratch.glob("SB3-*"))
 
 
 def test_resume_after_interruption_continues_from_checkpoint(tiny, tmp_path, monkeypatch):

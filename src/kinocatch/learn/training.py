@@ -33,6 +33,7 @@ import numpy as np
 import torch
 from stable_baselines3 import PPO
 from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.logger import Logger
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 from tqdm.auto import tqdm
 
@@ -370,6 +371,9 @@ def train(
         history = History.from_json(json.loads((ckpt / "history.json").read_text()))
         if verbose:
             print(f"resuming from {ckpt.name} ({model.num_timesteps} steps)")
+    # SB3's default logger makes an empty /tmp/SB3-<time> folder per learn() call; the learning
+    # curve is the History this module writes, so the model logs nowhere
+    model.set_logger(Logger(folder=None, output_formats=[]))
     cb = TrainingCallback(
         params, ckpt_dir, history, cfg_hash, fingerprint, policy_method=policy_method
     )
