@@ -7,6 +7,7 @@ import pandas as pd
 import pytest
 import torch
 from stable_baselines3 import PPO
+from stable_baselines3.common.logger import Logger
 
 from kinocatch.learn import training
 from kinocatch.methods.policy import PolicyMethod
@@ -375,6 +376,7 @@ def test_progress_bar_leaves_training_alone():
     def weights(with_bar: bool) -> list[np.ndarray]:
         env = gym.make("CartPole-v1")
         model = PPO("MlpPolicy", env, n_steps=64, batch_size=32, n_epochs=2, seed=3, device="cpu")
+        model.set_logger(Logger(folder=None, output_formats=[]))  # no /tmp/SB3-* folder
         bar = training.ProgressCallback(mininterval_s=0.0)
         model.learn(total_timesteps=128, callback=[bar] if with_bar else None)
         if with_bar:
