@@ -149,7 +149,7 @@ stages:
       - evaluate.n_bootstrap     # the paired margin over the zero-action base
       - evaluate.bootstrap_seed
     outs:
-      - models/policy:
+      - models/direct_policy:
           cache: false
           persist: true
       - notebooks/executed/01_train_rl.ipynb:
@@ -334,8 +334,7 @@ stages:
       - src/kinocatch/world/throws.py
       - notebooks/02_build_dataset.ipynb
       - assets
-      - models/policy
-      - models/residual_policy
+      - models/${dataset.teacher}_policy  # only the teacher's policy is read
     params:
       - seed
       - env
@@ -512,7 +511,7 @@ stages:
       - src/kinocatch/world/substeps.py
       - src/kinocatch/world/throws.py
       - notebooks/04_evaluate.ipynb
-      - models/policy
+      - models/direct_policy
       - models/residual_policy
       - models/manifold
       - data/dataset.npz
@@ -629,7 +628,7 @@ stages:
       - src/kinocatch/world/substeps.py
       - src/kinocatch/world/throws.py
       - notebooks/05_sensitivity.ipynb
-      - models/policy
+      - models/direct_policy
       - models/residual_policy
       - models/manifold
       - data/dataset.npz

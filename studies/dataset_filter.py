@@ -1,6 +1,6 @@
 """Choosing the dataset filter's thresholds on validation throws (never the test throws).
 
-Rolls the trained policy (``models/policy``) out on validation throws, as the build_dataset
+Rolls the trained policy (``models/direct_policy``) out on validation throws, as the build_dataset
 stage does on its own throws, and takes the impact measures of the successful episodes: the
 relative contact speed over the incoming speed, and the peak contact force.  The rule: a
 quantile of each among the successes (the ratio's rounded up to 0.01, the force's up to 1 N);
@@ -52,7 +52,7 @@ def thresholds(
 def main(n: int = 300) -> dict:
     torch.set_num_threads(1)
     params = load_params(profile="paper")
-    policy = PolicyMethod.load(REPO_ROOT / "models" / "policy", params)
+    policy = PolicyMethod.load(REPO_ROOT / "models" / "direct_policy", params)
     df = run_episodes(params, policy, episode_seeds(n, VALIDATION_SEED), desc="validation")
     ok = df["success"].to_numpy(dtype=bool)
     ratio = contact_ratio(df)[ok]

@@ -1,6 +1,6 @@
 """Can the direct policy learn to give?  Fine-tuning it under a reward that pays for a soft catch.
 
-The committed direct policy (``models/policy``) meets the object with its palm nearly at rest
+The committed direct policy (``models/direct_policy``) meets the object with its palm nearly at rest
 (``metrics/dataset.json``: relative contact speed about 0.97 of the incoming), so the manifold
 distilled from it has no soft catch to copy.  A scripted palm that moves with the object at
 contact lowers the peak force by about a quarter (``studies/give_sweep.py``), so a give is
@@ -106,7 +106,7 @@ def main(variant: str, steps: int = 300_000, n: int = 150) -> dict:
         },
     )
     seeds = harness.validation_seeds(n)
-    committed = REPO_ROOT / "models" / "policy"
+    committed = REPO_ROOT / "models" / "direct_policy"
     before = harness.run(p, PolicyMethod.load(committed, p), seeds, progress=False)
     # the fine-tuned policy is kept (git-ignored) for a longer run or a closer look
     ckpt = REPO_ROOT / "checkpoints" / f"direct_give_{variant}"

@@ -104,7 +104,7 @@ def main(n: int = 200, settings=None) -> dict:
     p = load_params(profile="paper")
     D, m = p.dataset, p.manifold
     torch.set_num_threads(1)
-    policy = PolicyMethod.load(REPO_ROOT / "models" / "policy", p)
+    policy = PolicyMethod.load(REPO_ROOT / "models" / "direct_policy", p)
     val = run_episodes(p, policy, episode_seeds(300, SEED), desc="validation (thresholds)")
     ok = val["success"].to_numpy(dtype=bool)
     ratio_ok = contact_ratio(val)[ok]

@@ -62,3 +62,27 @@ def test_dvc_deps_are_the_files_each_stage_runs():
             "run python tests/architecture.py --write-dvc-deps\n"
             f"missing {sorted(set(want) - set(listed))}, extra {sorted(set(listed) - set(want))}"
         )
+
+
+def test_each_stage_depends_on_the_models_it_reads():
+    """Model deps follow artifacts.STAGE_INPUTS: build_dataset's is the teacher's policy only
+    (templated on ``dataset.teacher``), so retraining the other policy leaves the dataset be."""
+    from typing import get_args
+
+    from kinocatch.artifacts import ARTIFACTS, STAGE_INPUTS, TEACHER_ARTIFACTS
+    from kinocatch.params.stages import DatasetParams
+
+    stages = yaml.safe_load((ROOT / "dvc.yaml").read_text())["stages"]
+    teachers = get_args(DatasetParams.model_fields["teacher"].annotation)
+    assert sorted(teachers) == sorted(TEACHER_ARTIFACTS)
+    for name, reads in STAGE_INPUTS.items():
+        models = {d for d in stages[name]["deps"] if d.startswith("models/")}
+        if reads == ("teacher",):
+            assert models == {"models/${dataset.teacher}_policy"}, name
+            for t in teachers:
+                assert ARTIFACTS[TEACHER_ARTIFACTS[t]].path == f"models/{t}_policy"
+        else:
+            want = {ARTIFACTS[r].path for r in reads if ARTIFACTS[r].path.startswith("models/")}
+            # a stage reading both manifolds lists their folder
+            want = {"models/manifold" if w.startswith("models/manifold/") else w for w in want}
+            assert models == want, name

@@ -67,7 +67,7 @@ def artifacts(tmp_path_factory):
     training.train(
         p,
         root / "ckpt",
-        root / "models" / "policy",
+        root / "models" / "direct_policy",
         progress=False,
         verbose=0,
         policy_method=PolicyMethod,

@@ -31,11 +31,11 @@ def _tree(root: Path) -> dict[str, bytes]:
 def _stage_files(root: Path) -> None:
     (root / "figures").mkdir(parents=True)
     (root / "figures" / "a.png").write_bytes(b"png")
-    (root / "models" / "policy").mkdir(parents=True)
-    (root / "models" / "policy" / "policy.zip").write_bytes(b"zip")
+    (root / "models" / "direct_policy").mkdir(parents=True)
+    (root / "models" / "direct_policy" / "policy.zip").write_bytes(b"zip")
 
 
-OUTS = ["figures/a.png", "models/policy", "metrics/new.json"]
+OUTS = ["figures/a.png", "models/direct_policy", "metrics/new.json"]
 
 
 def test_guard_puts_back_what_a_failing_stage_changed(tmp_path):
@@ -45,7 +45,7 @@ def test_guard_puts_back_what_a_failing_stage_changed(tmp_path):
     guard = OutputGuard(root, OUTS, tmp_path / "backup")
     guard.keep()
     (root / "figures" / "a.png").write_bytes(b"half-written")
-    shutil.rmtree(root / "models" / "policy")  # deleted, as DVC does without persist
+    shutil.rmtree(root / "models" / "direct_policy")  # deleted, as DVC does without persist
     (root / "metrics").mkdir()
     (root / "metrics" / "new.json").write_text("{}")  # an output that did not exist
     guard.restore()
@@ -110,7 +110,7 @@ def test_atomic_writes_get_an_ordinary_file_mode(tmp_path):
 
 
 # ---- artifacts: missing, truncated, mismatched -----------------------------------------------
-def _policy(root: Path, mode: str, folder: str = "models/policy") -> Path:
+def _policy(root: Path, mode: str, folder: str = "models/direct_policy") -> Path:
     d = root / folder
     d.mkdir(parents=True)
     with zipfile.ZipFile(d / "policy.zip", "w") as z:
@@ -122,7 +122,7 @@ def _policy(root: Path, mode: str, folder: str = "models/policy") -> Path:
 
 def test_a_whole_policy_passes(tmp_path, params):
     _policy(tmp_path, params.train.action_mode)
-    assert check_artifact("policy", params, tmp_path) == tmp_path / "models" / "policy"
+    assert check_artifact("policy", params, tmp_path) == tmp_path / "models" / "direct_policy"
 
 
 def test_missing_policy_names_the_stage(tmp_path, params):

@@ -36,7 +36,7 @@ ARTIFACTS = {
     for a in (
         Artifact(
             "policy",
-            "models/policy",
+            "models/direct_policy",
             "train_rl",
             ("policy.zip",),
             ("config.json",),
@@ -72,6 +72,9 @@ STAGE_INPUTS = {
 }
 
 POLICY_MODES = {"policy": None, "residual_policy": "residual"}  # None: params.train.action_mode
+# the policy artifact of each dataset.teacher (dvc.yaml's build_dataset reads
+# models/${dataset.teacher}_policy, the path of that artifact)
+TEACHER_ARTIFACTS = {"direct": "policy", "residual": "residual_policy"}
 
 
 def _bad(a: Artifact, file: Path, why: str) -> ValueError:
@@ -121,5 +124,5 @@ def check_inputs(
     """Check every artifact ``stage`` reads (or the given ``names``) under ``root``."""
     for name in names if names is not None else STAGE_INPUTS.get(stage, ()):
         if name == "teacher":
-            name = "policy" if params.dataset.teacher == "direct" else "residual_policy"
+            name = TEACHER_ARTIFACTS[params.dataset.teacher]
         check_artifact(name, params, root)

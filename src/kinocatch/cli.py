@@ -7,7 +7,7 @@ Examples::
         --video catch.gif
     python -m kinocatch --help
 
-It uses the artifacts (``models/policy``, ``models/residual_policy``, ``models/manifold``,
+It uses the artifacts (``models/direct_policy``, ``models/residual_policy``, ``models/manifold``,
 ``data/dataset.npz``) of the chosen profile: the committed ones for ``paper``, those under
 ``runs/<profile>/`` for any other (run ``dvc repro`` with that profile first).  Every argument
 is checked before anything is loaded or simulated: a bad one ends the command with one line on

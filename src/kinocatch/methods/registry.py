@@ -7,7 +7,7 @@ launch state at their query steps (``evaluate.plan_steps``), and the policy its 
 add a method, write such a class and put it in :data:`METHOD_BUILDERS`.
 
 * ``baseline``: the direct RL policy executed directly, the paper's baseline
-  (:class:`kinocatch.methods.policy.PolicyMethod` on ``models/policy``);
+  (:class:`kinocatch.methods.policy.PolicyMethod` on ``models/direct_policy``);
 * ``residual_rl``: the residual policy over a scripted interceptor (``models/residual_policy``),
   this artifact's stronger baseline, not the paper's;
 * ``ours``, ``ours_no_geo``, ``ours_stiff``, ``ours_refined``, ``ours_replan``,
@@ -78,7 +78,7 @@ class _BuildContext:
 # name -> builder(ctx) of every method; add a method here (and, if it plans from a launch-state
 # estimate, to params.PLANNING_METHODS, which a test keeps equal to this minus "baseline")
 def _policy(ctx: _BuildContext, policy: str = "direct"):
-    folder = "policy" if policy == "direct" else "residual_policy"
+    folder = f"{policy}_policy"
     return PolicyMethod.load(ctx.root / "models" / folder, policy_params(ctx.params, policy))
 
 
