@@ -1,8 +1,9 @@
 """Where the manifold loses the catches its teacher makes.
 
-``ours`` is distilled from the direct policy (``baseline``) and catches fewer of the throws.
-This study walks the chain from the teacher to ``ours`` on the same validation throws (never
-the test throws) and measures each link on the throws the teacher caught:
+``ours`` is distilled from the direct policy (``baseline``); with the controller's first hand
+pre-shape (``control.preshape_synergy`` 1.2) it caught far fewer of the throws.  This study
+walks the chain from the teacher to ``ours`` on the same validation throws (never the test
+throws) and measures each link on the throws the teacher caught:
 
 1. ``teacher``: the direct policy, closed loop (every throw).
 2. ``replay_exact``: the teacher's recorded per-step commands (joint-target velocity and grasp
