@@ -12,7 +12,7 @@ REPORT.md's table), their sum, the whole ``dvc repro`` when this script ran it, 
 of the rerun's ``metrics/`` (the policy's test rows and its margin over the base, the dataset's
 size and contact speed, Table I's ``baseline``, ``ours`` and ``ours_refined`` rows), to set
 beside the committed ones: how long a rerun takes on this machine, and what it gives.
-Writes ``benchmarks/results/scratch_rerun.json``.
+Writes ``benchmarks/results/scratch_rerun.json`` (``--out`` another name).
 """
 
 from __future__ import annotations
@@ -25,14 +25,26 @@ import time
 from datetime import UTC, date, datetime
 from pathlib import Path
 
-from train_rerun import KEYS as TRAIN_KEYS
-
 from kinocatch.io import write_json
 from kinocatch.params import REPO_ROOT
 from kinocatch.report.document import stage_durations
 from kinocatch.runtime.fanout import machine_info
 
 OUT = REPO_ROOT / "benchmarks" / "results" / "scratch_rerun.json"
+# metrics/train.json's measures of the rerun's policy
+TRAIN_KEYS = (
+    "test_success_rate",
+    "test_peak_contact_force_n",
+    "zero_action_test_success_rate",
+    "zero_action_test_peak_contact_force_n",
+    "margin_success_points",
+    "margin_success_points_ci95",
+    "margin_force_fraction",
+    "best_step",
+    "best_val_success_rate",
+    "env_steps_per_s",
+    "train_wall_s",
+)
 DATASET_KEYS = ("n_trajectories", "median_rel_contact_speed_m_s", "median_incoming_speed_m_s")
 METHODS = ("baseline", "ours", "ours_refined")
 METHOD_KEYS = ("success_rate", "peak_contact_force_n", "rel_contact_speed_m_s")
@@ -98,6 +110,7 @@ def main() -> None:
         "--repro-wall-s", type=float, help="with --from: the whole dvc repro's wall time, if timed"
     )
     ap.add_argument("--note", help="what else to record of the run (e.g. what ran beside it)")
+    ap.add_argument("--out", type=Path, default=OUT, help=f"the record (default: {OUT.name})")
     args = ap.parse_args()
     if args.from_dir is not None:
         out = rerun_record(args.from_dir, args.repro_wall_s, args.note)
@@ -109,14 +122,14 @@ def main() -> None:
     print(f"{'stages total':<14} {out['stages_total_s'] / 60:6.1f} min")
     t = out["rerun"].get("train")
     if t is None:
-        write_json(OUT, out)
+        write_json(args.out, out)
         return
     print(
         f"policy: step {t['best_step']}, test {t['test_success_rate']:.1%} at "
         f"{t['test_peak_contact_force_n']:.1f} N, {t['margin_success_points']:+.1f} points from "
         f"its base ({t['env_steps_per_s']:.0f} env steps/s)"
     )
-    write_json(OUT, out)
+    write_json(args.out, out)
 
 
 if __name__ == "__main__":

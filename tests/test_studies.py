@@ -58,3 +58,18 @@ def test_harness_runs_methods_and_writes_what_it_chose(harness, tmp_path, monkey
     assert '"chose"' in text and '"control.soft_scale"' in text and '"machine"' in text
     with pytest.raises(ValueError, match="no episode rows"):
         harness.table1_metrics([])
+
+
+BENCHMARKS = REPO_ROOT / "benchmarks"
+
+
+@pytest.mark.parametrize("name", sorted(p.stem for p in BENCHMARKS.glob("*.py")))
+def test_each_benchmark_imports(name):
+    """A benchmark script imports as it runs (``python benchmarks/<name>.py``: its own folder
+    on the path, nothing from studies/)."""
+    sys.path.insert(0, str(BENCHMARKS))
+    try:
+        mod = importlib.import_module(name)
+    finally:
+        sys.path.remove(str(BENCHMARKS))
+    assert callable(getattr(mod, "main", None))
