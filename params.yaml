@@ -174,7 +174,7 @@ train:                       # train_rl stage (SPEC 4): PPO, MlpPolicy, VecNorma
   checkpoint_every: 50000
   eval_every: 50000
   n_val_throws: 150           # best checkpoint by these (seed val_seed, never the test throws)
-  select_by: score            # keep the checkpoint by the validation score (success: plain success)
+  select_by: success          # keep the checkpoint that catches most validation throws, the higher score on ties (docs/experiments/scratch_rerun.md)
   val_seed: 777
   n_test_throws: 300         # the first of evaluate.test_seed's throws (Table I's test set)
   cartesian_lin_m_s: 1.5
