@@ -25,6 +25,8 @@ import time
 from datetime import UTC, date, datetime
 from pathlib import Path
 
+import pandas as pd
+
 from kinocatch.io import write_json
 from kinocatch.params import REPO_ROOT
 from kinocatch.report.document import stage_durations
@@ -72,6 +74,8 @@ def _measures(root: Path, stages) -> dict:
     if "train_rl" in stages:
         train = json.loads((root / "metrics" / "train.json").read_text())
         out["train"] = {k: train[k] for k in TRAIN_KEYS}
+        val = pd.read_csv(root / "plots" / "train" / "validation.csv").drop_duplicates("step")
+        out["train_validation"] = val.to_dict(orient="records")  # the curve selection read
     if "build_dataset" in stages:
         data = json.loads((root / "metrics" / "dataset.json").read_text())
         out["dataset"] = {k: data[k] for k in DATASET_KEYS}
