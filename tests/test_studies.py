@@ -73,3 +73,15 @@ def test_each_benchmark_imports(name):
     finally:
         sys.path.remove(str(BENCHMARKS))
     assert callable(getattr(mod, "main", None))
+
+
+def test_relative_links_in_the_docs_resolve():
+    pages = [REPO_ROOT / "README.md", REPO_ROOT / "REPORT.md", *(REPO_ROOT / "docs").rglob("*.md")]
+    broken = []
+    for page in pages:
+        for target in re.findall(r"\]\(([^)\s#]+)(?:#[^)]*)?\)", page.read_text()):
+            if "://" in target or target.startswith("mailto:"):
+                continue
+            if not (page.parent / target).exists():
+                broken.append(f"{page.relative_to(REPO_ROOT)} -> {target}")
+    assert not broken, "\n".join(broken)
