@@ -47,9 +47,21 @@ TRAIN_KEYS = (
     "env_steps_per_s",
     "train_wall_s",
 )
-DATASET_KEYS = ("n_trajectories", "median_rel_contact_speed_m_s", "median_incoming_speed_m_s")
-METHODS = ("baseline", "ours", "ours_refined")
+DATASET_KEYS = (
+    "n_rollouts",
+    "n_success",
+    "n_trajectories",
+    "median_rel_contact_speed_m_s",
+    "median_incoming_speed_m_s",
+)
+METHODS = ("baseline", "residual_rl", "ours", "ours_refined")
 METHOD_KEYS = ("success_rate", "peak_contact_force_n", "rel_contact_speed_m_s")
+CONTRAST_KEYS = (
+    "success_gap_points",
+    "success_gap_points_ci95",
+    "force_ratio",
+    "force_ratio_ci95",
+)
 
 
 def _git(*args: str, cwd: Path = REPO_ROOT) -> str:
@@ -80,8 +92,12 @@ def _measures(root: Path, stages) -> dict:
         data = json.loads((root / "metrics" / "dataset.json").read_text())
         out["dataset"] = {k: data[k] for k in DATASET_KEYS}
     if "evaluate" in stages:
-        ev = json.loads((root / "metrics" / "eval.json").read_text())["methods"]
-        out["table1"] = {m: {k: ev[m][k] for k in METHOD_KEYS} for m in METHODS if m in ev}
+        ev = json.loads((root / "metrics" / "eval.json").read_text())
+        out["table1"] = {
+            m: {k: ev["methods"][m][k] for k in METHOD_KEYS} for m in METHODS if m in ev["methods"]
+        }
+        if "contrast" in ev:  # ours against the direct policy, paired on the test throws
+            out["contrast"] = {k: ev["contrast"]["baseline"][k] for k in CONTRAST_KEYS}
     return out
 
 
