@@ -33,20 +33,6 @@ from kinocatch.report.document import stage_durations
 from kinocatch.runtime.fanout import machine_info
 
 OUT = REPO_ROOT / "benchmarks" / "results" / "scratch_rerun.json"
-# metrics/train.json's measures of the rerun's policy
-TRAIN_KEYS = (
-    "test_success_rate",
-    "test_peak_contact_force_n",
-    "zero_action_test_success_rate",
-    "zero_action_test_peak_contact_force_n",
-    "margin_success_points",
-    "margin_success_points_ci95",
-    "margin_force_fraction",
-    "best_step",
-    "best_val_success_rate",
-    "env_steps_per_s",
-    "train_wall_s",
-)
 DATASET_KEYS = (
     "n_rollouts",
     "n_success",
@@ -85,7 +71,7 @@ def _measures(root: Path, stages) -> dict:
     out = {}
     if "train_rl" in stages:
         train = json.loads((root / "metrics" / "train.json").read_text())
-        out["train"] = {k: train[k] for k in TRAIN_KEYS}
+        out["train"] = {k: v for k, v in train.items() if k != "per_variant"}
         val = pd.read_csv(root / "plots" / "train" / "validation.csv").drop_duplicates("step")
         out["train_validation"] = val.to_dict(orient="records")  # the curve selection read
     if "build_dataset" in stages:
