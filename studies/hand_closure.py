@@ -92,14 +92,10 @@ def main(n: int, preshapes: list[float], distances: list[float]) -> dict:
     return out
 
 
-def _floats(arg: str) -> list[float]:
-    return [float(v) for v in arg.split(",")]
-
-
 if __name__ == "__main__":
     a = sys.argv[1:]
     main(
         int(a[0]) if a else 300,
-        _floats(a[1]) if len(a) > 1 else PRESHAPES,
-        _floats(a[2]) if len(a) > 2 else DISTANCES,
+        harness.floats(a[1]) if len(a) > 1 else PRESHAPES,
+        harness.floats(a[2]) if len(a) > 2 else DISTANCES,
     )

@@ -38,6 +38,11 @@ RESULTS = REPO_ROOT / "studies" / "results"
 N_SELECT = 150
 
 
+def floats(arg: str) -> list[float]:
+    """A comma-separated command-line list of numbers (``"1.2,1.6"``)."""
+    return [float(v) for v in arg.split(",")]
+
+
 def validation_seeds(n: int) -> np.ndarray:
     """The first ``n`` validation throws of the studies."""
     return episode_seeds(n, VALIDATION_SEED)

@@ -102,14 +102,10 @@ def main(n: int, weights: list[float], steps: list[int]) -> dict:
     return out
 
 
-def _floats(arg: str) -> list[float]:
-    return [float(v) for v in arg.split(",")]
-
-
 if __name__ == "__main__":
     a = sys.argv[1:]
     main(
         int(a[0]) if a else 200,
-        _floats(a[1]) if len(a) > 1 else WEIGHTS,
+        harness.floats(a[1]) if len(a) > 1 else WEIGHTS,
         [int(v) for v in a[2].split(",")] if len(a) > 2 else STEPS,
     )
