@@ -29,6 +29,7 @@ dataset:
     max_rel_contact_ratio: 1.0
     max_peak_force_n: 200.0
     local_ratio_quantile: 1.0   # ranked (the code path runs), nothing removed
+    local_force_quantile: 1.0   # the same
     min_trajectories: 0
 manifold:
   enc_hidden: [32]

@@ -244,6 +244,40 @@ def test_local_criterion_keeps_the_gentler_catches_of_every_kind_of_throw():
         )
 
 
+def test_local_force_filter_keeps_the_gentler_catches_of_similar_throws():
+    """The force judged among neighbours: steep throws hit harder, and a global bound would
+    drop them wholesale; the local one keeps the gentler half of both kinds of throw."""
+    rng = np.random.default_rng(1)
+    n = 400
+    vz = rng.uniform(1.0, 4.0, n)
+    force = 20.0 + 8.0 * vz + rng.normal(0.0, 3.0, n)
+    rows = pd.DataFrame(
+        {
+            "success": True,
+            "rel_contact_speed_m_s": 4.8,
+            "incoming_speed_m_s": 5.0,
+            "peak_contact_force_n": force,
+            **{f"x0_{i}": 0.0 for i in range(5)},
+            "x0_5": vz,
+        }
+    )
+    steep = vz > 3.0
+    off = {"max_rel_contact_ratio": None, "max_peak_force_n": None, "min_trajectories": 0}
+    glob = kf.impact_filter(rows, DatasetFilterParams(**{**off, "max_peak_force_n": 40.0}))
+    local = kf.impact_filter(
+        rows, DatasetFilterParams(**off, local_force_quantile=0.5, local_neighbours=20)
+    )
+    assert glob.keep[steep].mean() < 0.05 < 0.3 < local.keep[steep].mean() < 0.7
+    assert local.removed == {"local_peak_force": n - local.n_kept}
+    assert force[steep & local.keep].mean() < force[steep & ~local.keep].mean()
+    both = kf.impact_filter(
+        rows,
+        DatasetFilterParams(**off, local_ratio_quantile=1.0, local_force_quantile=0.5),
+    )
+    assert set(both.removed) == {"local_rel_contact_ratio", "local_peak_force"}
+    assert both.removed["local_rel_contact_ratio"] == 0
+
+
 def test_kept_by_quantile_bin_counts_each_bin():
     rows = pd.DataFrame({"success": [True] * 8 + [False], "x0_5": [1, 2, 3, 4, 5, 6, 7, 8, 9.0]})
     keep = np.array([True, False, False, False, True, True, True, True, False])

@@ -13,6 +13,10 @@ pass every criterion of ``dataset.filter``:
   where it needs them most. This criterion keeps a success when at most this fraction of its
   ``local_neighbours`` nearest successes in launch-state space gave more (a smaller ratio):
   the gentler catches of every kind of throw.
+* ``local_force_quantile``: the peak force judged the same way (kept when at most this fraction
+  of those neighbours caught with less force). When the palm barely gives, as the direct
+  policy's does, the ratio hardly varies between catches and the force is what tells a gentle
+  catch of a throw from a hard one.
 
 Each criterion is off when its param is ``None``.  The thresholds are chosen on validation
 throws (``studies/dataset_filter.py``, ``studies/filter_sweep.py``), never on the test
@@ -83,10 +87,12 @@ def local_rank(points: np.ndarray, values: np.ndarray, k: int) -> np.ndarray:
 def impact_filter(episodes: pd.DataFrame, cfg: DatasetFilterParams) -> FilterResult:
     """Successful episodes that meet every impact criterion of ``cfg`` (NaN fails a criterion).
 
-    The local criterion ranks each success among the other successes with a contact ratio.
+    A local criterion ranks each success among the other successes with a finite value of its
+    measure (contact ratio or peak force).
     """
     need = ["success", "rel_contact_speed_m_s", "incoming_speed_m_s", "peak_contact_force_n"]
-    if cfg.local_ratio_quantile is not None:
+    any_local = cfg.local_ratio_quantile is not None or cfg.local_force_quantile is not None
+    if any_local:
         need += LAUNCH_COLUMNS
     for col in need:
         if col not in episodes:
@@ -100,14 +106,17 @@ def impact_filter(episodes: pd.DataFrame, cfg: DatasetFilterParams) -> FilterRes
             passes["rel_contact_ratio"] = ratio <= cfg.max_rel_contact_ratio
         if cfg.max_peak_force_n is not None:
             passes["peak_force"] = force <= cfg.max_peak_force_n
-    if cfg.local_ratio_quantile is not None:
-        ranked = np.flatnonzero(success & np.isfinite(ratio))
-        launch = episodes[LAUNCH_COLUMNS].to_numpy(dtype=float)[ranked]
+    launch = episodes[LAUNCH_COLUMNS].to_numpy(dtype=float) if any_local else None
+    for name, q, value in (
+        ("local_rel_contact_ratio", cfg.local_ratio_quantile, ratio),
+        ("local_peak_force", cfg.local_force_quantile, force),
+    ):
+        if q is None:
+            continue
+        ranked = np.flatnonzero(success & np.isfinite(value))
         local = np.zeros(len(episodes), dtype=bool)
-        local[ranked] = local_rank(launch, ratio[ranked], cfg.local_neighbours) <= (
-            cfg.local_ratio_quantile
-        )
-        passes["local_rel_contact_ratio"] = local
+        local[ranked] = local_rank(launch[ranked], value[ranked], cfg.local_neighbours) <= q
+        passes[name] = local
     ok = np.ones(len(episodes), dtype=bool)
     for p in passes.values():
         ok &= p

@@ -79,6 +79,9 @@ class DatasetFilterParams(_Strict):
     # the ratio judged among similar throws: a success is kept when at most this fraction of
     # its `local_neighbours` nearest successful throws (launch state) gave more; None: off
     local_ratio_quantile: Annotated[float, Field(gt=0, le=1)] | None = None
+    # the peak force judged the same way: kept when at most this fraction of those neighbours
+    # caught with less force; None: off
+    local_force_quantile: Annotated[float, Field(gt=0, le=1)] | None = None
     local_neighbours: PosInt = 40
     min_trajectories: NonNegInt  # fewer left: the stage stops
 
