@@ -300,16 +300,42 @@ def test_build_keeps_only_the_filtered_successes():
 
 
 def test_filter_thresholds_are_the_ones_chosen_on_validation_throws():
-    """params.yaml's dataset.filter equals studies/dataset_filter.py's choice."""
+    """params.yaml's dataset.filter: the global thresholds are studies/dataset_filter.py's
+    choice, the local criteria studies/force_filter.py's."""
     import json
 
     from kinocatch.params import REPO_ROOT, load_params
 
-    chosen = json.loads((REPO_ROOT / "studies/results/dataset_filter.json").read_text())["chosen"]
+    res = REPO_ROOT / "studies" / "results"
+    chosen = json.loads((res / "dataset_filter.json").read_text())["chosen"]
     f = load_params(profile="paper").dataset.filter
     assert f.max_rel_contact_ratio == chosen["max_rel_contact_ratio"]
     assert f.max_peak_force_n == chosen["max_peak_force_n"]
-    assert f.local_ratio_quantile == chosen.get("local_ratio_quantile")
+    local = json.loads((res / "force_filter.json").read_text())["chose"]
+    assert local, "studies/force_filter.py chose nothing"
+    for key, value in local.items():
+        assert getattr(f, key.removeprefix("dataset.filter.")) == value, key
+
+
+def test_force_filter_choice_follows_its_rule():
+    """studies/force_filter.py's best setting is, on its own rows, the lowest `ours` force
+    among the settings that keep enough and catch within its slack of the params' setting."""
+    import json
+
+    from kinocatch.params import REPO_ROOT, load_params
+
+    res = json.loads((REPO_ROOT / "studies/results/force_filter.json").read_text())
+    rows = res["settings"]
+    need = load_params(profile="paper").dataset.filter.min_trajectories
+    floor = rows[0]["ours"]["success_rate"] - res["success_slack"]
+    ok = [
+        r
+        for r in rows
+        if "ours" in r and r["n_trajectories"] >= need and r["ours"]["success_rate"] >= floor
+    ]
+    best = min(ok, key=lambda r: r["ours"]["peak_contact_force_n"])
+    assert best["setting"] == res["best"]
+    assert all(r["n_trajectories"] < need for r in rows if "ours" not in r)
 
 
 def test_filter_quantiles_are_the_ones_the_filter_sweep_chose():
