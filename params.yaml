@@ -267,6 +267,10 @@ control:                     # compliant tracking controller (SPEC 7)
   close_distance_m: 0.12     # the fingers close fully within this perceived palm-object distance,
   close_lead_s: 0.02         # ... this long before the reference's t_c, or on sensed contact
   preshape_synergy: 2.4      # and are half closed on the approach (studies/hand_closure.py)
+  preshape_per_method:       # a method's own pre-shape (studies/hand_per_method.py); others: the above
+    nearest: 2.4
+    promp: 2.0
+    online_opt: 1.6
   touch_threshold_n: 1.0     # contact = the hand's tactile sensor above this (N), never the simulator's record
 
 online_opt:                  # the CasADi + IPOPT direct-transcription baseline (SPEC 8)

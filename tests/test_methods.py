@@ -418,6 +418,31 @@ def test_an_in_memory_dataset_keeps_the_methods_in_process(artifacts):
     assert build_methods(p, root, ds, ["ours"])["ours"].recipe is None
 
 
+def test_a_method_with_its_own_preshape_gets_its_own_controller(artifacts):
+    p, root, ds = artifacts
+    own = p.model_copy(
+        update={"control": p.control.model_copy(update={"preshape_per_method": {"promp": 0.7}})}
+    )
+    meths = build_methods(own, root, ds, ["promp", "ours"])
+    assert meths["promp"].params.control.preshape_synergy == 0.7
+    assert meths["promp"].ctrl.cfg.preshape_synergy == 0.7
+    assert meths["ours"].params.control.preshape_synergy == p.control.preshape_synergy
+    assert meths["ours"].ctrl.cfg.preshape_synergy == p.control.preshape_synergy
+
+
+def test_preshapes_per_method_are_the_validation_choice():
+    """params.yaml's control.preshape_per_method is studies/hand_per_method.py's choice, and
+    each entry follows the study's rule on its rows (most catches, then the lower force)."""
+    from kinocatch.params import REPO_ROOT
+
+    res = json.loads((REPO_ROOT / "studies/results/hand_per_method.json").read_text())
+    p = load_params(profile="paper")
+    assert p.control.preshape_per_method == res["chose"]["control.preshape_per_method"]
+    for name, m in res["methods"].items():
+        best = min(m["settings"], key=lambda r: (-r["success_rate"], r["peak_contact_force_n"]))
+        assert m["best"] == best["preshape_synergy"] == p.control.preshape_per_method[name]
+
+
 def test_plan_schedules_are_the_validation_sweeps_choice():
     """params.yaml's query schedules equal studies/validation_sweep.py's best per method."""
     from kinocatch.params import REPO_ROOT

@@ -19,7 +19,7 @@ add a method, write such a class and put it in :data:`METHOD_BUILDERS`.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -150,7 +150,8 @@ METHOD_BUILDERS: dict[str, Callable[[_BuildContext], object]] = {
 
 @single_threaded()  # as on a Ray worker
 def build_methods(params: Params, root: Path, ds: Dataset, names: list[str]) -> dict:
-    """Construct the named methods (:data:`METHOD_BUILDERS`) from the committed artifacts."""
+    """Construct the named methods (:data:`METHOD_BUILDERS`) from the committed artifacts, each
+    with its own controller settings (``control.preshape_per_method``)."""
     unknown = [n for n in names if n not in METHOD_BUILDERS]
     if unknown:
         raise ValueError(f"unknown method(s) {unknown}; known: {list(METHOD_BUILDERS)}")
@@ -169,7 +170,13 @@ def build_methods(params: Params, root: Path, ds: Dataset, names: list[str]) -> 
     source = getattr(ds, "source", None)
     out: dict = {}
     for name in names:
-        meth = METHOD_BUILDERS[name](ctx)
+        ctl = params.control.for_method(name)
+        own = (
+            ctx
+            if ctl is params.control
+            else replace(ctx, params=params.model_copy(update={"control": ctl}))
+        )
+        meth = METHOD_BUILDERS[name](own)
         meth.name = name
         if source is not None:  # a dataset read from disk: a worker can rebuild the method
             meth.recipe = Recipe(build_method, (params, str(root), source, ds.content_hash(), name))

@@ -172,13 +172,27 @@ class ControlParams(_Strict):
     close_distance_m: PosFloat
     close_lead_s: float
     preshape_synergy: NonNegFloat
+    # a reference method's own pre-shape, in place of preshape_synergy (others: preshape_synergy)
+    preshape_per_method: dict[str, NonNegFloat] = {}
     touch_threshold_n: PosFloat  # the hand's tactile reading that counts as contact
 
     @model_validator(mode="after")
     def _check(self):
         if self.soft_inner_m >= self.soft_outer_m:
             raise ValueError("control.soft_inner_m must be below control.soft_outer_m")
+        unknown = sorted(set(self.preshape_per_method) - set(PLANNING_METHODS))
+        if unknown:
+            raise ValueError(
+                f"control.preshape_per_method: {unknown} are not reference methods "
+                f"(known: {list(PLANNING_METHODS)})"
+            )
         return self
+
+    def for_method(self, name: str) -> ControlParams:
+        """The controller's settings as method ``name`` runs with them: its
+        ``preshape_per_method`` entry as the pre-shape, if it has one."""
+        pre = self.preshape_per_method.get(name)
+        return self if pre is None else self.model_copy(update={"preshape_synergy": pre})
 
 
 # --------------------------------------------------------------------------------------------
