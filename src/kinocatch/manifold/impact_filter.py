@@ -19,9 +19,10 @@ pass every criterion of ``dataset.filter``:
   catch of a throw from a hard one.
 
 Each criterion is off when its param is ``None``.  The thresholds are chosen on validation
-throws (``studies/dataset_filter.py``, ``studies/filter_sweep.py``), never on the test
-throws.  :func:`impact_filter` returns the mask and how many episodes each criterion
-removed; :func:`check_enough` stops the stage when too few remain for the manifold.
+throws (``studies/dataset_filter.py``, ``studies/filter_sweep.py``,
+``studies/force_filter.py``), never on the test throws.  :func:`impact_filter` returns the
+mask and how many episodes each criterion removed; :func:`check_enough` stops the stage when
+too few remain for the manifold.
 """
 
 from __future__ import annotations
