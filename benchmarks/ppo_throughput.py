@@ -30,6 +30,7 @@ from pathlib import Path
 
 import numpy as np
 import torch
+from stable_baselines3.common.logger import Logger
 
 from kinocatch.io import write_json
 from kinocatch.learn.envs import make_env, make_vec_env
@@ -92,6 +93,7 @@ def measure(params, steps: int, env_steps: int, top: int) -> dict:
     # as in training.train (validation and checkpoints are not timed)
     venv = normalized(params, make_vec_env(params, seed=params.seed))
     model = build_model(params, venv, params.seed)
+    model.set_logger(Logger(folder=None, output_formats=[]))  # as training.train: no log folder
     obs = venv.reset()
     t0 = time.perf_counter()
     for _ in range(200):
