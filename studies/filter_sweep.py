@@ -35,7 +35,6 @@ from dataset_filter import thresholds
 from harness import VALIDATION_SEED
 
 from kinocatch.manifold import dataset as kd
-from kinocatch.manifold.fit import fit, heldout_metrics, split_indices
 from kinocatch.manifold.impact_filter import (
     contact_ratio,
     impact_filter,
@@ -44,10 +43,8 @@ from kinocatch.manifold.impact_filter import (
     quantile_bins,
 )
 from kinocatch.methods.policy import PolicyMethod
-from kinocatch.methods.registry import build_methods
 from kinocatch.params import REPO_ROOT, load_params
 from kinocatch.runtime.episodes import episode_seeds, run_episodes
-from kinocatch.world.objects import make_variants
 
 SEED = VALIDATION_SEED
 # (ratio quantile, force quantile, local ratio quantile), None: that criterion left out
@@ -102,7 +99,7 @@ def parse_settings(text: str) -> list[tuple[float | None, float | None, float | 
 def main(n: int = 200, settings=None) -> dict:
     settings = SETTINGS if settings is None else settings
     p = load_params(profile="paper")
-    D, m = p.dataset, p.manifold
+    D = p.dataset
     torch.set_num_threads(1)
     policy = PolicyMethod.load(REPO_ROOT / "models" / "direct_policy", p)
     val = run_episodes(p, policy, episode_seeds(300, SEED), desc="validation (thresholds)")
@@ -112,24 +109,21 @@ def main(n: int = 200, settings=None) -> dict:
     rec = kd.CommandRecorder(policy)
     episodes = run_episodes(p, rec, episode_seeds(D.n_throws, D.seed), desc="dataset rollouts")
     trajs = rec.arrays()
-    variants = list(make_variants(p.objects))
-    fk, lim = harness.palm_and_limits(p)
     seeds = episode_seeds(n, SEED)
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for k, (rq, fq, lq) in enumerate(settings):
             chosen = {**thresholds(ratio_ok, force_ok, rq, fq), "local_ratio_quantile": lq}
             flt = impact_filter(episodes, D.filter.model_copy(update=chosen))
-            ds = kd.build(episodes, trajs, D, variants, keep=flt.keep)
-            tr, va, te = split_indices(len(ds), m.val_fraction, m.test_fraction, m.split_seed)
-            torch.set_num_threads(m.torch_threads)
-            model, _ = fit(ds, m, lim, tr, va, use_geo=True, seed=p.seed, fk=fk)
-            held = heldout_metrics(model, ds, te, fk=fk)
-            root = Path(tmp) / f"setting_{k}"  # `ours` needs only its manifold from the root
-            model.save(root / "models" / "manifold" / "ours")
-            torch.set_num_threads(1)
-            meth = build_methods(p, root, ds, ["ours"])["ours"]
-            df = run_episodes(p, meth, seeds, desc=f"ours, filter quantiles {rq}/{fq}/{lq}")
+            df, held = harness.ours_on_rollouts(
+                p,
+                episodes,
+                trajs,
+                flt.keep,
+                Path(tmp) / f"setting_{k}",
+                seeds,
+                desc=f"ours, filter quantiles {rq}/{fq}/{lq}",
+            )
             kept = episodes[flt.keep]
             rel, inc = kept_speeds(episodes, flt) or (np.nan, np.nan)
             summary = harness.table1_metrics(df)

@@ -33,17 +33,14 @@ import torch
 
 from kinocatch.evaluation.statistics import contrast
 from kinocatch.manifold import dataset as kd
-from kinocatch.manifold.fit import fit, heldout_metrics, split_indices
 from kinocatch.manifold.impact_filter import (
     contact_ratio,
     impact_filter,
     kept_by_quantile_bin,
 )
 from kinocatch.methods.policy import PolicyMethod
-from kinocatch.methods.registry import build_methods
 from kinocatch.params import REPO_ROOT, load_params, policy_params
 from kinocatch.runtime.episodes import episode_seeds, run_episodes
-from kinocatch.world.objects import make_variants
 
 # each setting: dataset.filter keys over the params' own (the first is the params' setting)
 OFF = {"local_ratio_quantile": None, "local_force_quantile": None}
@@ -75,7 +72,7 @@ def main(n: int = 300, names: list[str] | None = None) -> dict:
     if names[0] != "params":
         names = ["params", *[k for k in names if k != "params"]]
     p = load_params(profile="paper")
-    D, m = p.dataset, p.manifold
+    D = p.dataset
     torch.set_num_threads(1)
     policy = PolicyMethod.load(
         REPO_ROOT / "models" / f"{D.teacher}_policy", policy_params(p, D.teacher)
@@ -85,8 +82,6 @@ def main(n: int = 300, names: list[str] | None = None) -> dict:
     rec = kd.CommandRecorder(policy)
     episodes = run_episodes(p, rec, episode_seeds(D.n_throws, D.seed), desc="dataset rollouts")
     trajs = rec.arrays()
-    variants = list(make_variants(p.objects))
-    fk, lim = harness.palm_and_limits(p)
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for name in names:
@@ -106,16 +101,9 @@ def main(n: int = 300, names: list[str] | None = None) -> dict:
             if flt.n_kept < max(D.filter.min_trajectories, 2):  # the stage would stop
                 rows.append(row)
                 continue
-            ds = kd.build(episodes, trajs, D, variants, keep=flt.keep)
-            tr, va, te = split_indices(len(ds), m.val_fraction, m.test_fraction, m.split_seed)
-            torch.set_num_threads(m.torch_threads)
-            model, _ = fit(ds, m, lim, tr, va, use_geo=True, seed=p.seed, fk=fk)
-            held = heldout_metrics(model, ds, te, fk=fk)
-            root = Path(tmp) / name  # `ours` needs only its manifold from the root
-            model.save(root / "models" / "manifold" / "ours")
-            torch.set_num_threads(1)
-            ours = build_methods(p, root, ds, ["ours"])["ours"]
-            df = run_episodes(p, ours, seeds, desc=f"ours, filter {name}")
+            df, held = harness.ours_on_rollouts(
+                p, episodes, trajs, flt.keep, Path(tmp) / name, seeds, desc=f"ours, filter {name}"
+            )
             row |= {
                 "gen_rmse_q_rad": held["gen_rmse_q_rad"],
                 "gen_palm_error_tc_m": held["gen_palm_error_tc_m"],

@@ -19,17 +19,22 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
+import torch
 
 from kinocatch.evaluation.statistics import method_summary
 from kinocatch.io import write_json
 from kinocatch.learn.training import train
+from kinocatch.manifold import dataset as kd
+from kinocatch.manifold.fit import fit, heldout_metrics, split_indices
 from kinocatch.manifold.fk_torch import ArmFK
 from kinocatch.manifold.model import Limits
 from kinocatch.methods.policy import PolicyMethod
+from kinocatch.methods.registry import build_methods
 from kinocatch.params import REPO_ROOT, Params, load_params
 from kinocatch.runtime.episodes import episode_seeds, run_episodes
 from kinocatch.runtime.fanout import machine_info
 from kinocatch.world.env import CatchEnv
+from kinocatch.world.objects import make_variants
 
 VALIDATION_SEED = 4242  # the studies' throws: not train.val_seed, not evaluate.test_seed
 RESULTS = REPO_ROOT / "studies" / "results"
@@ -98,3 +103,23 @@ def write_results(name: str, results: dict[str, Any], chose: dict[str, Any]) -> 
     path = RESULTS / f"{name}.json"
     write_json(path, {**results, "chose": chose, "machine": machine_info()})
     return path
+
+
+def ours_on_rollouts(
+    params: Params, episodes: pd.DataFrame, trajs, keep: np.ndarray, root: Path, seeds, desc: str
+) -> tuple[pd.DataFrame, dict[str, Any]]:
+    """Fit the ``ours`` manifold as the fit_manifold stage does (its settings, split and seed)
+    on the rollouts ``keep`` selects (``episodes`` and ``trajs`` of a ``CommandRecorder``),
+    save it under ``root``, and run ``ours`` on ``seeds``: the episode rows and the held-out
+    metrics of the fit."""
+    D, m = params.dataset, params.manifold
+    fk, lim = palm_and_limits(params)
+    ds = kd.build(episodes, trajs, D, list(make_variants(params.objects)), keep=keep)
+    tr, va, te = split_indices(len(ds), m.val_fraction, m.test_fraction, m.split_seed)
+    torch.set_num_threads(m.torch_threads)
+    model, _ = fit(ds, m, lim, tr, va, use_geo=True, seed=params.seed, fk=fk)
+    held = heldout_metrics(model, ds, te, fk=fk)
+    model.save(Path(root) / "models" / "manifold" / "ours")  # `ours` reads only its manifold
+    torch.set_num_threads(1)
+    ours = build_methods(params, Path(root), ds, ["ours"])["ours"]
+    return run_episodes(params, ours, seeds, desc=desc), held
