@@ -27,7 +27,7 @@ import torch  # noqa: E402
 
 from kinocatch.io import write_json  # noqa: E402
 from kinocatch.manifold import dataset as kd  # noqa: E402
-from kinocatch.manifold.fit import split_indices  # noqa: E402
+from kinocatch.manifold.fit import stage_split  # noqa: E402
 from kinocatch.manifold.model import ManifoldModel  # noqa: E402
 from kinocatch.manifold.synthesis import Synthesizer  # noqa: E402
 from kinocatch.methods.baselines import ConditionalProMP, NearestTrajectory  # noqa: E402
@@ -107,9 +107,7 @@ def main() -> None:
     torch.set_num_threads(1)
     p = load_params(profile=args.profile)
     ds = kd.load(REPO_ROOT / "data" / "dataset.npz")
-    tr, _, te = split_indices(
-        len(ds), p.manifold.val_fraction, p.manifold.test_fraction, p.manifold.split_seed
-    )
+    tr, _, te = stage_split(len(ds), p.manifold)
     model = ManifoldModel.load(REPO_ROOT / "models" / "manifold" / "ours")
     syn = Synthesizer(model, p.manifold.ood_threshold)
     queries = ds.cond[te] if len(te) else ds.cond

@@ -25,9 +25,7 @@ from kinocatch.evaluation.statistics import method_summary
 from kinocatch.io import write_json
 from kinocatch.learn.training import train
 from kinocatch.manifold import dataset as kd
-from kinocatch.manifold.fit import fit, heldout_metrics, split_indices
-from kinocatch.manifold.fk_torch import ArmFK
-from kinocatch.manifold.model import Limits
+from kinocatch.manifold.fit import StageFit
 from kinocatch.methods.policy import PolicyMethod
 from kinocatch.methods.registry import build_methods
 from kinocatch.params import REPO_ROOT, Params, load_params
@@ -91,12 +89,6 @@ def short_trial(overrides: dict, steps: int, seeds, **kwargs) -> dict[str, Any]:
     return res | {"best_step": int(hist.best_step), "wall_s": time.perf_counter() - t0}
 
 
-def palm_and_limits(params: Params) -> tuple[ArmFK, Limits]:
-    """The palm kinematics and joint limits the fit_manifold stage fits with."""
-    ix = CatchEnv(params, variants=None).scene.ix
-    return ArmFK.palm(ix), Limits.of_arm(ix, params)
-
-
 def write_results(name: str, results: dict[str, Any], chose: dict[str, Any]) -> Path:
     """``studies/results/<name>.json``: the study's results, the params values it chose
     (dotted keys; empty when it only explains) and the machine it ran on."""
@@ -112,13 +104,11 @@ def ours_on_rollouts(
     on the rollouts ``keep`` selects (``episodes`` and ``trajs`` of a ``CommandRecorder``),
     save it under ``root``, and run ``ours`` on ``seeds``: the episode rows and the held-out
     metrics of the fit."""
-    D, m = params.dataset, params.manifold
-    fk, lim = palm_and_limits(params)
-    ds = kd.build(episodes, trajs, D, list(make_variants(params.objects)), keep=keep)
-    tr, va, te = split_indices(len(ds), m.val_fraction, m.test_fraction, m.split_seed)
-    torch.set_num_threads(m.torch_threads)
-    model, _ = fit(ds, m, lim, tr, va, use_geo=True, seed=params.seed, fk=fk)
-    held = heldout_metrics(model, ds, te, fk=fk)
+    ds = kd.build(episodes, trajs, params.dataset, list(make_variants(params.objects)), keep=keep)
+    stage = StageFit.of(ds, params, CatchEnv(params, variants=None).scene.ix)
+    torch.set_num_threads(params.manifold.torch_threads)
+    model, _ = stage.fit(ds)
+    held = stage.heldout(model, ds)
     model.save(Path(root) / "models" / "manifold" / "ours")  # `ours` reads only its manifold
     torch.set_num_threads(1)
     ours = build_methods(params, Path(root), ds, ["ours"])["ours"]

@@ -297,7 +297,7 @@ def test_reference_method_queries_at_its_plan_steps(params):
 
     class Recording:
         def synthesize(self, x0):
-            calls.append(len(meth._obs) - 1)
+            calls.append(meth.fit.n - 1)
             t = np.linspace(0.0, 1.0, 20)
             q = np.tile(env.unwrapped.home_q, (20, 1))
             z = np.zeros(1)

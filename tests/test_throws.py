@@ -85,3 +85,25 @@ def test_fit_launch_state_recovers_the_launch_state(params):
     assert np.linalg.norm(est[3:] - x0[3:]) < 0.1
     with pytest.raises(ValueError, match="non-finite"):
         fit_launch_state(t, np.full_like(clean, np.nan), g)
+
+
+def test_running_launch_fit_is_the_batch_fit(params):
+    """LaunchFit after each reading equals fit_launch_state over every reading so far."""
+    from kinocatch.world.throws import LaunchFit, fit_launch_state
+
+    g = np.asarray(params.env.gravity)
+    rng = np.random.default_rng(5)
+    t = np.sort(rng.uniform(0.0, 1.0, 40))
+    x = rng.normal(size=(40, 6))
+    fit = LaunchFit(g)
+    with pytest.raises(ValueError, match="no readings"):
+        fit.estimate()
+    for k in range(40):
+        fit.add(t[k], x[k])
+        np.testing.assert_allclose(
+            fit.estimate(), fit_launch_state(t[: k + 1], x[: k + 1], g), rtol=1e-9, atol=1e-9
+        )
+    assert fit.n == 40 and np.array_equal(fit.last, x[-1])
+    with pytest.raises(ValueError, match="non-finite"):
+        fit.add(1.0, np.full(6, np.inf))
+    assert fit.n == 40  # a rejected reading changes nothing

@@ -255,10 +255,11 @@ def test_fit_features_extend_the_observation_and_leave_the_catch_alone(params):
         cfg = params.train.model_copy(update={"residual_fit_obs": fit_obs})
         env = wrap_action_mode(CatchEnv(params, variants=["sphere_larger"]), "residual", cfg)
         obs, _ = env.reset(seed=3)
-        seq = [obs]
+        seq, times = [obs], [0.0]
         for _ in range(12):
             obs, *_ = env.step(np.zeros(env.action_space.shape, dtype=np.float32))
             seq.append(obs)
+            times.append(env.unwrapped.data.time)
         runs[fit_obs] = (env, np.array(seq))
     plain, (fit_env, fit) = runs[False][1], runs[True]
     n = plain.shape[1]
@@ -267,7 +268,7 @@ def test_fit_features_extend_the_observation_and_leave_the_catch_alone(params):
     assert np.array_equal(fit[:, :n], plain)
     # the appended state is the fit of every reading so far, carried to now, minus the reading
     base = fit_env.unwrapped
-    x0 = fit_launch_state(np.array(fit_env._t), np.array(fit_env._obs), base.g)
+    x0 = fit_launch_state(np.array(times), fit[:, :6].astype(float), base.g)
     now = ballistic_state(x0, base.data.time, base.g)
     assert np.allclose(fit[-1, n : n + 6], now - fit[-1, :6], atol=1e-5)
     assert fit[-1, -1] > 0  # time to go before the closest approach

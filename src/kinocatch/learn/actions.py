@@ -39,8 +39,9 @@ import numpy as np
 from gymnasium import spaces
 
 from kinocatch.params import ScriptedParams
+from kinocatch.world.assets import as_slice
 from kinocatch.world.env import CatchEnv, checked_action
-from kinocatch.world.throws import ballistic_state, fit_launch_state
+from kinocatch.world.throws import LaunchFit, ballistic_state
 
 ACTION_MODES = ("joint", "cartesian", "residual")
 
@@ -72,14 +73,13 @@ class LaunchFitObservation(gym.Wrapper):
 
     def _observe(self, obs: np.ndarray) -> np.ndarray:
         base: CatchEnv = self.env.unwrapped
-        self._t.append(base.data.time)
-        self._obs.append(obs[:6].astype(float))
-        x0 = fit_launch_state(np.asarray(self._t), np.asarray(self._obs), base.g)
-        return np.concatenate([obs, fit_features(base, x0, self._obs[-1])]).astype(np.float32)
+        self.fit.add(base.data.time, obs[:6])
+        x0 = self.fit.estimate()
+        return np.concatenate([obs, fit_features(base, x0, self.fit.last)]).astype(np.float32)
 
     def reset(self, **kwargs) -> tuple[np.ndarray, dict[str, Any]]:
         obs, info = self.env.reset(**kwargs)
-        self._t, self._obs = [], []
+        self.fit = LaunchFit(self.env.unwrapped.g)  # every object reading of the episode
         return self._observe(obs), info
 
     def step(self, action):
@@ -89,27 +89,43 @@ class LaunchFitObservation(gym.Wrapper):
 
 class CartesianAction(gym.ActionWrapper):
     """Palm twist + grasp (7-D) -> joint increments + grasp (8-D) by damped least squares
-    (the twist is checked by :func:`~kinocatch.world.env.checked_action` first)."""
+    (the twist is checked by :func:`~kinocatch.world.env.checked_action` first).
+
+    ``qd = J^T (J J^T + damping^2 I)^-1 twist`` with ``J`` the palm site's 6 x 7 arm Jacobian
+    (``mj_jacSite``), solved by MuJoCo's Cholesky routines on preallocated buffers (the call
+    runs at every control step of training).
+    """
 
     def __init__(self, env: gym.Env, max_lin_m_s: float, max_ang_rad_s: float, damping: float):
         super().__init__(env)
         self.max_lin, self.max_ang, self.damping = max_lin_m_s, max_ang_rad_s, damping
         self.action_space = spaces.Box(-1.0, 1.0, shape=(7,), dtype=np.float32)
-        base: CatchEnv = env.unwrapped
-        self._jacp = np.zeros((3, base.model.nv))
-        self._jacr = np.zeros((3, base.model.nv))
+        self._buffers(env.unwrapped)
+
+    def _buffers(self, base: CatchEnv) -> None:
+        self._nv = base.model.nv
+        self._jac = np.zeros((6, self._nv))  # rows 0-2 translational, 3-5 rotational
+        self._arm = as_slice(base.scene.ix.arm_dof)
+        self._damp = self.damping**2 * np.eye(6)
+        self._gram = np.empty((6, 6))
+        self._twist = np.empty((6, 1))
+        self._y = np.empty((6, 1))
 
     def action(self, action):
         a = checked_action(action, self.action_space.shape[0])
         base: CatchEnv = self.env.unwrapped
-        ix = base.scene.ix
-        if self._jacp.shape[1] != base.model.nv:
-            self._jacp = np.zeros((3, base.model.nv))
-            self._jacr = np.zeros((3, base.model.nv))
-        mujoco.mj_jacSite(base.model, base.data, self._jacp, self._jacr, ix.palm_site)
-        J = np.vstack([self._jacp[:, ix.arm_dof], self._jacr[:, ix.arm_dof]])
-        twist = np.concatenate([a[:3] * self.max_lin, a[3:6] * self.max_ang])
-        qd = J.T @ np.linalg.solve(J @ J.T + self.damping**2 * np.eye(6), twist)
+        if self._nv != base.model.nv:  # the model was rebuilt
+            self._buffers(base)
+        jac = self._jac
+        mujoco.mj_jacSite(base.model, base.data, jac[:3], jac[3:], base.scene.ix.palm_site)
+        J = jac[:, self._arm]
+        np.matmul(J, J.T, out=self._gram)
+        self._gram += self._damp
+        mujoco.mju_cholFactor(self._gram, 0.0)
+        self._twist[:3, 0] = a[:3] * self.max_lin
+        self._twist[3:, 0] = a[3:6] * self.max_ang
+        mujoco.mju_cholSolve(self._y, self._gram, self._twist)
+        qd = J.T @ self._y[:, 0]
         vmax = base.params.env.arm.vel_limit_rad_s
         return np.concatenate([np.clip(qd / vmax, -1.0, 1.0), [a[6]]]).astype(np.float32)
 
@@ -163,8 +179,7 @@ class ResidualScripted(gym.Wrapper):
     def _fit(self) -> np.ndarray:
         """Launch-state fit of the readings so far (computed once per control step)."""
         if self._x0 is None:
-            base: CatchEnv = self.env.unwrapped
-            self._x0 = fit_launch_state(np.asarray(self._t), np.asarray(self._obs), base.g)
+            self._x0 = self.fit.estimate()
         return self._x0
 
     def _replan(self, warm: dict | None = None) -> None:
@@ -174,12 +189,13 @@ class ResidualScripted(gym.Wrapper):
     def _observe(self, obs: np.ndarray) -> np.ndarray:
         if not self.fit_obs:
             return obs
-        extra = fit_features(self.env.unwrapped, self._fit(), self._obs[-1])
+        extra = fit_features(self.env.unwrapped, self._fit(), self.fit.last)
         return np.concatenate([obs, extra]).astype(np.float32)
 
     def reset(self, **kwargs) -> tuple[np.ndarray, dict[str, Any]]:
         obs, info = self.env.reset(**kwargs)
-        self._t, self._obs = [0.0], [obs[:6].astype(float)]
+        self.fit = LaunchFit(self.env.unwrapped.g)  # every object reading of the episode
+        self.fit.add(0.0, obs[:6])
         self._k, self._x0 = 0, None
         self.replanned = False  # whether the last step re-planned the base
         self._replan()
@@ -192,7 +208,7 @@ class ResidualScripted(gym.Wrapper):
         if lay.give is not None:
             default = self.catcher.cfg.contact_palm_speed_m_s
             self.catcher.speed = max(0.0, default + a[lay.give] * self.give_scale)
-        q, syn, qd = self.catcher.command(base, obj=self._obs[-1])
+        q, syn, qd = self.catcher.command(base, obj=self.fit.last)
         h = base.params.env.hand
         syn = syn + a[lay.synergy] * self.syn_scale
         syn = float(np.clip(syn, h.open_synergy, h.closed_synergy))
@@ -200,8 +216,7 @@ class ResidualScripted(gym.Wrapper):
             q = q + a[lay.joint] * self.scale
         obs, r, term, trunc, info = base.step_command(q, syn, qd)
         self._k += 1
-        self._t.append(base.data.time)
-        self._obs.append(obs[:6].astype(float))
+        self.fit.add(base.data.time, obs[:6])
         self._x0 = None
         self.replanned = self._k in self.replan_steps and base.rec.first_contact_t is None
         if self.replanned:

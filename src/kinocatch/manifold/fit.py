@@ -4,11 +4,14 @@ neighbour pairs for the geometry terms, the training loop, held-out metrics.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 import torch
 from tqdm.auto import tqdm
 
 from kinocatch.manifold.dataset import Dataset, time_grid
+from kinocatch.manifold.fk_torch import ArmFK
 from kinocatch.manifold.limits import limit_violations, project_limits
 from kinocatch.manifold.losses import (
     loss_dyn,
@@ -26,7 +29,7 @@ from kinocatch.manifold.model import (
     channel_weights,
     time_steps,
 )
-from kinocatch.params import ManifoldParams
+from kinocatch.params import ManifoldParams, Params
 
 
 # --------------------------------------------------------------------------------------------
@@ -37,6 +40,51 @@ def split_indices(n: int, val_fraction: float, test_fraction: float, seed: int):
     perm = np.random.default_rng(seed).permutation(n)
     n_te, n_va = int(round(n * test_fraction)), int(round(n * val_fraction))
     return perm[n_te + n_va :], perm[n_te : n_te + n_va], perm[:n_te]
+
+
+def stage_split(n: int, cfg: ManifoldParams):
+    """The fit_manifold stage's split of ``n`` trajectories (``manifold.val_fraction``,
+    ``test_fraction``, ``split_seed``): train, validation and test indices."""
+    return split_indices(n, cfg.val_fraction, cfg.test_fraction, cfg.split_seed)
+
+
+@dataclass(frozen=True)
+class StageFit:
+    """How the fit_manifold stage fits a dataset: its split, the palm kinematics of the palm
+    term and the arm's limits.  The stage's notebook and the studies that refit the manifold on
+    other data both fit through :meth:`fit`, so they cannot drift apart."""
+
+    params: Params
+    train: np.ndarray
+    val: np.ndarray
+    test: np.ndarray
+    fk: ArmFK
+    limits: Limits
+
+    @classmethod
+    def of(cls, ds: Dataset, params: Params, ix) -> StageFit:
+        """The stage's setup for ``ds``; ``ix`` is the scene index (``CatchEnv.scene.ix``)."""
+        tr, va, te = stage_split(len(ds), params.manifold)
+        return cls(params, tr, va, te, ArmFK.palm(ix), Limits.of_arm(ix, params))
+
+    def fit(self, ds: Dataset, use_geo: bool = True) -> tuple[ManifoldModel, list[dict]]:
+        """Fit one variant (``ours``: ``use_geo``; ``no_geo``: without l3, l4) on the train split,
+        validated on the validation split, seeded by ``params.seed``."""
+        p = self.params
+        return fit(
+            ds,
+            p.manifold,
+            self.limits,
+            self.train,
+            self.val,
+            use_geo=use_geo,
+            seed=p.seed,
+            fk=self.fk,
+        )
+
+    def heldout(self, model: ManifoldModel, ds: Dataset) -> dict:
+        """:func:`heldout_metrics` of ``model`` on the test split."""
+        return heldout_metrics(model, ds, self.test, fk=self.fk)
 
 
 def knn_pairs(xin: np.ndarray, cn: np.ndarray, k: int) -> np.ndarray:

@@ -20,7 +20,7 @@ from kinocatch.params.stages import is_schedule
 from kinocatch.runtime.fanout import Recipe
 from kinocatch.world.control import CompliantController
 from kinocatch.world.env import CatchEnv
-from kinocatch.world.throws import ballistic_state, fit_launch_state
+from kinocatch.world.throws import LaunchFit, ballistic_state
 
 
 class ReferenceMethod:
@@ -76,18 +76,19 @@ class ReferenceMethod:
         return CatchEnv(params, randomize=randomize, render_mode=render_mode)
 
     def _estimate(self, base) -> np.ndarray:
-        return fit_launch_state(np.asarray(self._t), np.asarray(self._obs), base.g)
+        return self.fit.estimate()
 
     def _plan(self, base, x0: np.ndarray):
         return self.planner.synthesize(x0)
 
     def reset(self, env, obs: np.ndarray, info: dict) -> None:
         base = env.unwrapped
-        self._t, self._obs = [base.data.time], [np.asarray(obs[:6], dtype=float)]
+        self.fit = LaunchFit(base.g)  # the launch fit of every object reading so far
+        self.fit.add(base.data.time, obs[:6])
         self._q_start = base.data.qpos[base.scene.ix.arm_qpos].copy()
         self.planned = False
         if self.plan_steps[0] == 0:
-            self._start(base, self._obs[0])
+            self._start(base, self.fit.last)
 
     def _start(self, base, x0: np.ndarray) -> None:
         t0 = time.perf_counter()
@@ -107,9 +108,8 @@ class ReferenceMethod:
     def step(self, env, obs: np.ndarray):
         base = env.unwrapped
         if base.steps > 0:
-            self._t.append(base.data.time)
-            self._obs.append(np.asarray(obs[:6], dtype=float))
-        k = len(self._obs) - 1  # observations after the launch one
+            self.fit.add(base.data.time, obs[:6])
+        k = self.fit.n - 1  # observations after the launch one
         if not self.planned:
             if k >= self.plan_steps[0]:
                 self._start(base, self._estimate(base))

@@ -27,7 +27,7 @@ import numpy as np
 from kinocatch.manifold.correction import InterceptionCorrection
 from kinocatch.manifold.dataset import Dataset
 from kinocatch.manifold.dataset import load as load_dataset
-from kinocatch.manifold.fit import split_indices
+from kinocatch.manifold.fit import stage_split
 from kinocatch.manifold.fk_torch import ArmFK
 from kinocatch.manifold.model import ManifoldModel
 from kinocatch.manifold.synthesis import Synthesizer
@@ -158,7 +158,7 @@ def build_methods(params: Params, root: Path, ds: Dataset, names: list[str]) -> 
     m = params.manifold
     env = CatchEnv(params, variants=[next(iter(ds.variants))])
     ix = env.scene.ix
-    train_idx, _, _ = split_indices(len(ds), m.val_fraction, m.test_fraction, m.split_seed)
+    train_idx, _, _ = stage_split(len(ds), m)
     ctx = _BuildContext(
         params,
         Path(root),

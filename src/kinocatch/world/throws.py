@@ -8,6 +8,7 @@ exactly at time T.  All positions are in the robot base (= world) frame.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -175,6 +176,71 @@ def _grid(horizon: float, n: int) -> tuple[np.ndarray, np.ndarray]:
     return t, half_t2
 
 
+def _solve_launch(n: float, st: float, stt: float, syp, styp, syv, ps: float, vs: float):
+    """Launch position and velocity (two lists of 3) from the weighted normal equations of the
+    ballistic fit, a 2 x 2 system per axis.
+
+    Per axis the unknowns are ``p0, v0``; a position reading at ``t`` gives the row
+    ``(1, t) / ps`` with right-hand side ``yp / ps``, ``yp = p - g t^2 / 2``, a velocity
+    reading the row ``(0, 1) / vs`` with ``yv / vs``, ``yv = v - g t``.  ``n, st, stt`` are the
+    count and the sums of ``t`` and ``t^2``; ``syp, styp, syv`` (3 each) the sums of ``yp``,
+    ``t yp`` and ``yv``.
+    """
+    wp, wv = 1.0 / ps**2, 1.0 / vs**2
+    a, b, d = n * wp, st * wp, stt * wp + n * wv
+    det = a * d - b * b
+    p0, v0 = [], []
+    for i in range(3):
+        r0 = float(syp[i]) * wp
+        r1 = float(styp[i]) * wp + float(syv[i]) * wv
+        p0.append((d * r0 - b * r1) / det)
+        v0.append((a * r1 - b * r0) / det)
+    return p0, v0
+
+
+class LaunchFit:
+    """The least-squares launch-state fit of :func:`fit_launch_state`, kept as running sums.
+
+    :meth:`add` takes one reading, :meth:`estimate` returns the fit of all readings so far, in
+    constant time per reading (a controller fits at every control step; plain floats, as numpy's
+    per-call cost dominates on 3-vectors).
+    """
+
+    def __init__(self, g, pos_sigma: float = 0.015, vel_sigma: float = 0.1):
+        self.g = [float(v) for v in np.asarray(g, dtype=float).reshape(3)]
+        self.ps, self.vs = pos_sigma, vel_sigma
+        self.n = 0
+        self._st = self._stt = 0.0
+        self._syp, self._styp, self._syv = [0.0] * 3, [0.0] * 3, [0.0] * 3
+        self.last = np.full(6, np.nan)  # the latest reading
+
+    def add(self, t: float, state: np.ndarray) -> None:
+        """Add the reading ``state = [p, v]`` taken at time ``t``; raises on non-finite input."""
+        t = float(t)
+        x = np.array(state, dtype=float).reshape(6)
+        xs = x.tolist()
+        if not math.isfinite(t + math.fsum(xs)):
+            raise ValueError("LaunchFit.add: non-finite observation")
+        self.n += 1
+        self._st += t
+        self._stt += t * t
+        for i, gi in enumerate(self.g):
+            yp = xs[i] - 0.5 * t * t * gi
+            self._syp[i] += yp
+            self._styp[i] += t * yp
+            self._syv[i] += xs[3 + i] - t * gi
+        self.last = x
+
+    def estimate(self) -> np.ndarray:
+        """The launch state ``[p0, v0]`` fitted to every reading so far."""
+        if self.n == 0:
+            raise ValueError("LaunchFit.estimate: no readings yet")
+        p0, v0 = _solve_launch(
+            self.n, self._st, self._stt, self._syp, self._styp, self._syv, self.ps, self.vs
+        )
+        return np.array(p0 + v0)
+
+
 def fit_launch_state(
     times: np.ndarray,
     states: np.ndarray,
@@ -195,17 +261,16 @@ def fit_launch_state(
     if not (np.all(np.isfinite(t)) and np.all(np.isfinite(x))):
         raise ValueError("fit_launch_state: non-finite observation")
     g = np.asarray(g, dtype=float)
-    # per axis: p(t) - g t^2/2 = p0 + v0 t ; v(t) - g t = v0
-    n = t.size
-    A = np.zeros((2 * n, 2))
-    A[:n, 0] = 1.0 / pos_sigma
-    A[:n, 1] = t / pos_sigma
-    A[n:, 1] = 1.0 / vel_sigma
-    b = np.concatenate(
-        [
-            (x[:, :3] - 0.5 * g * t[:, None] ** 2) / pos_sigma,
-            (x[:, 3:] - g * t[:, None]) / vel_sigma,
-        ]
+    yp = x[:, :3] - 0.5 * t[:, None] ** 2 * g
+    yv = x[:, 3:] - t[:, None] * g
+    p0, v0 = _solve_launch(
+        t.size,
+        t.sum(),
+        (t * t).sum(),
+        yp.sum(0),
+        (t[:, None] * yp).sum(0),
+        yv.sum(0),
+        pos_sigma,
+        vel_sigma,
     )
-    sol, *_ = np.linalg.lstsq(A, b, rcond=None)
-    return np.concatenate([sol[0], sol[1]])
+    return np.array(p0 + v0)
