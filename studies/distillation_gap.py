@@ -117,14 +117,9 @@ class ExactReplay:
         qd, syn = self._cmds[min(self._k, len(self._cmds) - 1)]
         self._k += 1
         if self.ctrl is not None:  # CompliantController.step, with the recorded arm command
-            c = self.ctrl
-            palm, _ = base.palm_pose()
-            dist = float(np.linalg.norm(np.asarray(obs[:3], dtype=float) - palm))
-            t_contact = c.sense(base)
-            if self.gains:
-                c._apply_gains(base, c.stiffness_scale(dist, base.data.time, t_contact))
+            ctrl_syn = self.ctrl.adapt(base, obs, gains=self.gains)
             if self.hand:
-                syn = c.synergy(base, dist, base.command_time, t_contact)
+                syn = ctrl_syn
         return base._advance(qd, syn)
 
 

@@ -118,17 +118,24 @@ class CompliantController:
         close = t_contact is not None or dist < c.close_distance_m or t >= self.t_c - c.close_lead_s
         return h.closed_synergy if close else c.preshape_synergy
 
-    def step(self, env, obj_est: np.ndarray):
-        """One control step; ``obj_est`` is the perceived object state (obs[:6])."""
-        t = env.data.time
-        tc = env.command_time
+    def adapt(self, env, obj_est: np.ndarray, gains: bool = True) -> float:
+        """The step's compliance, before commanding: sense contact, set the servo gains from the
+        perceived palm-object distance (unless ``gains`` is false) and return the finger
+        synergy target.  :meth:`step` starts with it; a replay of recorded arm commands can
+        call it alone."""
         palm, _ = env.palm_pose()
         dist = float(np.linalg.norm(np.asarray(obj_est[:3], dtype=float) - palm))
         t_contact = self.sense(env)
-        s = self.stiffness_scale(dist, t, t_contact)
-        self._apply_gains(env, s)
-        self.scale_log.append(s)
+        if gains:
+            s = self.stiffness_scale(dist, env.data.time, t_contact)
+            self._apply_gains(env, s)
+            self.scale_log.append(s)
+        return self.synergy(env, dist, env.command_time, t_contact)
+
+    def step(self, env, obj_est: np.ndarray):
+        """One control step; ``obj_est`` is the perceived object state (obs[:6])."""
+        syn = self.adapt(env, obj_est)
+        tc = env.command_time
         q_now, _ = self.reference_at(tc)
         q_next, _ = self.reference_at(tc + env.dt)
-        syn = self.synergy(env, dist, tc, t_contact)
         return env.step_command(q_now, syn, (q_next - q_now) / env.dt)
