@@ -205,9 +205,9 @@ dataset:                     # build_dataset stage (SPEC 5)
   filter:                    # impact-aware filter of the successes (studies/dataset_filter.py)
     max_rel_contact_ratio: null  # relative contact speed / incoming speed, one bound for all throws
     max_peak_force_n: null
-    local_ratio_quantile: null   # the ratio judged among the 40 most similar throws' successes
+    local_ratio_quantile: 0.6    # the ratio judged among the 40 most similar throws' successes (studies/force_filter.py)
     local_neighbours: 40
-    local_force_quantile: 0.45   # the peak force judged the same way (studies/force_filter.py)
+    local_force_quantile: 0.7    # the peak force judged the same way (studies/force_filter.py)
     min_trajectories: 2000       # fewer left: build_dataset stops
 
 manifold:                    # fit_manifold stage (SPEC 6): conditional autoencoder + geometry

@@ -9,6 +9,9 @@ force. This study filters the build_dataset stage's own rollouts (the committed 
 :data:`SETTINGS`, fits the ``ours`` manifold on what is kept (fit_manifold's settings, split and
 seed), and runs ``ours`` (its committed query schedule) and the direct policy on the same
 validation throws (never the test throws), paired (``evaluation.statistics.contrast``).
+One setting filters each object variant's rollouts on its own (:func:`filter_rows`): the
+variants differ in force, and the local criteria judge neighbours by launch state alone, so
+ranked together a light object's catch passes for being lighter than its neighbours.
 
 The rule, fixed before the run: among the settings that keep at least
 ``dataset.filter.min_trajectories``, the one whose ``ours`` has the lowest mean peak force on
@@ -34,6 +37,7 @@ import torch
 from kinocatch.evaluation.statistics import contrast
 from kinocatch.manifold import dataset as kd
 from kinocatch.manifold.impact_filter import (
+    FilterResult,
     contact_ratio,
     impact_filter,
     kept_by_quantile_bin,
@@ -43,15 +47,35 @@ from kinocatch.params import REPO_ROOT, load_params, policy_params
 from kinocatch.runtime.episodes import episode_seeds, run_episodes
 
 # each setting: dataset.filter keys over the params' own (the first is the params' setting)
+BY_VARIANT = "by_variant"  # not a dataset.filter key: the study filters each variant on its own
 OFF = {"local_ratio_quantile": None, "local_force_quantile": None}
 SETTINGS = {
     "params": {},
     "successes_only": OFF,
     "local_force_0.45": {**OFF, "local_force_quantile": 0.45},
     "local_ratio_0.6_force_0.7": {"local_ratio_quantile": 0.6, "local_force_quantile": 0.7},
+    # ranked only among the same object variant's successes (BY_VARIANT)
+    "local_force_0.45_by_variant": {**OFF, "local_force_quantile": 0.45, BY_VARIANT: True},
 }
 SUCCESS_SLACK = 0.02
 N_BOOT = 1000
+
+
+def filter_rows(episodes: pd.DataFrame, cfg, by_variant: bool = False) -> FilterResult:
+    """``impact_filter`` over all episodes, or over each object variant's episodes on its own
+    (a local criterion then ranks a success only among its variant's successes)."""
+    if not by_variant:
+        return impact_filter(episodes, cfg)
+    keep = np.zeros(len(episodes), dtype=bool)
+    n_success, removed, n_removed = 0, {}, 0
+    for _, rows in episodes.groupby("variant", sort=True):
+        part = impact_filter(rows, cfg)
+        keep[episodes.index.get_indexer(rows.index)] = part.keep
+        n_success += part.n_success
+        n_removed += part.n_removed
+        for k, v in part.removed.items():
+            removed[k] = removed.get(k, 0) + v
+    return FilterResult(keep=keep, n_success=n_success, removed=removed, n_removed=n_removed)
 
 
 def choose(rows: list[dict], min_trajectories: int) -> dict:
@@ -85,12 +109,15 @@ def main(n: int = 300, names: list[str] | None = None) -> dict:
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for name in names:
-            cfg = D.filter.model_copy(update=SETTINGS[name])
-            flt = impact_filter(episodes, cfg)
+            setting = dict(SETTINGS[name])
+            by_variant = bool(setting.pop(BY_VARIANT, False))
+            cfg = D.filter.model_copy(update=setting)
+            flt = filter_rows(episodes, cfg, by_variant)
             kept = episodes[flt.keep]
             row = {
                 "setting": name,
                 "filter": cfg.model_dump(),
+                BY_VARIANT: by_variant,
                 "n_trajectories": flt.n_kept,
                 "removed": flt.removed,
                 "kept_by_launch_vz": kept_by_quantile_bin(episodes, flt),
@@ -135,6 +162,8 @@ def main(n: int = 300, names: list[str] | None = None) -> dict:
         "best": best["setting"],
     }
     chose = {f"dataset.filter.{k}": v for k, v in best["filter"].items() if k.startswith("local")}
+    if best[BY_VARIANT]:  # a new dataset.filter key would have to carry it into the stage
+        chose["dataset.filter.local_by_variant"] = True
     harness.write_results("force_filter", out, chose)
     print("best:", best["setting"], chose)
     return out
