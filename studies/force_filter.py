@@ -1,10 +1,10 @@
 """Which impact filter lets `ours` catch more gently than the direct policy it is distilled from?
 
-The direct policy's palm barely gives: its successes meet the object at about 0.95 of the
-incoming speed, with little spread, so the ratio filter (``dataset.filter.local_ratio_quantile``,
-chosen by ``studies/filter_sweep.py`` when the residual policy was the teacher) removes catches
-without making the data gentler. What varies between its catches of similar throws is the peak
-force. This study filters the build_dataset stage's own rollouts (the committed direct policy on
+The direct policy's palm does not give: its successes meet the object at about its incoming
+speed, with little spread, so the ratio filter alone (``dataset.filter.local_ratio_quantile``,
+chosen by ``studies/filter_sweep.py`` when the residual policy was the teacher) hardly makes the
+data gentler. What varies between its catches of similar throws is the peak force. This study
+filters the build_dataset stage's own rollouts (the committed direct policy on
 ``dataset.n_throws`` throws of ``dataset.seed``, rolled out again here) with each setting of
 :data:`SETTINGS`, fits the ``ours`` manifold on what is kept (fit_manifold's settings, split and
 seed), and runs ``ours`` (its committed query schedule) and the direct policy on the same
