@@ -14,7 +14,13 @@ are measured too; ``soft_match_explore`` also resets the policy's exploration no
 ``scratch_soft_match`` trains a new policy from scratch under ``soft_match_explore``'s reward
 instead (the pipeline's hyper-parameters and exploration), so what a fine-tune cannot show,
 whether a run that discovers the catch under this reward discovers a give with it, is measured
-for the steps given.
+for the steps given.  ``scratch_give_shaping`` trains from scratch under the committed reward
+plus a study-only shaping term (:class:`GiveShaping`, a wrapper around the training env): before
+first contact, while the object is within ``zone_m`` of the palm, each step pays ``weight`` times
+the palm's speed along the object's direction of flight over ``speed_m_s`` (clipped to [0, 1]).
+The committed reward pays that motion only after contact (``r_drag``, in the drag buffer) and
+through the contact-speed term once at contact, although a palm must start moving about
+0.1 s before contact to be moving with the object when it arrives.
 
 Usage: ``python studies/direct_give.py VARIANT [steps [n_throws]]``; writes
 ``studies/results/direct_give_<VARIANT>.json`` and keeps the checkpoints and the fine-tuned
@@ -30,11 +36,14 @@ import sys
 import time
 from pathlib import Path
 
+import gymnasium as gym
 import harness
+import numpy as np
 import torch
 from stable_baselines3 import PPO
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
+from kinocatch.learn import envs as learn_envs
 from kinocatch.learn.envs import (
     POLICY_FILE,
     VECNORM_FILE,
@@ -66,11 +75,48 @@ VARIANTS = {
 # from scratch under soft_match_explore's reward: the pipeline's training budget's first
 # steps, with no committed policy to start from (``scratch_<variant>``)
 VARIANTS["scratch_soft_match"] = VARIANTS["soft_match_explore"]
-SCRATCH = {"scratch_soft_match"}
+# from scratch under the committed reward (which is soft_match_explore's) plus GiveShaping
+VARIANTS["scratch_give_shaping"] = {}
+SCRATCH = {"scratch_soft_match", "scratch_give_shaping"}
+SHAPING = {"scratch_give_shaping": {"zone_m": 0.6, "weight": 2.0, "speed_m_s": 1.5}}
 # the policy's log standard deviation reset to this at the start of fine-tuning (the committed
 # policy explores with about train.log_std_init = -2 after training)
 LOG_STD = {"soft_match_explore": -1.0}
 KEYS = ("success_rate", "peak_contact_force_n", "rel_over_incoming_median", "floor_rate")
+
+
+class GiveShaping(gym.Wrapper):
+    """Adds a pre-contact give term to the training reward (study only, ground truth as the
+    reward's other terms): before the first hand contact, with the object within ``zone_m`` of
+    the palm, ``weight * clip(palm_vel . u / speed_m_s, 0, 1)`` per step, ``u`` the unit vector
+    of the object's velocity."""
+
+    def __init__(self, env: gym.Env, zone_m: float, weight: float, speed_m_s: float):
+        super().__init__(env)
+        self.zone_m, self.weight, self.speed = zone_m, weight, speed_m_s
+
+    def step(self, action):
+        obs, r, term, trunc, info = self.env.step(action)
+        base = self.env.unwrapped
+        if base.rec.first_contact_t is None:
+            obj = base.object_state()
+            palm, _ = base.palm_pose()
+            speed = float(np.linalg.norm(obj[3:]))
+            if speed > 1e-6 and np.linalg.norm(obj[:3] - palm) < self.zone_m:
+                along = float(base.palm_velocity() @ obj[3:]) / speed
+                r += self.weight * min(1.0, max(0.0, along / self.speed))
+        return obs, r, term, trunc, info
+
+
+def shaped_envs(shaping: dict):
+    """Make the training envs (``kinocatch.learn.envs.make_env``, looked up when each env is
+    built, in this process and in forked workers) carry :class:`GiveShaping`."""
+    plain = learn_envs.make_env
+
+    def make_env_shaped(params, randomize=True, render_mode=None):
+        return GiveShaping(plain(params, randomize, render_mode), **shaping)
+
+    learn_envs.make_env = make_env_shaped
 
 
 def seed_checkpoint(
@@ -114,6 +160,8 @@ def main(variant: str, steps: int = 300_000, n: int = 150) -> dict:
     shutil.rmtree(ckpt, ignore_errors=True)
     if variant not in SCRATCH:
         seed_checkpoint(committed, ckpt, p, steps, LOG_STD.get(variant))
+    if variant in SHAPING:
+        shaped_envs(SHAPING[variant])
     t0 = time.perf_counter()
     hist, summary = train(p, ckpt, out, steps, progress=True, policy_method=PolicyMethod)
     wall = time.perf_counter() - t0
@@ -123,6 +171,7 @@ def main(variant: str, steps: int = 300_000, n: int = 150) -> dict:
         "from_scratch": variant in SCRATCH,
         "overrides": overrides,
         "log_std_reset": LOG_STD.get(variant),
+        "shaping": SHAPING.get(variant),
         "steps": steps,
         "n_throws": n,
         "seed": harness.VALIDATION_SEED,
