@@ -38,7 +38,6 @@ from pathlib import Path
 
 import gymnasium as gym
 import harness
-import numpy as np
 import torch
 from stable_baselines3 import PPO
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
@@ -54,6 +53,7 @@ from kinocatch.learn.envs import (
 from kinocatch.learn.training import History, save_checkpoint, train
 from kinocatch.methods.policy import PolicyMethod
 from kinocatch.params import REPO_ROOT, load_params
+from kinocatch.world.reward import vector_norm
 
 VARIANTS = {
     "committed": {},
@@ -101,8 +101,8 @@ class GiveShaping(gym.Wrapper):
         if base.rec.first_contact_t is None:
             obj = base.object_state()
             palm, _ = base.palm_pose()
-            speed = float(np.linalg.norm(obj[3:]))
-            if speed > 1e-6 and np.linalg.norm(obj[:3] - palm) < self.zone_m:
+            speed = vector_norm(obj[3:])
+            if speed > 1e-6 and vector_norm(obj[:3] - palm) < self.zone_m:
                 along = float(base.palm_velocity() @ obj[3:]) / speed
                 r += self.weight * min(1.0, max(0.0, along / self.speed))
         return obs, r, term, trunc, info
