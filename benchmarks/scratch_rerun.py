@@ -130,10 +130,17 @@ def main() -> None:
     if t is None:
         write_json(args.out, out)
         return
+    # the margin over the zero action means something only for a residual policy (whose zero
+    # action is its scripted base); a direct policy's zero action holds the arm still
+    margin = (
+        f", {t['margin_success_points']:+.1f} points from its base"
+        if t.get("action_mode") == "residual"
+        else ""
+    )
     print(
-        f"policy: step {t['best_step']}, test {t['test_success_rate']:.1%} at "
-        f"{t['test_peak_contact_force_n']:.1f} N, {t['margin_success_points']:+.1f} points from "
-        f"its base ({t['env_steps_per_s']:.0f} env steps/s)"
+        f"policy ({t.get('action_mode')}): step {t['best_step']}, test "
+        f"{t['test_success_rate']:.1%} at {t['test_peak_contact_force_n']:.1f} N{margin} "
+        f"({t['env_steps_per_s']:.0f} env steps/s)"
     )
     write_json(args.out, out)
 
