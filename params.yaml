@@ -268,9 +268,9 @@ control:                     # compliant tracking controller (SPEC 7)
   close_lead_s: 0.02         # ... this long before the reference's t_c, or on sensed contact
   preshape_synergy: 2.4      # and are half closed on the approach (studies/hand_closure.py)
   preshape_per_method:       # a method's own pre-shape (studies/hand_per_method.py); others: the above
-    nearest: 2.4
-    promp: 2.0
-    online_opt: 1.6
+    nearest: 2.0
+    promp: 2.4
+    online_opt: 1.2
   touch_threshold_n: 1.0     # contact = the hand's tactile sensor above this (N), never the simulator's record
 
 online_opt:                  # the CasADi + IPOPT direct-transcription baseline (SPEC 8)
@@ -287,16 +287,16 @@ online_opt:                  # the CasADi + IPOPT direct-transcription baseline 
   tol: 1.0e-4
 
 evaluate:                    # evaluate stage (SPEC 8): Table I on the test throws
-  plan_steps: [0, 4, 8, 12, 16, 20, 24]  # a planning method queries its planner at these steps,
+  plan_steps: [0, 8, 16, 24]  # a planning method queries its planner at these steps,
                              # each time on the LS launch-state fit of every observation so far: it
                              # starts moving at launch and refines its reference as the fit improves;
                              # chosen on validation throws (studies/validation_sweep.py; best for ours)
   plan_steps_per_method:      # the best schedule per method in the same sweep; others: plan_steps
-    ours_replan: [5]          # (and then every step until contact)
-    ours_replan_corrected: [5]  # ours_replan's
-    nearest: [8]
-    promp: [0, 4, 8, 12, 16, 20, 24]
-    online_opt: [12]          # one IPOPT solve after a 12-step window
+    ours_replan: [3]          # (and then every step until contact)
+    ours_replan_corrected: [3]  # ours_replan's
+    nearest: [0, 8, 16]
+    promp: [0, 8, 16]
+    online_opt: [8]           # one IPOPT solve after an 8-step window
   methods: [baseline, residual_rl, ours, ours_refined, ours_stiff, ours_no_geo, ours_replan, ours_corrected,
             ours_replan_corrected, nearest, promp, online_opt]
   n_test_throws: 300         # Table I's test throws (never trained on, validated on or tuned on)
