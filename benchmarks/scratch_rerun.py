@@ -9,7 +9,7 @@ The rerun starts with no checkpoint (``checkpoints/`` is not in git), so train_r
 the first step, and every later stage runs on what the stages before it wrote.  The setup is
 not timed.  Recorded: each stage's wall time (papermill's record in the executed notebooks, as
 REPORT.md's table), their sum, the whole ``dvc repro`` when this script ran it, and the measures
-of the rerun's ``metrics/`` (the policy's test rows and its margin over the base, the dataset's
+of the rerun's ``metrics/`` (the policies' test rows and margins over the base, the dataset's
 size and contact speed, Table I's ``baseline``, ``ours`` and ``ours_refined`` rows), to set
 beside the committed ones: how long a rerun takes on this machine, and what it gives.
 Writes ``benchmarks/results/scratch_rerun.json`` (``--out`` another name).
@@ -74,6 +74,9 @@ def _measures(root: Path, stages) -> dict:
         out["train"] = {k: v for k, v in train.items() if k != "per_variant"}
         val = pd.read_csv(root / "plots" / "train" / "validation.csv").drop_duplicates("step")
         out["train_validation"] = val.to_dict(orient="records")  # the curve selection read
+    if "train_residual" in stages:
+        res = json.loads((root / "metrics" / "train_residual.json").read_text())
+        out["train_residual"] = {k: v for k, v in res.items() if k != "per_variant"}
     if "build_dataset" in stages:
         data = json.loads((root / "metrics" / "dataset.json").read_text())
         out["dataset"] = {k: data[k] for k in DATASET_KEYS}
