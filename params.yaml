@@ -270,7 +270,7 @@ control:                     # compliant tracking controller (SPEC 7)
   preshape_per_method:       # a method's own pre-shape (studies/hand_per_method.py); others: the above
     nearest: 2.0
     promp: 2.4
-    online_opt: 1.2
+    online_opt: 1.6            # with its window, by studies/online_opt_joint.py
   touch_threshold_n: 1.0     # contact = the hand's tactile sensor above this (N), never the simulator's record
 
 online_opt:                  # the CasADi + IPOPT direct-transcription baseline (SPEC 8)
@@ -296,7 +296,7 @@ evaluate:                    # evaluate stage (SPEC 8): Table I on the test thro
     ours_replan_corrected: [3]  # ours_replan's
     nearest: [0, 8, 16]
     promp: [0, 8, 16]
-    online_opt: [8]           # one IPOPT solve after an 8-step window
+    online_opt: [12]          # one IPOPT solve after a 12-step window (studies/online_opt_joint.py)
   methods: [baseline, residual_rl, ours, ours_refined, ours_stiff, ours_no_geo, ours_replan, ours_corrected,
             ours_replan_corrected, nearest, promp, online_opt]
   n_test_throws: 300         # Table I's test throws (never trained on, validated on or tuned on)

@@ -430,27 +430,48 @@ def test_a_method_with_its_own_preshape_gets_its_own_controller(artifacts):
     assert meths["ours"].ctrl.cfg.preshape_synergy == p.control.preshape_synergy
 
 
+JOINT = "online_opt"  # its window and pre-shape come from studies/online_opt_joint.py
+
+
 def test_preshapes_per_method_are_the_validation_choice():
-    """params.yaml's control.preshape_per_method is studies/hand_per_method.py's choice, and
-    each entry follows the study's rule on its rows (most catches, then the lower force)."""
+    """params.yaml's control.preshape_per_method is studies/hand_per_method.py's choice (but for
+    the method searched jointly), and each entry follows the study's rule on its rows (most
+    catches, then the lower force)."""
     from kinocatch.params import REPO_ROOT
 
     res = json.loads((REPO_ROOT / "studies/results/hand_per_method.json").read_text())
     p = load_params(profile="paper")
-    assert p.control.preshape_per_method == res["chose"]["control.preshape_per_method"]
     for name, m in res["methods"].items():
         best = min(m["settings"], key=lambda r: (-r["success_rate"], r["peak_contact_force_n"]))
-        assert m["best"] == best["preshape_synergy"] == p.control.preshape_per_method[name]
+        assert m["best"] == best["preshape_synergy"]
+        if name != JOINT:
+            assert p.control.preshape_per_method[name] == m["best"], name
 
 
 def test_plan_schedules_are_the_validation_sweeps_choice():
-    """params.yaml's query schedules equal studies/validation_sweep.py's best per method."""
+    """params.yaml's query schedules equal studies/validation_sweep.py's best per method (but
+    for the method searched jointly)."""
     from kinocatch.params import REPO_ROOT
 
     best = json.loads((REPO_ROOT / "studies/results/validation_sweep.json").read_text())
     p = load_params(profile="paper")
     for method, steps in best["best_plan_steps"].items():
-        assert p.evaluate.plan_steps_of(method) == steps, method
+        if method != JOINT:
+            assert p.evaluate.plan_steps_of(method) == steps, method
+
+
+def test_online_opt_window_and_preshape_are_the_joint_searchs_choice():
+    """online_opt's window and pre-shape are studies/online_opt_joint.py's best pair by its
+    rule (most catches, then the lower force, then the first listed)."""
+    from kinocatch.params import REPO_ROOT
+
+    res = json.loads((REPO_ROOT / "studies/results/online_opt_joint.json").read_text())
+    rows = res["settings"]
+    best = min(rows, key=lambda r: (-r["success_rate"], r["peak_contact_force_n"]))
+    assert res["best"] == {k: best[k] for k in ("plan_steps", "preshape_synergy")}
+    p = load_params(profile="paper")
+    assert p.evaluate.plan_steps_of(JOINT) == best["plan_steps"]
+    assert p.control.preshape_per_method[JOINT] == best["preshape_synergy"]
 
 
 def test_batched_interception_geometry_gives_the_single_state_bits():
