@@ -31,10 +31,14 @@ METHODS = ["nearest", "promp", "online_opt"]
 PRESHAPES = [1.2, 1.6, 2.0, 2.4, 2.8]
 
 
+def best_row(rows: list[dict]) -> dict:
+    """The row that catches most; the lower mean peak force on ties, then the first listed."""
+    return min(rows, key=lambda row: (-row["success_rate"], row["peak_contact_force_n"]))
+
+
 def best_preshape(rows: list[dict]) -> float:
     """The rule of the module docstring over one method's rows."""
-    r = min(rows, key=lambda row: (-row["success_rate"], row["peak_contact_force_n"]))
-    return r["preshape_synergy"]
+    return best_row(rows)["preshape_synergy"]
 
 
 def main(n: int, methods: list[str], preshapes: list[float]) -> dict:

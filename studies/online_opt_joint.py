@@ -19,7 +19,7 @@ import sys
 
 import harness
 import torch
-from hand_per_method import PRESHAPES
+from hand_per_method import PRESHAPES, best_row
 from validation_sweep import SCHEDULES
 
 from kinocatch.manifold import dataset as kd
@@ -31,8 +31,8 @@ WINDOWS = [s for s in SCHEDULES if len(s) == 1]
 
 
 def best_pair(rows: list[dict]) -> dict:
-    """The rule of the module docstring."""
-    r = min(rows, key=lambda row: (-row["success_rate"], row["peak_contact_force_n"]))
+    """The rule of the module docstring (``hand_per_method.py``'s, over the pairs)."""
+    r = best_row(rows)
     return {"plan_steps": r["plan_steps"], "preshape_synergy": r["preshape_synergy"]}
 
 
@@ -66,8 +66,13 @@ def main(n: int) -> dict:
                 flush=True,
             )
     best = best_pair(rows)
-    out = {"n_throws": n, "seed": harness.VALIDATION_SEED, "method": METHOD, "settings": rows}
-    out["best"] = best
+    out = {
+        "n_throws": n,
+        "seed": harness.VALIDATION_SEED,
+        "method": METHOD,
+        "settings": rows,
+        "best": best,
+    }
     print("best:", best)
     chose = {
         f"evaluate.plan_steps_per_method.{METHOD}": best["plan_steps"],
