@@ -669,6 +669,336 @@ stages:
       - metrics/sensitivity.json:
           cache: false
           persist: true
+  teacher_policies:
+    # the frontier's policy teachers that no other stage makes: snapshots of the direct run
+    # (trained again, deterministic) and direct_give; the runs sit in checkpoints/teachers/
+    # (git-ignored, not an output), so a run that stopped after training picks up from there
+    cmd: python -m kinocatch.notebook notebooks/06_teacher_policies.ipynb
+    deps:
+      - src/kinocatch/__init__.py
+      - src/kinocatch/artifacts.py
+      - src/kinocatch/io.py
+      - src/kinocatch/learn/__init__.py
+      - src/kinocatch/learn/actions.py
+      - src/kinocatch/learn/envs.py
+      - src/kinocatch/learn/give.py
+      - src/kinocatch/learn/policy.py
+      - src/kinocatch/learn/snapshots.py
+      - src/kinocatch/learn/training.py
+      - src/kinocatch/learn/vec.py
+      - src/kinocatch/methods/__init__.py
+      - src/kinocatch/methods/policy.py
+      - src/kinocatch/methods/teachers.py
+      - src/kinocatch/notebook.py
+      - src/kinocatch/params/__init__.py
+      - src/kinocatch/params/stages.py
+      - src/kinocatch/params/types.py
+      - src/kinocatch/params/world.py
+      - src/kinocatch/report/__init__.py
+      - src/kinocatch/report/frontier.py
+      - src/kinocatch/runtime/__init__.py
+      - src/kinocatch/runtime/episodes.py
+      - src/kinocatch/runtime/fanout.py
+      - src/kinocatch/world/__init__.py
+      - src/kinocatch/world/assets.py
+      - src/kinocatch/world/env.py
+      - src/kinocatch/world/kinematics.py
+      - src/kinocatch/world/metrics.py
+      - src/kinocatch/world/objects.py
+      - src/kinocatch/world/perception.py
+      - src/kinocatch/world/randomization.py
+      - src/kinocatch/world/reward.py
+      - src/kinocatch/world/scene.py
+      - src/kinocatch/world/scripted.py
+      - src/kinocatch/world/substeps.py
+      - src/kinocatch/world/throws.py
+      - notebooks/06_teacher_policies.ipynb
+      - assets
+    params:
+      - seed
+      - env
+      - objects
+      - throws
+      - randomization
+      - reward
+      - success
+      - scripted
+      - train
+      - teachers.names
+      - teachers.checkpoints
+      - teachers.val_every
+      - teachers.stop_step
+      - teachers.give
+    outs:
+      - models/teachers:
+          cache: false
+          persist: true
+      - notebooks/executed/06_teacher_policies.ipynb:
+          cache: false
+          persist: true
+      - figures/teacher_validation.png:
+          cache: false
+          persist: true
+      - figures/teacher_validation.pdf:
+          cache: false
+          persist: true
+    plots:
+      - plots/teachers:
+          cache: false
+          persist: true
+    metrics:
+      - metrics/teacher_policies.json:
+          cache: false
+          persist: true
+  teacher:
+    # one teacher of the frontier: its rollouts, kept catches, manifold and paired test rows
+    foreach: ${teachers.names}
+    do:
+      cmd: python -m kinocatch.notebook notebooks/07_teacher.ipynb -p teacher ${item}
+      deps:
+        - src/kinocatch/__init__.py
+        - src/kinocatch/artifacts.py
+        - src/kinocatch/evaluation/__init__.py
+        - src/kinocatch/evaluation/frontier.py
+        - src/kinocatch/evaluation/statistics.py
+        - src/kinocatch/io.py
+        - src/kinocatch/learn/__init__.py
+        - src/kinocatch/learn/actions.py
+        - src/kinocatch/learn/envs.py
+        - src/kinocatch/learn/policy.py
+        - src/kinocatch/learn/vec.py
+        - src/kinocatch/manifold/__init__.py
+        - src/kinocatch/manifold/correction.py
+        - src/kinocatch/manifold/dataset.py
+        - src/kinocatch/manifold/fit.py
+        - src/kinocatch/manifold/fk_torch.py
+        - src/kinocatch/manifold/impact_filter.py
+        - src/kinocatch/manifold/interception.py
+        - src/kinocatch/manifold/limits.py
+        - src/kinocatch/manifold/losses.py
+        - src/kinocatch/manifold/model.py
+        - src/kinocatch/manifold/synthesis.py
+        - src/kinocatch/manifold/teacher_data.py
+        - src/kinocatch/methods/__init__.py
+        - src/kinocatch/methods/baselines.py
+        - src/kinocatch/methods/online_opt.py
+        - src/kinocatch/methods/policy.py
+        - src/kinocatch/methods/reference.py
+        - src/kinocatch/methods/registry.py
+        - src/kinocatch/methods/teachers.py
+        - src/kinocatch/notebook.py
+        - src/kinocatch/params/__init__.py
+        - src/kinocatch/params/stages.py
+        - src/kinocatch/params/types.py
+        - src/kinocatch/params/world.py
+        - src/kinocatch/runtime/__init__.py
+        - src/kinocatch/runtime/episodes.py
+        - src/kinocatch/runtime/fanout.py
+        - src/kinocatch/world/__init__.py
+        - src/kinocatch/world/assets.py
+        - src/kinocatch/world/control.py
+        - src/kinocatch/world/env.py
+        - src/kinocatch/world/kinematics.py
+        - src/kinocatch/world/metrics.py
+        - src/kinocatch/world/objects.py
+        - src/kinocatch/world/perception.py
+        - src/kinocatch/world/randomization.py
+        - src/kinocatch/world/reward.py
+        - src/kinocatch/world/scene.py
+        - src/kinocatch/world/scripted.py
+        - src/kinocatch/world/substeps.py
+        - src/kinocatch/world/throws.py
+        - notebooks/07_teacher.ipynb
+        - assets
+        - models/teachers
+        - models/direct_policy
+        - models/residual_policy
+      params:
+        - seed
+        - env
+        - objects
+        - throws
+        - randomization
+        - reward
+        - success
+        - scripted
+        - train
+        - train_residual
+        - dataset
+        - manifold
+        - control
+        - evaluate.test_seed
+        - evaluate.n_bootstrap
+        - evaluate.bootstrap_seed
+        - evaluate.plan_steps
+        - evaluate.plan_steps_per_method
+        - teachers
+      outs:
+        - teachers/${item}:
+            cache: false
+            persist: true
+        - notebooks/executed/07_teacher@${item}.ipynb:
+            cache: false
+            persist: true
+  teacher_union:
+    # ours from the union of the policy teachers' kept catches, against direct_final
+    cmd: python -m kinocatch.notebook notebooks/07_teacher.ipynb -p teacher union
+    deps:
+      - src/kinocatch/__init__.py
+      - src/kinocatch/artifacts.py
+      - src/kinocatch/evaluation/__init__.py
+      - src/kinocatch/evaluation/frontier.py
+      - src/kinocatch/evaluation/statistics.py
+      - src/kinocatch/io.py
+      - src/kinocatch/learn/__init__.py
+      - src/kinocatch/learn/actions.py
+      - src/kinocatch/learn/envs.py
+      - src/kinocatch/learn/policy.py
+      - src/kinocatch/learn/vec.py
+      - src/kinocatch/manifold/__init__.py
+      - src/kinocatch/manifold/correction.py
+      - src/kinocatch/manifold/dataset.py
+      - src/kinocatch/manifold/fit.py
+      - src/kinocatch/manifold/fk_torch.py
+      - src/kinocatch/manifold/impact_filter.py
+      - src/kinocatch/manifold/interception.py
+      - src/kinocatch/manifold/limits.py
+      - src/kinocatch/manifold/losses.py
+      - src/kinocatch/manifold/model.py
+      - src/kinocatch/manifold/synthesis.py
+      - src/kinocatch/manifold/teacher_data.py
+      - src/kinocatch/methods/__init__.py
+      - src/kinocatch/methods/baselines.py
+      - src/kinocatch/methods/online_opt.py
+      - src/kinocatch/methods/policy.py
+      - src/kinocatch/methods/reference.py
+      - src/kinocatch/methods/registry.py
+      - src/kinocatch/methods/teachers.py
+      - src/kinocatch/notebook.py
+      - src/kinocatch/params/__init__.py
+      - src/kinocatch/params/stages.py
+      - src/kinocatch/params/types.py
+      - src/kinocatch/params/world.py
+      - src/kinocatch/runtime/__init__.py
+      - src/kinocatch/runtime/episodes.py
+      - src/kinocatch/runtime/fanout.py
+      - src/kinocatch/world/__init__.py
+      - src/kinocatch/world/assets.py
+      - src/kinocatch/world/control.py
+      - src/kinocatch/world/env.py
+      - src/kinocatch/world/kinematics.py
+      - src/kinocatch/world/metrics.py
+      - src/kinocatch/world/objects.py
+      - src/kinocatch/world/perception.py
+      - src/kinocatch/world/randomization.py
+      - src/kinocatch/world/reward.py
+      - src/kinocatch/world/scene.py
+      - src/kinocatch/world/scripted.py
+      - src/kinocatch/world/substeps.py
+      - src/kinocatch/world/throws.py
+      - notebooks/07_teacher.ipynb
+      - assets
+      - teachers/direct_35/data/dataset.npz
+      - teachers/direct_55/data/dataset.npz
+      - teachers/direct_75/data/dataset.npz
+      - teachers/direct_final/data/dataset.npz
+      - teachers/residual/data/dataset.npz
+      - teachers/direct_give/data/dataset.npz
+      - teachers/direct_final/test_episodes.csv
+    params:
+      - seed
+      - env
+      - objects
+      - throws
+      - randomization
+      - reward
+      - success
+      - scripted
+      - train
+      - dataset
+      - manifold
+      - control
+      - evaluate.test_seed
+      - evaluate.n_bootstrap
+      - evaluate.bootstrap_seed
+      - evaluate.plan_steps
+      - evaluate.plan_steps_per_method
+      - teachers
+    outs:
+      - teachers/union:
+          cache: false
+          persist: true
+      - notebooks/executed/07_teacher_union.ipynb:
+          cache: false
+          persist: true
+  frontier:
+    cmd: python -m kinocatch.notebook notebooks/08_frontier.ipynb
+    deps:
+      - src/kinocatch/__init__.py
+      - src/kinocatch/artifacts.py
+      - src/kinocatch/evaluation/__init__.py
+      - src/kinocatch/evaluation/frontier.py
+      - src/kinocatch/evaluation/statistics.py
+      - src/kinocatch/io.py
+      - src/kinocatch/learn/__init__.py
+      - src/kinocatch/learn/actions.py
+      - src/kinocatch/learn/envs.py
+      - src/kinocatch/learn/policy.py
+      - src/kinocatch/learn/vec.py
+      - src/kinocatch/methods/__init__.py
+      - src/kinocatch/methods/policy.py
+      - src/kinocatch/methods/teachers.py
+      - src/kinocatch/notebook.py
+      - src/kinocatch/params/__init__.py
+      - src/kinocatch/params/stages.py
+      - src/kinocatch/params/types.py
+      - src/kinocatch/params/world.py
+      - src/kinocatch/report/__init__.py
+      - src/kinocatch/report/frontier.py
+      - src/kinocatch/report/tables.py
+      - src/kinocatch/runtime/__init__.py
+      - src/kinocatch/runtime/fanout.py
+      - src/kinocatch/world/__init__.py
+      - src/kinocatch/world/assets.py
+      - src/kinocatch/world/env.py
+      - src/kinocatch/world/kinematics.py
+      - src/kinocatch/world/metrics.py
+      - src/kinocatch/world/objects.py
+      - src/kinocatch/world/perception.py
+      - src/kinocatch/world/randomization.py
+      - src/kinocatch/world/reward.py
+      - src/kinocatch/world/scene.py
+      - src/kinocatch/world/scripted.py
+      - src/kinocatch/world/substeps.py
+      - src/kinocatch/world/throws.py
+      - notebooks/08_frontier.ipynb
+      - metrics/teacher_policies.json
+      - teachers/direct_35/metrics.json
+      - teachers/direct_55/metrics.json
+      - teachers/direct_75/metrics.json
+      - teachers/direct_final/metrics.json
+      - teachers/residual/metrics.json
+      - teachers/direct_give/metrics.json
+      - teachers/union/metrics.json
+    params:
+      - teachers
+    outs:
+      - notebooks/executed/08_frontier.ipynb:
+          cache: false
+          persist: true
+      - tables/teachers.md:
+          cache: false
+          persist: true
+      - figures/teacher_frontier.png:
+          cache: false
+          persist: true
+      - figures/teacher_frontier.pdf:
+          cache: false
+          persist: true
+    metrics:
+      - metrics/teachers.json:
+          cache: false
+          persist: true
   report:
     cmd: python -m kinocatch.report
     deps:
@@ -684,6 +1014,7 @@ stages:
       - src/kinocatch/report/diagnostics.py
       - src/kinocatch/report/docsync.py
       - src/kinocatch/report/document.py
+      - src/kinocatch/report/frontier.py
       - metrics/env_check.json
       - metrics/train.json
       - metrics/train_residual.json
@@ -691,6 +1022,8 @@ stages:
       - metrics/manifold.json
       - metrics/eval.json
       - metrics/sensitivity.json
+      - metrics/teachers.json
+      - tables/teachers.md
       - benchmarks/results/synthesis.json  # read for the latency claim (written by make bench)
       - studies/results/train_rerun.json  # other train_rl runs, for the policy-margin claim
       - tables/table1.md
@@ -701,6 +1034,15 @@ stages:
       - notebooks/executed/03_fit_manifold.ipynb
       - notebooks/executed/04_evaluate.ipynb
       - notebooks/executed/05_sensitivity.ipynb
+      - notebooks/executed/06_teacher_policies.ipynb
+      - notebooks/executed/07_teacher@direct_35.ipynb
+      - notebooks/executed/07_teacher@direct_55.ipynb
+      - notebooks/executed/07_teacher@direct_75.ipynb
+      - notebooks/executed/07_teacher@direct_final.ipynb
+      - notebooks/executed/07_teacher@residual.ipynb
+      - notebooks/executed/07_teacher@direct_give.ipynb
+      - notebooks/executed/07_teacher_union.ipynb
+      - notebooks/executed/08_frontier.ipynb
     outs:
       - REPORT.md:
           cache: false

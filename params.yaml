@@ -329,3 +329,25 @@ compute:                     # where episodes run (results are the same for any 
                              # RAY_ADDRESS set); 1: in process, Ray never started
   min_episodes: 4            # a call with fewer episodes runs in process
   worker_restarts: 3         # a lost worker is restarted and its chunk rerun (seeded: same rows)
+
+teachers:                    # the teacher frontier: ours distilled from teachers of every quality
+  names: [direct_35, direct_55, direct_75, direct_final, residual, direct_give]
+  union: true               # and ours from the union of their kept catches
+  checkpoints:               # snapshots of the direct run: name -> validation success aimed at
+    direct_35: 0.35
+    direct_55: 0.55          # the paper's teacher caught 54.7 %
+    direct_75: 0.75
+  val_every: 10240           # the direct run trained again, validated every this many steps
+  stop_step: 307200          # ... until here (its validation passes 75 % near 300k steps)
+  give:                      # direct_give: the direct policy trained with the give term in its reward
+    weight: 3.0              # per control step at full give (the success bonus is 20)
+    window_s: 0.15           # paid in the last 0.15 s before contact (the palm needs about 0.1 s)
+    speed_m_s: 1.0           # palm speed along the flight for the full term (the arm caps near 1.1)
+    max_ratio: 0.8           # keep its most successful snapshot among those meeting the object at <= 0.8 of its speed
+    val_every: 51200
+  n_rollouts: 2000           # the same rollout throws for every teacher
+  rollout_seed: 31337        # dataset.seed: the final teacher's rollouts are build_dataset's first
+  n_kept: 500                # the gentlest catches kept per teacher (the same number for every teacher)
+  keep_by: contact_ratio     # gentlest = lowest relative contact speed over incoming speed
+  min_kept: 20               # fewer catches: no manifold and no ours row for that teacher
+  n_test_throws: 300         # paired evaluation on Table I's test throws

@@ -63,3 +63,12 @@ sensitivity:
 compute:
   min_episodes: 12           # build_dataset's 12 rollouts fan out, so the pipeline runs the Ray
                              # path; the smaller calls run in process (no Ray start per stage)
+teachers:
+  val_every: 512
+  stop_step: 1024
+  give:
+    val_every: 512
+  n_rollouts: 12
+  n_kept: 6
+  min_kept: 4
+  n_test_throws: 2

@@ -134,7 +134,8 @@ def write_dvc_deps() -> None:
         if s == "deps:":
             in_deps = True
             out.append(line)
-            cmd = stages.get(stage, {}).get("cmd", "")
+            st = stages.get(stage, {})
+            cmd = st.get("cmd") or st.get("do", {}).get("cmd", "")
             if entry_modules(cmd) is not None:
                 ind = line[: len(line) - len(line.lstrip())] + "  "
                 out += [f"{ind}- {d}\n" for d in stage_deps(cmd)]

@@ -55,6 +55,7 @@ def test_functions_are_short():
 def test_dvc_deps_are_the_files_each_stage_runs():
     stages = yaml.safe_load((ROOT / "dvc.yaml").read_text())["stages"]
     for name, st in stages.items():
+        st = st.get("do", st)  # a foreach stage: its template
         listed = sorted(d for d in st.get("deps", []) if d.startswith("src/kinocatch/"))
         want = stage_deps(st["cmd"])
         assert listed == want, (

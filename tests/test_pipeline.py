@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 import yaml
 
+from kinocatch.notebook import expand_stages
 from kinocatch.params import REPO_ROOT
 
 REQUIRED_METRICS = {  # SPEC 14
@@ -48,6 +49,7 @@ REQUIRED_METRICS = {  # SPEC 14
     ],
     "metrics/eval.json": ["methods"],
     "metrics/sensitivity.json": ["levels", "methods"],
+    "metrics/teachers.json": ["teachers", "paper"],
 }
 EVAL_KEYS = [
     "success_rate",
@@ -57,6 +59,25 @@ EVAL_KEYS = [
     "rel_contact_speed_m_s",
     "plan_latency_ms",
 ]
+TEACHER_KEYS = [
+    "teacher_success",
+    "teacher_success_ci95",
+    "ours_success",
+    "ours_success_ci95",
+    "success_gain_pts",
+    "success_gain_ci95",
+    "teacher_force_n",
+    "ours_force_n",
+    "force_ratio",
+    "force_ratio_ci95",
+    "teacher_rel_contact_ratio",
+    "ours_rel_contact_ratio",
+    "n_rollouts",
+    "n_kept",
+    "train_steps",
+    "wall_s",
+]
+TEACHERS = yaml.safe_load((REPO_ROOT / "params.yaml").read_text())["teachers"]
 IGNORE = shutil.ignore_patterns(
     ".venv",
     ".git",
@@ -100,7 +121,7 @@ def test_dvc_repro_ci_profile(tmp_path):
     assert _run(git + status, work, env) == ""
     ci = work / "runs" / "ci"
 
-    stages = yaml.safe_load((work / "dvc.yaml").read_text())["stages"]
+    stages = expand_stages(yaml.safe_load((work / "dvc.yaml").read_text())["stages"], work)
     for name, st in stages.items():
         for entry in st.get("outs", []) + st.get("metrics", []) + st.get("plots", []):
             path = ci / (next(iter(entry)) if isinstance(entry, dict) else entry)
@@ -132,6 +153,11 @@ def test_dvc_repro_ci_profile(tmp_path):
         assert set(summary["methods"]) == set(sens["methods"])
         for r in summary["methods"].values():
             assert len(r["success_mean"]) == len(r["success_std"]) == len(sens["levels"])
+    frontier = json.loads((ci / "metrics/teachers.json").read_text())["teachers"]
+    assert set(frontier) == {*TEACHERS["names"], "union"}
+    for name, r in frontier.items():
+        for k in TEACHER_KEYS:
+            assert k in r, f"teachers.json {name}: missing {k}"
     report = (ci / "REPORT.md").read_text()
     assert "## The paper's claims" in report and "second sensitivity analysis" in report
     # the command-line entry point on the ci artifacts, with a video

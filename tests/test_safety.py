@@ -17,7 +17,7 @@ import pytest
 
 from kinocatch import cli, io
 from kinocatch.artifacts import ARTIFACTS, check_artifact, check_inputs
-from kinocatch.notebook import OutputGuard, stage_of, stage_outputs
+from kinocatch.notebook import OutputGuard, expand_stages, stage_of, stage_outputs
 from kinocatch.params import REPO_ROOT, artifact_root, policy_params
 
 
@@ -68,7 +68,8 @@ def test_guard_restores_a_killed_runs_copy_first(tmp_path):
 def test_every_stage_output_is_persistent_and_found_by_the_runner():
     import yaml
 
-    stages = yaml.safe_load((REPO_ROOT / "dvc.yaml").read_text())["stages"]
+    stages = expand_stages(yaml.safe_load((REPO_ROOT / "dvc.yaml").read_text())["stages"])
+    assert "teacher@direct_55" in stages  # the foreach over teachers.names, expanded
     for name, st in stages.items():
         for key in ("outs", "metrics", "plots"):
             for entry in st.get(key, []):

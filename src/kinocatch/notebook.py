@@ -69,7 +69,7 @@ def stage_of(
     (``profile`` aside): (name, stage dict)."""
     rel = Path(notebook).as_posix()
     want = {k: v for k, v in (params or {}).items() if k != "profile"}
-    stages = yaml.safe_load(dvc_file.read_text())["stages"]
+    stages = expand_stages(yaml.safe_load(dvc_file.read_text())["stages"], dvc_file.parent)
     for name, st in stages.items():
         words = str(st.get("cmd", "")).split()
         if rel in words:
@@ -77,6 +77,35 @@ def stage_of(
             if dict(zip(given[1::3], given[2::3], strict=True)) == want:
                 return name, st
     raise KeyError(f"no stage of {dvc_file.name} runs {rel} with parameters {want}")
+
+
+def _substitute(node, item: str):
+    if isinstance(node, str):
+        return node.replace("${item}", item)
+    if isinstance(node, list):
+        return [_substitute(x, item) for x in node]
+    if isinstance(node, dict):
+        return {_substitute(k, item): _substitute(v, item) for k, v in node.items()}
+    return node
+
+
+def expand_stages(stages: dict, root: Path = REPO_ROOT) -> dict:
+    """``dvc.yaml``'s stages with each ``foreach`` expanded as DVC does (``name@item``); a
+    ``${dotted.key}`` list is read from ``params.yaml`` beside it."""
+    out = {}
+    for name, st in stages.items():
+        if "foreach" not in st:
+            out[name] = st
+            continue
+        items = st["foreach"]
+        if isinstance(items, str):
+            key = items.strip().removeprefix("${").removesuffix("}")
+            items = yaml.safe_load((root / "params.yaml").read_text())
+            for k in key.split("."):
+                items = items[k]
+        for item in items:
+            out[f"{name}@{item}"] = _substitute(st["do"], str(item))
+    return out
 
 
 def _paths(entries: list) -> list[str]:

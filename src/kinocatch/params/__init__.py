@@ -30,6 +30,8 @@ from kinocatch.params.stages import (
     ManifoldParams,
     OnlineOptParams,
     SensitivityParams,
+    TeacherGiveParams,
+    TeachersParams,
     TrainParams,
 )
 from kinocatch.params.types import NonNegInt, _Strict
@@ -102,6 +104,8 @@ __all__ = [
     "SensitivityParams",
     "ShapeParams",
     "SuccessParams",
+    "TeacherGiveParams",
+    "TeachersParams",
     "ThrowParams",
     "TrainParams",
     "deep_merge",
@@ -129,6 +133,7 @@ class Params(_Strict):
     online_opt: OnlineOptParams
     evaluate: EvaluateParams
     sensitivity: SensitivityParams
+    teachers: TeachersParams
     compute: ComputeParams = ComputeParams()
     # the residual policy (residual_rl, this artifact's extra baseline): train_residual trains
     # it with the train section's settings and these keys changed (action_mode is residual)

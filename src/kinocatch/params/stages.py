@@ -299,3 +299,60 @@ class ComputeParams(_Strict):
     # a worker that dies (killed, its node lost) is restarted and its chunk run again, this
     # many times per worker and per chunk; an exception inside an episode is never retried
     worker_restarts: NonNegInt = 3
+
+
+# --------------------------------------------------------------------------------------------
+# the teacher frontier: teacher_policies, teacher, teacher_union and frontier stages
+# --------------------------------------------------------------------------------------------
+# a teacher is one of: a snapshot of the direct run picked by its validation success
+# (``checkpoints``), the final direct policy, the residual policy, the direct policy trained
+# with the give term, and the union of the others' kept catches
+FIXED_TEACHERS = ("direct_final", "residual", "direct_give")
+UNION_TEACHER = "union"
+
+
+class TeacherGiveParams(_Strict):
+    """The give term of the giving teacher's reward (:mod:`kinocatch.learn.give`)."""
+
+    weight: PosFloat  # per control step at full give
+    window_s: PosFloat  # paid while the object is at most this long from the palm, before contact
+    speed_m_s: PosFloat  # palm speed along the object's flight that earns the full term
+    max_ratio: PosFloat  # the kept snapshot: the most successful among those giving this much
+    val_every: PosInt  # its run is validated (and a snapshot kept) this often
+
+
+class TeachersParams(_Strict):
+    # the policy teachers of the frontier, in order (each an item of the DVC foreach)
+    names: list[str]
+    union: bool  # also distil ours from the union of their kept catches (teacher_union stage)
+    # snapshot teachers: name -> the validation success the picking rule aims at
+    checkpoints: dict[str, Annotated[float, Field(gt=0, lt=1)]]
+    val_every: PosInt  # the direct run is validated (and a snapshot kept) this often ...
+    stop_step: PosInt  # ... until this step
+    give: TeacherGiveParams
+    n_rollouts: PosInt  # the same rollout throws for every teacher
+    rollout_seed: NonNegInt
+    n_kept: PosInt  # catches kept per teacher (the same for all; fewer if it has fewer)
+    keep_by: Literal["contact_ratio", "peak_force"]  # the impact rule: the gentlest n_kept
+    min_kept: Annotated[int, Field(ge=2)]  # fewer catches than this: no manifold, no ours row
+    n_test_throws: PosInt  # the paired evaluation: the first of evaluate.test_seed's throws
+
+    @model_validator(mode="after")
+    def _check(self):
+        clash = sorted(set(self.checkpoints) & (set(FIXED_TEACHERS) | {UNION_TEACHER}))
+        if clash:
+            raise ValueError(f"teachers.checkpoints: {clash} are names of other teachers")
+        known = set(self.checkpoints) | set(FIXED_TEACHERS)
+        unknown = [n for n in self.names if n not in known]
+        if unknown:
+            raise ValueError(
+                f"teachers.names: unknown teacher(s) {unknown}; known: {sorted(known)}"
+            )
+        if len(set(self.names)) != len(self.names):
+            raise ValueError(f"teachers.names: a name is listed twice in {self.names}")
+        return self
+
+    @property
+    def all_names(self) -> list[str]:
+        """Every teacher of the frontier: the policies, then ``union`` if it is on."""
+        return [*self.names, *([UNION_TEACHER] if self.union else [])]

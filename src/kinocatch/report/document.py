@@ -18,6 +18,7 @@ from kinocatch.params import REPO_ROOT, artifact_root, load_params
 from kinocatch.report.claims import artifact_targets, ci, ci_above, paper_claims
 from kinocatch.report.diagnostics import build_diagnostics
 from kinocatch.report.docsync import sync_block, sync_values
+from kinocatch.report.frontier import frontier_section
 
 STAGES = [
     ("env_check", "00_env_check"),
@@ -27,7 +28,9 @@ STAGES = [
     ("fit_manifold", "03_fit_manifold"),
     ("evaluate", "04_evaluate"),
     ("sensitivity", "05_sensitivity"),
+    ("teacher_policies", "06_teacher_policies"),
 ]
+FRONTIER_STAGES = [("teacher_union", "07_teacher_union"), ("frontier", "08_frontier")]
 
 
 def _load_if_present(root: Path, rel: str) -> dict:
@@ -53,8 +56,10 @@ def stage_durations(root: Path, started_after: datetime | None = None) -> dict[s
     """Wall time (s) of each stage's last run, from papermill's record in its executed notebook;
     with ``started_after`` (timezone-aware), only the runs papermill started after it."""
     out = {}
-    for stage, nb in STAGES:
-        p = root / "notebooks" / "executed" / f"{nb}.ipynb"
+    executed = root / "notebooks" / "executed"
+    items = sorted(p.stem.split("_", 1)[1] for p in executed.glob("07_teacher@*.ipynb"))
+    for stage, nb in [*STAGES, *((s, f"07_{s}") for s in items), *FRONTIER_STAGES]:
+        p = executed / f"{nb}.ipynb"
         if not p.is_file():  # never run, or running (dvc removed its outputs)
             continue
         meta = json.loads(p.read_text()).get("metadata", {}).get("papermill", {})
@@ -91,6 +96,11 @@ def build_report(root: Path = REPO_ROOT) -> str:
         "",
     ]
     lines += _tables_section(root, claims, targets)
+    table = root / "tables" / "teachers.md"
+    lines += frontier_section(
+        _load_if_present(root, "metrics/teachers.json"),
+        table.read_text() if table.is_file() else "",
+    )
     lines += _additions_section(ev, sens, syn)
     lines += _pipeline_section(root, m)
     lines += _figures_section(root)
