@@ -1,3 +1,6 @@
+import difflib
+import re
+
 import pytest
 import yaml
 
@@ -80,3 +83,82 @@ def test_profile_overriding_unknown_key_fails(tmp_path):
     (tmp_path / "profiles" / "bad.yaml").write_text(yaml.safe_dump({"env": {"warp": 9}}))
     with pytest.raises(ParamsError, match="env.warp"):
         load_params(tmp_path / "params.yaml", profile="bad")
+
+
+# ---- params.yaml as DVC writes it, with the provenance of every entry ------------------------
+PROVENANCE = re.compile(r"#\s*\[(fixed: paper|fixed: robot|choice|tuned: (studies/[\w.]+))\]")
+
+
+def _entries(text: str):
+    """(dotted key, line) of every leaf entry of params.yaml (a scalar, a list, a flow map)."""
+    lines = text.splitlines()
+    stack: list[tuple[int, str]] = []
+    for i, line in enumerate(lines):
+        m = re.match(r"^(\s*)([A-Za-z_0-9]+):(.*)$", line)
+        if not m:
+            continue
+        ind, key, rest = len(m.group(1)), m.group(2), m.group(3)
+        while stack and stack[-1][0] >= ind:
+            stack.pop()
+        nxt = next((x for x in lines[i + 1 :] if x.strip() and not x.lstrip().startswith("#")), "")
+        nxt_ind = len(nxt) - len(nxt.lstrip())
+        is_list = nxt.lstrip().startswith("- ")
+        if rest.split("#")[0].strip() == "" and not is_list and nxt_ind > ind:
+            stack.append((ind, key))
+            continue
+        yield ".".join([k for _, k in stack] + [key]), line
+
+
+def test_every_params_entry_says_where_its_value_comes_from():
+    text = (REPO_ROOT / "params.yaml").read_text()
+    missing, studies = [], set()
+    for key, line in _entries(text):
+        if key == "profile":
+            continue
+        m = PROVENANCE.search(line)
+        if m is None:
+            missing.append(key)
+        elif m.group(2):
+            studies.add(m.group(2))
+    assert not missing, f"entries without [fixed: ...], [tuned: ...] or [choice]: {missing}"
+    assert studies and all((REPO_ROOT / s).is_file() for s in studies), studies
+
+
+@pytest.mark.parametrize(
+    "override",
+    [
+        "train.total_timesteps=200000",
+        "teachers.give.weight=4.0",
+        "seed=3",
+        "dataset.filter.max_peak_force_n=50.0",
+        "objects.scales.smaller=0.8",
+    ],
+)
+def test_a_dvc_exp_run_override_changes_one_line(tmp_path, override):
+    """DVC's own writer of ``dvc exp run -S`` (hydra overrides) on a copy of params.yaml."""
+    from dvc.utils.hydra import apply_overrides
+
+    copy = tmp_path / "params.yaml"
+    before = (REPO_ROOT / "params.yaml").read_text()
+    copy.write_text(before)
+    apply_overrides(str(copy), [override])
+    diff = [
+        x
+        for x in difflib.unified_diff(before.splitlines(), copy.read_text().splitlines(), n=0)
+        if x[:1] in "+-" and x[:3] not in ("+++", "---")
+    ]
+    assert len(diff) == 2, diff  # one line out, one line in; comments kept
+    assert PROVENANCE.search(diff[1]) or override.startswith("seed"), diff
+
+
+@pytest.mark.parametrize(
+    "key, value",
+    [
+        ("evaluate.methods", ["ours", "nope"]),
+        ("sensitivity.methods", ["nope"]),
+        ("teachers.names", ["nope"]),
+    ],
+)
+def test_unknown_names_stop_at_load_naming_the_key(key, value):
+    with pytest.raises(ParamsError, match=key.replace(".", r"\.")):
+        load_params(overrides={key: value})

@@ -249,6 +249,13 @@ def test_bad_override_and_failing_stage_keep_every_tracked_file(tmp_path):
     run(git + ["commit", "-qm", "snapshot"])
     r = run(["dvc", "exp", "run", "-S", "train.total_timesteps=-1"])
     assert r.returncode != 0 and "train.total_timesteps" in r.stdout + r.stderr
+    for bad, key in (
+        ("evaluate.methods=[nope]", "evaluate.methods"),
+        ("teachers.names=[direct_final,nope]", "teachers.names"),
+    ):
+        r = run(["dvc", "exp", "run", "-S", bad])  # type-valid, an unknown name
+        assert r.returncode != 0 and key in r.stdout + r.stderr, r.stdout + r.stderr
+        assert run(git + ["diff", "--stat", "params.yaml"]).stdout == ""
     r = run(["dvc", "repro", "env_check", "--force"], {"KINOCATCH_PROFILE": "bogus"})
     assert r.returncode != 0 and "unknown profile" in r.stdout + r.stderr
     status = run(git + ["status", "--porcelain", "--untracked-files=no"]).stdout

@@ -26,8 +26,10 @@ from __future__ import annotations
 
 import os
 import shutil
+import signal
 import sys
 import tempfile
+import uuid
 from pathlib import Path
 
 import yaml
@@ -248,6 +250,81 @@ def _ipc_kernel_manager(folder: Path):
     return IPCKernelManager
 
 
+# --------------------------------------------------------------------------------------------
+# stopping: Ctrl-C, SIGTERM, and the death of the dvc process that started the stage
+# --------------------------------------------------------------------------------------------
+RUN_TAG = "KINOCATCH_RUN"  # in the environment of every process a stage starts
+
+
+def run_processes(tag: str) -> list:
+    """Every process but this one whose environment carries ``RUN_TAG=tag``: the kernel and
+    whatever it started (Ray's raylet, workers and agents, which inherit the environment
+    even after they leave the kernel's process group)."""
+    import psutil
+
+    out = []
+    for p in psutil.process_iter():
+        if p.pid == os.getpid():
+            continue
+        try:
+            if p.environ().get(RUN_TAG) == tag:
+                out.append(p)
+        except (psutil.NoSuchProcess, psutil.AccessDenied, psutil.ZombieProcess):
+            continue
+    return out
+
+
+def reap(tag: str, timeout_s: float = 5.0) -> int:
+    """SIGKILL every process of the run ``tag`` (nothing in them needs saving: the outputs
+    are put back from the runner's copy); returns how many there were."""
+    import psutil
+
+    procs = run_processes(tag)
+    for p in procs:
+        try:
+            p.kill()
+        except psutil.NoSuchProcess:
+            pass
+    psutil.wait_procs(procs, timeout=timeout_s)
+    return len(procs)
+
+
+def _stop_handler(tag: str, stage: str, guard: OutputGuard, tmp: Path):
+    """What SIGINT and SIGTERM do during a stage: kill every process of the run, put the
+    outputs back, remove the partial notebook and exit ``128 + signal`` at once.  All of it
+    happens in the handler: an exception raised from it could be swallowed by the event loop
+    papermill waits in, which would then wait forever on the killed kernel."""
+
+    def handler(signum, frame):
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(sig, signal.SIG_IGN)  # a second Ctrl-C cannot stop the restore
+        reap(tag)
+        guard.restore()
+        tmp.unlink(missing_ok=True)
+        name = signal.Signals(signum).name
+        print(
+            f"kinocatch: stage {stage} stopped by {name}; its outputs are as they were",
+            file=sys.stderr,
+            flush=True,
+        )
+        os._exit(128 + signum)
+
+    return handler
+
+
+def _die_with_parent() -> None:
+    """SIGTERM this process when the one that started it (dvc) dies, even by SIGKILL."""
+    import ctypes
+
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):  # not Linux: Ctrl-C and SIGTERM still stop the run
+        return
+    if os.getppid() == 1:  # the parent died before the call
+        os.kill(os.getpid(), signal.SIGTERM)
+
+
 def _one_line(err: BaseException) -> str:
     ename = getattr(err, "ename", None) or type(err).__name__
     evalue = str(getattr(err, "evalue", None) or err).strip().splitlines()
@@ -276,11 +353,16 @@ def run(notebook: str, extra: list[str]) -> None:
     except (FileNotFoundError, ValueError) as err:
         raise _fail(str(err), 2) from None
     guard = OutputGuard(root, stage_outputs(st), RUNS_DIR / ".backup" / P.profile / stage)
-    guard.keep()
     # named by the stage: one notebook may run as two stages (01 as train_rl and train_residual)
     out = root / "notebooks" / "executed" / f"{src.stem.split('_')[0]}_{stage}.ipynb"
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_name(f".{out.name}.tmp.ipynb")
+    tag = f"{os.getpid()}-{uuid.uuid4().hex[:12]}"
+    os.environ[RUN_TAG] = tag  # the kernel and everything it starts inherit it
+    guard.keep()
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, _stop_handler(tag, stage, guard, tmp))
+    _die_with_parent()
     try:
         with tempfile.TemporaryDirectory(prefix="kinocatch-kernel-") as sock:
             pm.execute_notebook(
@@ -307,6 +389,7 @@ def run(notebook: str, extra: list[str]) -> None:
         ) from None
     finally:
         tmp.unlink(missing_ok=True)
+        reap(tag)  # what the kernel's exit left running (Ray's agents ignore SIGTERM)
 
 
 def main(argv: list[str] | None = None) -> None:

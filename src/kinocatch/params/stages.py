@@ -211,6 +211,16 @@ PLANNING_METHODS = (
     "promp",
     "online_opt",
 )
+# every method a stage may run (kinocatch.methods.registry.METHOD_BUILDERS, a test keeps them
+# equal): the two policies, then the planning methods
+METHOD_NAMES = ("baseline", "residual_rl", *PLANNING_METHODS)
+
+
+def check_methods(key: str, names: list[str]) -> None:
+    """Raise naming ``key`` if ``names`` holds a method that does not exist."""
+    unknown = [n for n in names if n not in METHOD_NAMES]
+    if unknown:
+        raise ValueError(f"{key}: unknown method(s) {unknown}; known: {list(METHOD_NAMES)}")
 
 
 class OnlineOptParams(_Strict):
@@ -257,6 +267,7 @@ class EvaluateParams(_Strict):
 
     @model_validator(mode="after")
     def _check(self):
+        check_methods("evaluate.methods", self.methods)
         unknown = sorted(set(self.plan_steps_per_method) - set(PLANNING_METHODS))
         if unknown:
             raise ValueError(
@@ -285,6 +296,11 @@ class SensitivityParams(_Strict):
     seed: NonNegInt
     pos_max_m: NonNegFloat
     vel_max_m_s: NonNegFloat
+
+    @model_validator(mode="after")
+    def _check(self):
+        check_methods("sensitivity.methods", self.methods)
+        return self
 
 
 # --------------------------------------------------------------------------------------------
