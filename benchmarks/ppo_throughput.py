@@ -1,4 +1,4 @@
-"""Benchmark: PPO training throughput (SPEC 11 goal: >= 1500 env steps/s on 2 cores).
+"""Benchmark: PPO training throughput (goal: >= 1500 env steps/s on 2 cores).
 
     python benchmarks/ppo_throughput.py [--steps N] [--profile paper]
         [--modes joint cartesian residual]

@@ -1,4 +1,4 @@
-"""Benchmark: synthesis latency on one CPU thread (SPEC 11), against kNN lookup and a ProMP mean.
+"""Benchmark: synthesis latency on one CPU thread, against kNN lookup and a ProMP mean.
 
     python benchmarks/synthesis.py [--n 20000]
 

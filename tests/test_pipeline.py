@@ -13,7 +13,7 @@ import yaml
 from kinocatch.notebook import expand_stages
 from kinocatch.params import REPO_ROOT
 
-REQUIRED_METRICS = {  # SPEC 14
+REQUIRED_METRICS = {  # the metrics files' stable keys
     "metrics/env_check.json": [
         "env_vs_raw_throughput_ratio",
         "scripted_success_rate",

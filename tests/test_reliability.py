@@ -1,4 +1,4 @@
-"""SPEC 12: same seed -> same dataset hash and metrics; missing/corrupted artifacts stop clearly."""
+"""Same seed, same dataset hash and metrics; missing or corrupted artifacts stop clearly."""
 
 import json
 

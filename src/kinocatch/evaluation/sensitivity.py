@@ -1,4 +1,4 @@
-"""Sensitivity to errors in the estimated initial object state (SPEC 9).
+"""Sensitivity to errors in the estimated initial object state.
 
 A shared level ``s`` in [0, 1] scales a bounded uniform perturbation
 ``delta = [U(-s p_max, s p_max)^3, U(-s v_max, s v_max)^3]`` of the launch state.  It is injected
@@ -11,7 +11,7 @@ method gets the same perturbations.
 
 Two ways the error can last (both are run by the sensitivity stage):
 
-* ``persistent`` (the SPEC 9 analysis, ``bias_steps=None``): the estimator keeps the wrong launch
+* ``persistent`` (the paper's analysis, ``bias_steps=None``): the estimator keeps the wrong launch
   state for the whole episode, like a calibration error: no later observation corrects it;
 * ``transient`` (``bias_steps=k``): only the first ``k`` + 1 object estimates (the launch
   observation and the next ``k`` control steps, i.e. every estimate the plan-once methods use
@@ -122,7 +122,8 @@ def _cell(df: pd.DataFrame) -> dict:
 
 
 def summarize(df: pd.DataFrame) -> dict:
-    """``levels`` and per method ``success_mean`` / ``success_std`` lists (SPEC 14), one mode."""
+    """``levels`` and per method ``success_mean`` / ``success_std`` lists (the keys of
+    metrics/sensitivity.json), one mode."""
     if "mode" in df and df["mode"].nunique() > 1:
         raise ValueError(f"summarize one mode at a time, got {sorted(df['mode'].unique())}")
     levels = sorted(df["level"].unique().tolist())

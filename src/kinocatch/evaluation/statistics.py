@@ -12,7 +12,7 @@ import warnings
 import numpy as np
 import pandas as pd
 
-# the paper's Table I (peak v is reported in mm/s, see SPEC 3.7)
+# the paper's Table I (peak v is reported in mm/s: the paper's m/s label cannot hold for its values)
 PAPER_TABLE1 = {
     "baseline": {
         "success_rate": 0.547,

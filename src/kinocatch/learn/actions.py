@@ -1,4 +1,4 @@
-"""Action interfaces for the learned policy (SPEC 4), as Gymnasium wrappers over ``CatchEnv``.
+"""Action interfaces for the learned policy, as Gymnasium wrappers over ``CatchEnv``.
 
 ``CatchEnv`` itself takes joint-target increments plus a grasp synergy (``joint`` mode).  Two
 alternatives are compared on a short training budget (docs/design.md):
@@ -23,7 +23,7 @@ alternatives are compared on a short training budget (docs/design.md):
 
 With ``fit_obs`` the direct modes (``joint``, ``cartesian``) see the same launch-fit features
 (:class:`LaunchFitObservation`): a least-squares ballistic fit of the perceived object readings
-is observation (SPEC 4's interception geometry), not a planner; nothing scripted acts.
+is observation (the paper's interception geometry), not a planner; nothing scripted acts.
 
 Whatever the mode, the environment records joint-space ``q`` and ``qdot``.
 """

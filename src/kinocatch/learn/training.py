@@ -1,4 +1,4 @@
-"""PPO training of the catching policy (SPEC 4), read top to bottom.
+"""PPO training of the catching policy, read top to bottom.
 
 1. :func:`make_vec_env` builds ``n_envs`` seeded, randomized catching environments (action mode
    from :mod:`kinocatch.learn.actions`) under a :class:`VecNormalize` (observation and reward).

@@ -1,4 +1,4 @@
-"""The dataset of successful catching trajectories (SPEC 5).
+"""The dataset of successful catching trajectories.
 
 Each successful policy rollout is aligned at its interception instant ``t_c`` (first robot-object
 contact) and resampled to a fixed horizon: ``horizon_pre`` samples over ``[0, t_c]`` (both ends
@@ -169,7 +169,7 @@ def build(
     variants: list[str],
     keep: np.ndarray | None = None,
 ) -> Dataset:
-    """Resample the episodes to keep (SPEC 5): ``keep`` (bool per row), default the successes.
+    """Resample the episodes to keep: ``keep`` (bool per row), default the successes.
 
     The dataset filter (:func:`kinocatch.manifold.impact_filter.impact_filter`) gives
     ``keep``; a row kept must be a success.
@@ -330,7 +330,7 @@ def dataset_card(ds: Dataset, metrics: dict, per_variant: pd.DataFrame) -> str:
         f"- profile: `{metrics['profile']}`; content hash `{metrics['content_hash']}`",
         f"- rollouts of the trained policy: {metrics['n_rollouts']} seeded throws, all variants, "
         "randomization on",
-        f"- raw policy success rate (strict, SPEC 3.7): {metrics['policy_success_rate']:.1%}",
+        f"- raw policy success rate (strict): {metrics['policy_success_rate']:.1%}",
         f"- successful episodes: {metrics['n_success']}; removed by the impact-aware filter: "
         f"{metrics['n_removed_by_filter']} ({_removed_text(metrics)}); kept trajectories: "
         f"{metrics['n_trajectories']}",

@@ -1,4 +1,4 @@
-"""Fitting the conditional autoencoder on the dataset (SPEC 6): train/validation/test split,
+"""Fitting the conditional autoencoder on the dataset: train/validation/test split,
 neighbour pairs for the geometry terms, the training loop, held-out metrics.
 """
 
@@ -149,7 +149,7 @@ def model_config(ds: Dataset, cfg: ManifoldParams, train_idx: np.ndarray, use_ge
 
 
 class Objective:
-    """The loss terms of SPEC 6 on the normalized dataset, and their weighted sum.
+    """The manifold's loss terms on the normalized dataset, and their weighted sum.
 
     ``terms(idx, pair_idx)`` evaluates every term on the samples ``idx`` (the geometry terms on
     the neighbour pairs ``pair_idx``, when given and switched on); ``total`` weights them with

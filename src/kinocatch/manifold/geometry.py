@@ -1,4 +1,4 @@
-"""Pullback-metric geometry of the decoder (SPEC 6): metric, curve lengths, exact geodesics.
+"""Pullback-metric geometry of the decoder: metric, curve lengths, exact geodesics.
 
 All quantities live in the normalized trajectory space with the channel weighting ``W`` of
 :func:`kinocatch.manifold.model.channel_weights` (norms divided by sqrt(D), as in the losses).

@@ -1,4 +1,4 @@
-"""Dataset filtering: keep the successful episodes that are also impact-aware (SPEC 5).
+"""Dataset filtering: keep the successful episodes that are also impact-aware.
 
 The raw policy's successes include hard catches (the palm nearly at rest when it is hit).
 The manifold should learn the soft ones, so before resampling, each successful episode must

@@ -1,4 +1,4 @@
-"""The terms of the manifold's training loss (SPEC 6): weighted reconstruction, smoothness,
+"""The terms of the manifold's training loss: weighted reconstruction, smoothness,
 kinodynamic violations, and the two geometry terms (pullback length of straight latent
 segments against trajectory distance, and the tangent term by forward-mode JVPs).
 """

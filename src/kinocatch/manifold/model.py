@@ -1,4 +1,4 @@
-"""The kinodynamic trajectory manifold: a conditional autoencoder (SPEC 6), in torch.
+"""The kinodynamic trajectory manifold: a conditional autoencoder, in torch.
 
 * Encoder ``z = E(xi, c)``, decoder ``(xi_hat, t_c_hat) = G(z, c)``, condition-to-latent map
   ``z = M(c)``; ``c`` is the initial object state ``x_o0``.

@@ -1,4 +1,4 @@
-"""Online synthesis: initial object state -> timed reference trajectory, in one call (SPEC 6).
+"""Online synthesis: initial object state -> timed reference trajectory, in one call.
 
 :class:`Synthesizer` exports the condition map and decoder of a fitted
 :class:`~kinocatch.manifold.model.ManifoldModel` to a plain numpy forward pass (torch's per-call

@@ -1,4 +1,4 @@
-"""Reference-trajectory baselines fitted on the same dataset as the manifold (SPEC 8).
+"""Reference-trajectory baselines fitted on the same dataset as the manifold.
 
 * :class:`NearestTrajectory`: the stored trajectory whose condition ``x_o0`` is nearest
   (Mahalanobis distance under the training conditions' covariance).

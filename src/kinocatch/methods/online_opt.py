@@ -1,4 +1,4 @@
-"""The online-optimization baseline (SPEC 8, ``online_opt``): a direct-transcription catch planner.
+"""The online-optimization baseline (``online_opt``): a direct-transcription catch planner.
 
 Given the estimated initial object state, the interception instant ``t_c`` is where the ballistic
 path passes closest to a nominal catch point; CasADi + IPOPT then solve for joint positions and

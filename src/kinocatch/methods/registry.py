@@ -1,4 +1,4 @@
-"""Every catching method behind one interface (SPEC 8), for the episode runner.
+"""Every catching method behind one interface, for the episode runner.
 
 A method implements ``make_env(params, randomize, render_mode)``, ``reset(env, obs, info)``
 and ``step(env, obs) -> gymnasium step tuple``.  It sees only what a real system would see:

@@ -1,5 +1,5 @@
-"""The scripted catcher as a catching method: it plans from the true launch state (SPEC 3's
-oracle check of the world, and the residual policy's base)."""
+"""The scripted catcher as a catching method: it plans from the true launch state (the world's
+oracle check, and the residual policy's base)."""
 
 from __future__ import annotations
 

@@ -1,5 +1,5 @@
 """Parameter sections of the later stages: training, dataset, manifold, control, the
-online-optimization baseline, evaluation and sensitivity (SPEC 4-9)."""
+online-optimization baseline, evaluation and sensitivity."""
 
 from __future__ import annotations
 
@@ -19,7 +19,7 @@ from kinocatch.params.types import (
 
 
 # --------------------------------------------------------------------------------------------
-# train_rl and build_dataset stages (SPEC 4, 5)
+# train_rl and build_dataset stages
 # --------------------------------------------------------------------------------------------
 class TrainParams(_Strict):
     action_mode: Literal["joint", "cartesian", "residual"]
@@ -100,7 +100,7 @@ class DatasetParams(_Strict):
 
 
 # --------------------------------------------------------------------------------------------
-# fit_manifold stage and synthesis (SPEC 6)
+# fit_manifold stage and synthesis
 # --------------------------------------------------------------------------------------------
 class ManifoldParams(_Strict):
     latent_dim: Annotated[int, Field(ge=1, le=16)]
@@ -160,7 +160,7 @@ class ManifoldParams(_Strict):
 
 
 # --------------------------------------------------------------------------------------------
-# compliant controller (SPEC 7)
+# compliant controller
 # --------------------------------------------------------------------------------------------
 class ControlParams(_Strict):
     soft_outer_m: PosFloat
@@ -196,7 +196,7 @@ class ControlParams(_Strict):
 
 
 # --------------------------------------------------------------------------------------------
-# evaluate stage (SPEC 8) and the online-optimization baseline
+# evaluate stage and the online-optimization baseline
 # --------------------------------------------------------------------------------------------
 # the methods that plan from a launch-state estimate (kinocatch.methods.reference.ReferenceMethod)
 PLANNING_METHODS = (

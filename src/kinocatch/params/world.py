@@ -1,5 +1,5 @@
 """Parameter sections of the simulated world: env, objects, throws, randomization, reward,
-success rule, scripted base planner and the env_check stage (SPEC 3, 4)."""
+success rule, scripted base planner and the env_check stage (4)."""
 
 from __future__ import annotations
 
@@ -123,7 +123,7 @@ class ThrowParams(_Strict):
 
 
 # --------------------------------------------------------------------------------------------
-# randomization (SPEC 3.6)
+# randomization
 # --------------------------------------------------------------------------------------------
 class ObservationRandomization(_Strict):
     enabled: bool
@@ -174,7 +174,7 @@ class RandomizationParams(_Strict):
 
 
 # --------------------------------------------------------------------------------------------
-# reward (SPEC 4) and success (SPEC 3.7)
+# reward and success
 # --------------------------------------------------------------------------------------------
 class RewardWeights(_Strict):
     dist: float

@@ -18,7 +18,7 @@ from kinocatch.params import REPO_ROOT, artifact_root, load_params
 from kinocatch.report.claims import artifact_targets, ci, ci_above, paper_claims
 from kinocatch.report.diagnostics import build_diagnostics
 from kinocatch.report.docsync import sync_block, sync_values
-from kinocatch.report.frontier import frontier_section
+from kinocatch.report.frontier import FRONTIER_HEADING, frontier_section
 
 STAGES = [
     ("env_check", "00_env_check"),
@@ -292,10 +292,17 @@ def sync_readme_table(readme: str, table: str) -> str:
     return f"{head}{TABLE1_START}\n{table.strip()}\n{TABLE1_END}{tail}"
 
 
-def claims_table(report: str) -> str:
-    """The claims table of a REPORT.md text (for the README)."""
-    block = report.split("## The paper's claims", 1)[1].split("\n## ", 1)[0]
-    return "\n".join(line for line in block.strip().splitlines() if line.startswith("|"))
+def claims_table(report: str, heading: str = "## The paper's claims") -> str:
+    """The first table of a REPORT.md section (for the README)."""
+    block = report.split(heading, 1)[1].split("\n## ", 1)[0]
+    rows, started = [], False
+    for line in block.strip().splitlines():
+        if line.startswith("|"):
+            rows.append(line)
+            started = True
+        elif started:
+            break
+    return "\n".join(rows)
 
 
 def synced_docs(root: Path) -> dict[Path, str]:
@@ -308,7 +315,10 @@ def synced_docs(root: Path) -> dict[Path, str]:
     text = readme.read_text()
     if TABLE1_START in text:  # the README may carry Table I, or only link to it
         text = sync_readme_table(text, (root / "tables" / "table1.md").read_text())
-    text = sync_block(text, "claims", claims_table((root / "REPORT.md").read_text()))
+    report = (root / "REPORT.md").read_text()
+    text = sync_block(text, "claims", claims_table(report))
+    if FRONTIER_HEADING in report and "<!-- frontier:start -->" in text:
+        text = sync_block(text, "frontier", claims_table(report, FRONTIER_HEADING))
     out = {readme: sync_values(text, root)}
     for page in sorted((root / "docs").rglob("*.md")):
         out[page] = sync_values(page.read_text(), root)

@@ -1,4 +1,4 @@
-"""Figures of the evaluate stage: catch-sequence filmstrips and impact profiles (SPEC 8).
+"""Figures of the evaluate stage: catch-sequence filmstrips and impact profiles.
 
 (Apart from :mod:`kinocatch.report.plotting` so that DVC's per-file dependencies keep the earlier
 stages independent of these figures.)

@@ -109,6 +109,7 @@ def teachers_table(metrics: dict):
     return pd.DataFrame(out)
 
 
+FRONTIER_HEADING = "## Where the paper's contrast holds"
 PAPER_REGIME = (0.45, 0.65)  # teacher test success around the paper's 54.7 % teacher
 
 
@@ -199,7 +200,7 @@ def frontier_section(metrics: dict, table_md: str) -> list[str]:
     shown = tuple(n for n in (regime, "direct_final") if n)
     lines = [
         "",
-        "## Where the paper's contrast holds",
+        FRONTIER_HEADING,
         "",
         "The paper's contrast is a student against its own teacher: its manifold, distilled from "
         "a direct policy that caught 54.7 %, beat that policy by +30.4 points at 0.27 x the "

@@ -75,7 +75,8 @@ def run_episodes(
     on_step: Callable[[int, object], None] | None = None,
     workers: int | None = None,
 ):
-    """Run ``method`` on seeded episodes; one row of SPEC 3.7 metrics per episode.
+    """Run ``method`` on seeded episodes; one row of episode metrics per episode
+    (:mod:`kinocatch.world.metrics`).
 
     ``seeds`` fix each episode's throw, variant, mass and randomization draws; ``x0s`` (n, 6)
     and ``variants`` (n names), when given, override the throw and variant of each episode (the

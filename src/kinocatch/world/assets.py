@@ -66,7 +66,7 @@ def build_spec(params: Params, variant: ObjectVariant | None) -> mujoco.MjSpec:
     e = params.env
     spec.modelname = f"kinocatch_{variant.name if variant else 'robot'}"
 
-    # physics options (SPEC 3.4)
+    # physics options
     spec.option.timestep = e.timestep_s
     spec.option.integrator = _INTEGRATORS[e.integrator]
     spec.option.cone = _CONES[e.cone]

@@ -1,4 +1,4 @@
-"""Compliant tracking of a timed reference trajectory (SPEC 7).
+"""Compliant tracking of a timed reference trajectory.
 
 The arm's joint servos are MuJoCo position + velocity actuators with gravity compensation
 (``actuatorgravcomp``), torque-limited by ``actfrcrange``; MuJoCo evaluates

@@ -1,6 +1,6 @@
 """The catching environment: one readable Gymnasium env (id ``kinocatch/Catch-v0``).
 
-An episode starts at launch: a throw (SPEC 3.5) and an object variant are drawn from the episode
+An episode starts at launch: a throw and an object variant are drawn from the episode
 seed, dynamics / observation / control randomization are drawn from it too, and the arm starts at
 the home pose with the hand open.  At 50 Hz the policy commands
 
@@ -16,8 +16,8 @@ Each control step runs 10 physics substeps (+-1 with timing jitter) in one ``muj
 call (:mod:`kinocatch.world.substeps`); the object's contact forces and the palm's motion are
 read from sensors after every substep, so the impact metrics see millisecond-scale peaks.
 The episode ends when the object touches the floor or flies past the robot (terminated) or at
-``max_episode_s`` (truncated); ``info["metrics"]`` then holds the SPEC 3.7 episode metrics and
-``info["is_success"]`` the strict success flag.
+``max_episode_s`` (truncated); ``info["metrics"]`` then holds the episode metrics of
+:mod:`kinocatch.world.metrics` and ``info["is_success"]`` the strict success flag.
 """
 
 from __future__ import annotations
@@ -126,7 +126,8 @@ class CatchEnv(gym.Env):
     ## Episode end
     Terminated when the object touches the floor, flies ``env.far_terminate_m`` behind the
     robot or the simulation goes unstable; truncated after ``env.max_episode_s``.  Success
-    (``info["is_success"]``) needs truncation and the ``success`` criteria of SPEC 3.7.
+    (``info["is_success"]``) needs truncation and the ``success`` criteria of
+    :mod:`kinocatch.world.metrics`.
 
     ## Info
     ``reset``: ``variant`` (object name), ``x0`` (launch state, 6), ``mass`` (kg).  Every
@@ -203,7 +204,7 @@ class CatchEnv(gym.Env):
     def set_estimate_bias(self, delta, steps: int | None = None) -> None:
         """Bias object estimates as if the object had been launched from ``x_o0 + delta``.
 
-        Used by the sensitivity analysis (SPEC 9); see :meth:`Perception.set_bias`.
+        Used by the sensitivity analysis; see :meth:`Perception.set_bias`.
         ``steps=None``: every estimate of every episode carries it (until zeros remove it);
         ``steps=k``: in each episode only the first ``k`` + 1 estimates do (the one returned by
         ``reset`` and those of the first ``k`` steps).  Persists across resets.

@@ -1,4 +1,4 @@
-"""Independent forward kinematics of the xArm7 from its standard DH table (SPEC 3.1).
+"""Independent forward kinematics of the xArm7 from its standard DH table.
 
 Used to check the hand-written MJCF (tests) and by the scripted catcher's bookkeeping; the
 simulation itself uses MuJoCo's kinematics.

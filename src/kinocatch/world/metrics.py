@@ -1,4 +1,4 @@
-"""Success and impact metrics, defined once and used by every method (SPEC 3.7).
+"""Success and impact metrics, defined once and used by every method.
 
 Contact forces are read after *every physics substep*, because the impact peak lasts only a
 few milliseconds: the env reads them from the scene's contact sensors
@@ -137,7 +137,7 @@ def in_hand(dist: float, hand: bool, arm: bool, floor: bool, cfg: SuccessParams)
 
 
 def is_success(rec: dict[str, np.ndarray], cfg: SuccessParams) -> bool:
-    """Strict success at episode end (SPEC 3.7).
+    """Strict success at episode end.
 
     Held at the final substep; relative speed below ``rel_speed_m_s`` over the last ``window_s``;
     never touched the floor.  The arm-link condition is what stops 'pinned against the forearm'
@@ -177,7 +177,7 @@ def pulse_width(t: np.ndarray, force: np.ndarray) -> float:
 
 
 def contact_approach(rec: dict[str, np.ndarray], first_contact_t: float | None) -> dict:
-    """Relative speed of the object to the palm at the substep before first contact (SPEC 3.7).
+    """Relative speed of the object to the palm at the substep before first contact.
 
     ``rel_contact_speed_m_s``: the norm; ``rel_contact_normal_speed_m_s``: its component into
     the palm (along minus the palm normal); ``incoming_speed_m_s``: the object's own speed then.
@@ -206,7 +206,7 @@ def contact_approach(rec: dict[str, np.ndarray], first_contact_t: float | None) 
 def episode_metrics(
     rec: dict[str, np.ndarray], first_contact_t: float | None, cfg: SuccessParams
 ) -> dict:
-    """Per-episode impact metrics (SPEC 3.7) from the substep record."""
+    """Per-episode impact metrics from the substep record."""
     t = rec["t"]
     out = {
         "success": is_success(rec, cfg),

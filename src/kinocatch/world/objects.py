@@ -1,4 +1,4 @@
-"""The ten thrown-object variants: five primitive shapes at two scales (SPEC 3.3)."""
+"""The ten thrown-object variants: five primitive shapes at two scales."""
 
 from __future__ import annotations
 

@@ -1,6 +1,6 @@
 """What the policy and the planners perceive: noisy, delayed object and joint readings
 (:class:`kinocatch.world.randomization.ObservationRandomizer`), an optional launch-state error
-(the sensitivity analysis), and the 50 observation features of the catching env (SPEC 4).
+(the sensitivity analysis), and the 50 observation features of the catching env.
 """
 
 from __future__ import annotations

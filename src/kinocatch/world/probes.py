@@ -1,9 +1,9 @@
 """Contact probes of the hand: the arm holds the palm facing up, an object rests or drops on it.
 
 The hand's contact parameters (``env.contact``) must hold a caught object without letting it
-sink into the palm or fingers (SPEC 3.4: less than 2 mm in a closed hand), and they set the
-first impact's force.  These probes measure both on one object at a time, without a throw:
-the unit tests check the world against SPEC 3.4 with them (a retired study, ``contact_pad``
+sink into the palm or fingers (the world's target: less than 2 mm in a closed hand), and they
+set the first impact's force.  These probes measure both on one object at a time, without a throw:
+the unit tests check the world against that target with them (a retired study, ``contact_pad``
 at the git tag ``lab-notebook-studies``, measured what softer pads would do).
 """
 

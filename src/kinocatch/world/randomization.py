@@ -1,4 +1,4 @@
-"""Domain randomization: observation, dynamics and control pipelines (SPEC 3.6).
+"""Domain randomization: observation, dynamics and control pipelines.
 
 Each pipeline is switchable (``enabled`` in params) and draws its per-episode values from the
 episode's own generator, so the same seed gives the same draws.  Dynamics draws are applied on top

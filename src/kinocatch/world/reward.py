@@ -1,4 +1,4 @@
-"""Three-stage impact-aware reward (SPEC 4): r = R_s1 + R_s2 + R_s3 - R_pen.
+"""Three-stage impact-aware reward: r = R_s1 + R_s2 + R_s3 - R_pen.
 
 Every term is a pure function of a few numbers; :func:`compute_reward` combines them with the
 weights of ``params.reward.weights`` and returns the total and each weighted term, so learning

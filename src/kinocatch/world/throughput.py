@@ -1,4 +1,4 @@
-"""Env overhead benchmark (SPEC 11): env steps/s against raw ``mj_step`` on the same physics.
+"""Env overhead benchmark: env steps/s against raw ``mj_step`` on the same physics.
 
 Used by the env_check stage (``metrics/env_check.json``) and by
 ``benchmarks/env_throughput.py`` (median of several runs plus a profile).

@@ -1,4 +1,4 @@
-"""Throws: sampling initial object states and ballistic prediction (SPEC 3.5).
+"""Throws: sampling initial object states and ballistic prediction.
 
 A throw is sampled as a launch point, a target interception point in the catch zone and a
 flight time T; the launch velocity then follows in closed form,
