@@ -29,6 +29,8 @@ stages:
     deps:
       - src/kinocatch/__init__.py
       - src/kinocatch/artifacts.py
+      - src/kinocatch/control/__init__.py
+      - src/kinocatch/control/interceptor.py
       - src/kinocatch/io.py
       - src/kinocatch/notebook.py
       - src/kinocatch/params/__init__.py
@@ -50,7 +52,6 @@ stages:
       - src/kinocatch/world/randomization.py
       - src/kinocatch/world/reward.py
       - src/kinocatch/world/scene.py
-      - src/kinocatch/world/scripted.py
       - src/kinocatch/world/substeps.py
       - src/kinocatch/world/throughput.py
       - src/kinocatch/world/throws.py
@@ -99,6 +100,8 @@ stages:
     deps:
       - src/kinocatch/__init__.py
       - src/kinocatch/artifacts.py
+      - src/kinocatch/control/__init__.py
+      - src/kinocatch/control/interceptor.py
       - src/kinocatch/evaluation/__init__.py
       - src/kinocatch/evaluation/statistics.py
       - src/kinocatch/io.py
@@ -130,7 +133,6 @@ stages:
       - src/kinocatch/world/randomization.py
       - src/kinocatch/world/reward.py
       - src/kinocatch/world/scene.py
-      - src/kinocatch/world/scripted.py
       - src/kinocatch/world/substeps.py
       - src/kinocatch/world/throws.py
       - notebooks/01_train_rl.ipynb
@@ -182,6 +184,8 @@ stages:
     deps:
       - src/kinocatch/__init__.py
       - src/kinocatch/artifacts.py
+      - src/kinocatch/control/__init__.py
+      - src/kinocatch/control/interceptor.py
       - src/kinocatch/evaluation/__init__.py
       - src/kinocatch/evaluation/statistics.py
       - src/kinocatch/io.py
@@ -213,7 +217,6 @@ stages:
       - src/kinocatch/world/randomization.py
       - src/kinocatch/world/reward.py
       - src/kinocatch/world/scene.py
-      - src/kinocatch/world/scripted.py
       - src/kinocatch/world/substeps.py
       - src/kinocatch/world/throws.py
       - notebooks/01_train_rl.ipynb
@@ -298,6 +301,8 @@ stages:
     deps:
       - src/kinocatch/__init__.py
       - src/kinocatch/artifacts.py
+      - src/kinocatch/control/__init__.py
+      - src/kinocatch/control/interceptor.py
       - src/kinocatch/io.py
       - src/kinocatch/learn/__init__.py
       - src/kinocatch/learn/actions.py
@@ -329,7 +334,6 @@ stages:
       - src/kinocatch/world/randomization.py
       - src/kinocatch/world/reward.py
       - src/kinocatch/world/scene.py
-      - src/kinocatch/world/scripted.py
       - src/kinocatch/world/substeps.py
       - src/kinocatch/world/throws.py
       - notebooks/02_build_dataset.ipynb
@@ -461,6 +465,9 @@ stages:
     deps:
       - src/kinocatch/__init__.py
       - src/kinocatch/artifacts.py
+      - src/kinocatch/control/__init__.py
+      - src/kinocatch/control/impedance.py
+      - src/kinocatch/control/interceptor.py
       - src/kinocatch/evaluation/__init__.py
       - src/kinocatch/evaluation/statistics.py
       - src/kinocatch/io.py
@@ -498,7 +505,6 @@ stages:
       - src/kinocatch/runtime/fanout.py
       - src/kinocatch/world/__init__.py
       - src/kinocatch/world/assets.py
-      - src/kinocatch/world/control.py
       - src/kinocatch/world/env.py
       - src/kinocatch/world/kinematics.py
       - src/kinocatch/world/metrics.py
@@ -507,7 +513,6 @@ stages:
       - src/kinocatch/world/randomization.py
       - src/kinocatch/world/reward.py
       - src/kinocatch/world/scene.py
-      - src/kinocatch/world/scripted.py
       - src/kinocatch/world/substeps.py
       - src/kinocatch/world/throws.py
       - notebooks/04_evaluate.ipynb
@@ -580,6 +585,9 @@ stages:
     deps:
       - src/kinocatch/__init__.py
       - src/kinocatch/artifacts.py
+      - src/kinocatch/control/__init__.py
+      - src/kinocatch/control/impedance.py
+      - src/kinocatch/control/interceptor.py
       - src/kinocatch/evaluation/__init__.py
       - src/kinocatch/evaluation/sensitivity.py
       - src/kinocatch/evaluation/statistics.py
@@ -615,7 +623,6 @@ stages:
       - src/kinocatch/runtime/fanout.py
       - src/kinocatch/world/__init__.py
       - src/kinocatch/world/assets.py
-      - src/kinocatch/world/control.py
       - src/kinocatch/world/env.py
       - src/kinocatch/world/kinematics.py
       - src/kinocatch/world/metrics.py
@@ -624,7 +631,6 @@ stages:
       - src/kinocatch/world/randomization.py
       - src/kinocatch/world/reward.py
       - src/kinocatch/world/scene.py
-      - src/kinocatch/world/scripted.py
       - src/kinocatch/world/substeps.py
       - src/kinocatch/world/throws.py
       - notebooks/05_sensitivity.ipynb
@@ -677,6 +683,8 @@ stages:
     deps:
       - src/kinocatch/__init__.py
       - src/kinocatch/artifacts.py
+      - src/kinocatch/control/__init__.py
+      - src/kinocatch/control/interceptor.py
       - src/kinocatch/io.py
       - src/kinocatch/learn/__init__.py
       - src/kinocatch/learn/actions.py
@@ -709,7 +717,6 @@ stages:
       - src/kinocatch/world/randomization.py
       - src/kinocatch/world/reward.py
       - src/kinocatch/world/scene.py
-      - src/kinocatch/world/scripted.py
       - src/kinocatch/world/substeps.py
       - src/kinocatch/world/throws.py
       - notebooks/06_teacher_policies.ipynb
@@ -758,6 +765,9 @@ stages:
       deps:
         - src/kinocatch/__init__.py
         - src/kinocatch/artifacts.py
+        - src/kinocatch/control/__init__.py
+        - src/kinocatch/control/impedance.py
+        - src/kinocatch/control/interceptor.py
         - src/kinocatch/evaluation/__init__.py
         - src/kinocatch/evaluation/frontier.py
         - src/kinocatch/evaluation/statistics.py
@@ -796,7 +806,6 @@ stages:
         - src/kinocatch/runtime/fanout.py
         - src/kinocatch/world/__init__.py
         - src/kinocatch/world/assets.py
-        - src/kinocatch/world/control.py
         - src/kinocatch/world/env.py
         - src/kinocatch/world/kinematics.py
         - src/kinocatch/world/metrics.py
@@ -805,7 +814,6 @@ stages:
         - src/kinocatch/world/randomization.py
         - src/kinocatch/world/reward.py
         - src/kinocatch/world/scene.py
-        - src/kinocatch/world/scripted.py
         - src/kinocatch/world/substeps.py
         - src/kinocatch/world/throws.py
         - notebooks/07_teacher.ipynb
@@ -846,6 +854,9 @@ stages:
     deps:
       - src/kinocatch/__init__.py
       - src/kinocatch/artifacts.py
+      - src/kinocatch/control/__init__.py
+      - src/kinocatch/control/impedance.py
+      - src/kinocatch/control/interceptor.py
       - src/kinocatch/evaluation/__init__.py
       - src/kinocatch/evaluation/frontier.py
       - src/kinocatch/evaluation/statistics.py
@@ -884,7 +895,6 @@ stages:
       - src/kinocatch/runtime/fanout.py
       - src/kinocatch/world/__init__.py
       - src/kinocatch/world/assets.py
-      - src/kinocatch/world/control.py
       - src/kinocatch/world/env.py
       - src/kinocatch/world/kinematics.py
       - src/kinocatch/world/metrics.py
@@ -893,7 +903,6 @@ stages:
       - src/kinocatch/world/randomization.py
       - src/kinocatch/world/reward.py
       - src/kinocatch/world/scene.py
-      - src/kinocatch/world/scripted.py
       - src/kinocatch/world/substeps.py
       - src/kinocatch/world/throws.py
       - notebooks/07_teacher.ipynb
@@ -936,6 +945,8 @@ stages:
     deps:
       - src/kinocatch/__init__.py
       - src/kinocatch/artifacts.py
+      - src/kinocatch/control/__init__.py
+      - src/kinocatch/control/interceptor.py
       - src/kinocatch/evaluation/__init__.py
       - src/kinocatch/evaluation/frontier.py
       - src/kinocatch/evaluation/statistics.py
@@ -968,7 +979,6 @@ stages:
       - src/kinocatch/world/randomization.py
       - src/kinocatch/world/reward.py
       - src/kinocatch/world/scene.py
-      - src/kinocatch/world/scripted.py
       - src/kinocatch/world/substeps.py
       - src/kinocatch/world/throws.py
       - notebooks/08_frontier.ipynb

@@ -10,7 +10,7 @@ profile: paper
 seed: 0  # [choice]
 
 env:
-  timestep_s: 0.002          # [choice] 2 ms physics step (see README: 1 ms was checked, not needed)
+  timestep_s: 0.002          # [choice] 2 ms physics step (docs/design.md: 1 ms changed nothing measured)
   frame_skip: 10             # [fixed: paper] 50 Hz control
   max_episode_s: 1.6  # [choice]
   integrator: implicitfast  # [choice]
@@ -24,7 +24,7 @@ env:
   drag_buffer_s: 0.15        # [choice] post-contact cushioning window
   far_terminate_m: 0.6       # [choice] object this far behind the base plane -> episode over
   arm:
-    home_q:  # [choice] wrist roll pre-turned towards the catch poses (see README)
+    home_q:  # [choice] the paper's home pose, the wrist roll pre-turned towards the catch poses
     - 0.0
     - -0.247
     - 0.0

@@ -12,10 +12,10 @@ import argparse
 import numpy as np
 from tqdm import tqdm
 
+from kinocatch.control.interceptor import run_scripted_episode
 from kinocatch.io import write_json
 from kinocatch.params import REPO_ROOT, load_params
 from kinocatch.world.env import CatchEnv
-from kinocatch.world.scripted import run_scripted_episode
 
 
 def main() -> None:

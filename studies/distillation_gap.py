@@ -41,13 +41,13 @@ import pandas as pd
 import torch
 from harness import VALIDATION_SEED
 
+from kinocatch.control.impedance import CompliantController
 from kinocatch.manifold import dataset as kd
 from kinocatch.manifold.synthesis import Reference
 from kinocatch.methods.reference import ReferenceMethod
 from kinocatch.methods.registry import build_methods
 from kinocatch.params import REPO_ROOT, load_params
 from kinocatch.runtime.episodes import run_episodes
-from kinocatch.world.control import CompliantController
 from kinocatch.world.env import CatchEnv
 
 LINKS = [

@@ -17,11 +17,11 @@ import harness
 import numpy as np
 from harness import VALIDATION_SEED
 
+from kinocatch.control.impedance import CompliantController
+from kinocatch.control.interceptor import ScriptedCatcher
 from kinocatch.params import load_params
 from kinocatch.runtime.episodes import episode_seeds
-from kinocatch.world.control import CompliantController
 from kinocatch.world.env import CatchEnv
-from kinocatch.world.scripted import ScriptedCatcher
 
 SPEEDS = [0.0, 1.0, 1.5, 1.75, 2.0, 2.5]
 SOFT_SCALES = [0.35, 0.7, 1.0]

@@ -19,6 +19,7 @@ PKG = ROOT / "src" / "kinocatch"
 LAYERS = [
     {"kinocatch", "kinocatch.io", "kinocatch.params", "kinocatch.artifacts"},
     {"kinocatch.world"},
+    {"kinocatch.control"},
     {"kinocatch.runtime"},
     {"kinocatch.learn"},
     {"kinocatch.manifold"},

@@ -3,10 +3,10 @@ import json
 import numpy as np
 import pytest
 
+from kinocatch.control.impedance import CompliantController
+from kinocatch.control.interceptor import hermite, run_scripted_episode, saturated_dls
 from kinocatch.params import REPO_ROOT, load_params
-from kinocatch.world.control import CompliantController
 from kinocatch.world.env import CatchEnv
-from kinocatch.world.scripted import hermite, run_scripted_episode, saturated_dls
 from kinocatch.world.throws import Throw
 
 # a throw that lands far in front of the robot: nothing touches the arm for the first 0.5 s
@@ -161,7 +161,7 @@ def test_scripted_catcher_gives_at_contact(params):
 def test_scripted_reference_reaches_the_give_velocity_before_t_c(params):
     """From give_lead_s before t_c the reference moves at the give's joint velocity through
     the catch pose; the whole reference is read servo_lead_s ahead of the control clock."""
-    from kinocatch.world.scripted import ScriptedCatcher
+    from kinocatch.control.interceptor import ScriptedCatcher
 
     env = CatchEnv(params, variants=["sphere_larger"], randomize=False)
     _, info = env.reset(seed=3)

@@ -4,8 +4,8 @@ import pytest
 from gymnasium.utils.env_checker import check_env as gym_check_env
 
 import kinocatch
+from kinocatch.control.interceptor import run_scripted_episode
 from kinocatch.world.env import ACT_DIM, OBS_DIM, CatchEnv
-from kinocatch.world.scripted import run_scripted_episode
 from kinocatch.world.throws import ClosestApproach, closest_approach
 
 

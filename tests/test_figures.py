@@ -96,7 +96,7 @@ def test_object_variant_titles_do_not_overlap(params):
 
 
 def test_scripted_episode_films_only_the_steps_asked_for(params):
-    from kinocatch.world.scripted import run_scripted_episode
+    from kinocatch.control.interceptor import run_scripted_episode
 
     env = CatchEnv(
         params, variants=["sphere_larger"], render_mode="rgb_array", render_size=(32, 24)

@@ -6,7 +6,7 @@ alternatives are compared on a short training budget (docs/design.md):
 * ``cartesian``: ``action[:6]`` is a palm twist (linear m/s, angular rad/s, scaled from
   [-1, 1]) mapped to joint velocities by damped least squares on MuJoCo's site Jacobian;
   ``action[6]`` is the grasp synergy.
-* ``residual``: a scripted interceptor (:mod:`kinocatch.world.scripted`) planned from a
+* ``residual``: a scripted interceptor (:mod:`kinocatch.control.interceptor`) planned from a
   least-squares ballistic fit of the *observed* object states so far gives a base joint target
   and synergy;
   the policy adds a bounded correction to the joint targets (seven entries times
@@ -163,7 +163,7 @@ class ResidualScripted(gym.Wrapper):
         fit_obs: bool = False,
     ):
         super().__init__(env)
-        from kinocatch.world.scripted import ScriptedCatcher  # noqa: PLC0415 (scripted imports env)
+        from kinocatch.control.interceptor import ScriptedCatcher  # noqa: PLC0415 (scripted imports env)
 
         self.catcher = ScriptedCatcher(cfg)
         self.scale = residual_scale_rad

@@ -3,7 +3,7 @@ at an interception time, given the dataset's mean palm offset from the object in
 
 Shared by the latent search (:meth:`kinocatch.manifold.synthesis.Synthesizer.refine`), the
 interception correction and the dataset's offset itself
-(:func:`kinocatch.methods.registry.palm_object_offset`).  The batched and the single-state forms
+(:func:`kinocatch.methods.reference.palm_object_offset`).  The batched and the single-state forms
 do the same arithmetic row for row, so they give the same bits.
 """
 
@@ -32,7 +32,7 @@ def interception_target(x0: np.ndarray, t_c: float, g, offset: np.ndarray) -> np
     """Palm target at ``t_c``: the ballistic object position plus ``offset`` in its velocity frame.
 
     ``offset`` is the dataset's mean palm-object offset at t_c in the frame of
-    :func:`velocity_frame` (:func:`kinocatch.methods.registry.palm_object_offset`).
+    :func:`velocity_frame` (:func:`kinocatch.methods.reference.palm_object_offset`).
     """
     pos, vel = ballistic_states(x0, np.array([t_c]), g)
     return pos[0] + velocity_frame(vel[0]) @ offset

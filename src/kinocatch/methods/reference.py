@@ -9,6 +9,7 @@ import time
 import numpy as np
 import torch
 
+from kinocatch.control.impedance import CompliantController
 from kinocatch.manifold.correction import InterceptionCorrection
 from kinocatch.manifold.dataset import Dataset
 from kinocatch.manifold.fk_torch import ArmFK
@@ -18,7 +19,6 @@ from kinocatch.methods.online_opt import OnlineOptPlanner
 from kinocatch.params import Params
 from kinocatch.params.stages import is_schedule
 from kinocatch.runtime.fanout import Recipe
-from kinocatch.world.control import CompliantController
 from kinocatch.world.env import CatchEnv
 from kinocatch.world.throws import LaunchFit, ballistic_state
 

@@ -5,10 +5,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from kinocatch.control.interceptor import ScriptedCatcher
 from kinocatch.params import Params
 from kinocatch.runtime.fanout import Recipe
 from kinocatch.world.env import CatchEnv
-from kinocatch.world.scripted import ScriptedCatcher
 
 
 class ScriptedMethod:

@@ -1,5 +1,5 @@
 """Table I and the per-variant table as text: markdown, CSV-ready frames and LaTeX, from the
-statistics of :mod:`kinocatch.runtime.episodes.statistics`.
+statistics of :mod:`kinocatch.evaluation.statistics`.
 """
 
 from __future__ import annotations

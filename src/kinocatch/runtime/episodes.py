@@ -11,6 +11,7 @@ import numpy as np
 import pandas as pd
 from tqdm.auto import tqdm
 
+from kinocatch.control.interceptor import run_scripted_episode
 from kinocatch.params import Params
 from kinocatch.runtime.fanout import (
     chunk_size,
@@ -19,7 +20,6 @@ from kinocatch.runtime.fanout import (
     single_threaded,
 )
 from kinocatch.world.env import CatchEnv
-from kinocatch.world.scripted import run_scripted_episode
 from kinocatch.world.throws import sample_throws
 
 

@@ -1,3 +1,2 @@
-"""The simulated world: robot and hand model, objects, throws, randomization, the catching
-env with its reward and metrics, kinematics, the compliant controller and the scripted base
-planner."""
+"""The simulated world: robot and hand model, objects, throws, randomization, perception, the
+catching env with its reward and metrics, kinematics and contact probes."""

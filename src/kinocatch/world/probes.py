@@ -4,7 +4,7 @@ The hand's contact parameters (``env.contact``) must hold a caught object withou
 sink into the palm or fingers (the world's target: less than 2 mm in a closed hand), and they
 set the first impact's force.  These probes measure both on one object at a time, without a throw:
 the unit tests check the world against that target with them (a retired study, ``contact_pad``
-at the git tag ``lab-notebook-studies``, measured what softer pads would do).
+at commit ``4a67338c0a`` of the history, measured what softer pads would do).
 """
 
 from __future__ import annotations
