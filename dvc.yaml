@@ -29,32 +29,13 @@ stages:
     deps:
       - src/kinocatch/__init__.py
       - src/kinocatch/artifacts.py
-      - src/kinocatch/control/__init__.py
-      - src/kinocatch/control/interceptor.py
+      - src/kinocatch/control
       - src/kinocatch/io.py
       - src/kinocatch/notebook.py
-      - src/kinocatch/params/__init__.py
-      - src/kinocatch/params/stages.py
-      - src/kinocatch/params/types.py
-      - src/kinocatch/params/world.py
-      - src/kinocatch/report/__init__.py
-      - src/kinocatch/report/plotting.py
-      - src/kinocatch/runtime/__init__.py
-      - src/kinocatch/runtime/episodes.py
-      - src/kinocatch/runtime/fanout.py
-      - src/kinocatch/world/__init__.py
-      - src/kinocatch/world/assets.py
-      - src/kinocatch/world/env.py
-      - src/kinocatch/world/kinematics.py
-      - src/kinocatch/world/metrics.py
-      - src/kinocatch/world/objects.py
-      - src/kinocatch/world/perception.py
-      - src/kinocatch/world/randomization.py
-      - src/kinocatch/world/reward.py
-      - src/kinocatch/world/scene.py
-      - src/kinocatch/world/substeps.py
-      - src/kinocatch/world/throughput.py
-      - src/kinocatch/world/throws.py
+      - src/kinocatch/params
+      - src/kinocatch/report
+      - src/kinocatch/runtime
+      - src/kinocatch/world
       - notebooks/00_env_check.ipynb
       - assets
     params:
@@ -68,31 +49,15 @@ stages:
       - scripted
       - env_check
     outs:
-      - notebooks/executed/00_env_check.ipynb:
-          cache: false
-          persist: true
-      - figures/object_variants.png:
-          cache: false
-          persist: true
-      - figures/object_variants.pdf:
-          cache: false
-          persist: true
-      - figures/throw_statistics.png:
-          cache: false
-          persist: true
-      - figures/throw_statistics.pdf:
-          cache: false
-          persist: true
-      - figures/scripted_catch.png:
-          cache: false
-          persist: true
-      - figures/scripted_catch.pdf:
-          cache: false
-          persist: true
+      - notebooks/executed/00_env_check.ipynb: {cache: false, persist: true}
+      - figures/object_variants.png: {cache: false, persist: true}
+      - figures/object_variants.pdf: {cache: false, persist: true}
+      - figures/throw_statistics.png: {cache: false, persist: true}
+      - figures/throw_statistics.pdf: {cache: false, persist: true}
+      - figures/scripted_catch.png: {cache: false, persist: true}
+      - figures/scripted_catch.pdf: {cache: false, persist: true}
     metrics:
-      - metrics/env_check.json:
-          cache: false
-          persist: true
+      - metrics/env_check.json: {cache: false, persist: true}
   train_rl:
     # checkpoints/train_rl/ (git-ignored) is deliberately not an output: DVC leaves it alone,
     # so an interrupted run resumes from it; a fresh clone does not need it
@@ -100,41 +65,16 @@ stages:
     deps:
       - src/kinocatch/__init__.py
       - src/kinocatch/artifacts.py
-      - src/kinocatch/control/__init__.py
-      - src/kinocatch/control/interceptor.py
-      - src/kinocatch/evaluation/__init__.py
-      - src/kinocatch/evaluation/statistics.py
+      - src/kinocatch/control
+      - src/kinocatch/evaluation
       - src/kinocatch/io.py
-      - src/kinocatch/learn/__init__.py
-      - src/kinocatch/learn/actions.py
-      - src/kinocatch/learn/envs.py
-      - src/kinocatch/learn/policy.py
-      - src/kinocatch/learn/training.py
-      - src/kinocatch/learn/vec.py
-      - src/kinocatch/methods/__init__.py
-      - src/kinocatch/methods/policy.py
+      - src/kinocatch/learn
+      - src/kinocatch/methods
       - src/kinocatch/notebook.py
-      - src/kinocatch/params/__init__.py
-      - src/kinocatch/params/stages.py
-      - src/kinocatch/params/types.py
-      - src/kinocatch/params/world.py
-      - src/kinocatch/report/__init__.py
-      - src/kinocatch/report/plotting.py
-      - src/kinocatch/runtime/__init__.py
-      - src/kinocatch/runtime/episodes.py
-      - src/kinocatch/runtime/fanout.py
-      - src/kinocatch/world/__init__.py
-      - src/kinocatch/world/assets.py
-      - src/kinocatch/world/env.py
-      - src/kinocatch/world/kinematics.py
-      - src/kinocatch/world/metrics.py
-      - src/kinocatch/world/objects.py
-      - src/kinocatch/world/perception.py
-      - src/kinocatch/world/randomization.py
-      - src/kinocatch/world/reward.py
-      - src/kinocatch/world/scene.py
-      - src/kinocatch/world/substeps.py
-      - src/kinocatch/world/throws.py
+      - src/kinocatch/params
+      - src/kinocatch/report
+      - src/kinocatch/runtime
+      - src/kinocatch/world
       - notebooks/01_train_rl.ipynb
       - assets
     params:
@@ -151,32 +91,16 @@ stages:
       - evaluate.n_bootstrap     # the paired margin over the zero-action base
       - evaluate.bootstrap_seed
     outs:
-      - models/direct_policy:
-          cache: false
-          persist: true
-      - notebooks/executed/01_train_rl.ipynb:
-          cache: false
-          persist: true
-      - figures/train_curves.png:
-          cache: false
-          persist: true
-      - figures/train_curves.pdf:
-          cache: false
-          persist: true
-      - results/train_test_episodes.csv:
-          cache: false
-          persist: true
+      - models/direct_policy: {cache: false, persist: true}
+      - notebooks/executed/01_train_rl.ipynb: {cache: false, persist: true}
+      - figures/train_curves.png: {cache: false, persist: true}
+      - figures/train_curves.pdf: {cache: false, persist: true}
+      - results/train_test_episodes.csv: {cache: false, persist: true}
     plots:
-      - plots/train/learning_curve.csv:
-          cache: false
-          persist: true
-      - plots/train/validation.csv:
-          cache: false
-          persist: true
+      - plots/train/learning_curve.csv: {cache: false, persist: true}
+      - plots/train/validation.csv: {cache: false, persist: true}
     metrics:
-      - metrics/train.json:
-          cache: false
-          persist: true
+      - metrics/train.json: {cache: false, persist: true}
   train_residual:
     # residual_rl, this artifact's extra baseline (not the paper's): the same notebook, the
     # train section with train_residual's keys over it; checkpoints/train_residual/ as above
@@ -184,41 +108,16 @@ stages:
     deps:
       - src/kinocatch/__init__.py
       - src/kinocatch/artifacts.py
-      - src/kinocatch/control/__init__.py
-      - src/kinocatch/control/interceptor.py
-      - src/kinocatch/evaluation/__init__.py
-      - src/kinocatch/evaluation/statistics.py
+      - src/kinocatch/control
+      - src/kinocatch/evaluation
       - src/kinocatch/io.py
-      - src/kinocatch/learn/__init__.py
-      - src/kinocatch/learn/actions.py
-      - src/kinocatch/learn/envs.py
-      - src/kinocatch/learn/policy.py
-      - src/kinocatch/learn/training.py
-      - src/kinocatch/learn/vec.py
-      - src/kinocatch/methods/__init__.py
-      - src/kinocatch/methods/policy.py
+      - src/kinocatch/learn
+      - src/kinocatch/methods
       - src/kinocatch/notebook.py
-      - src/kinocatch/params/__init__.py
-      - src/kinocatch/params/stages.py
-      - src/kinocatch/params/types.py
-      - src/kinocatch/params/world.py
-      - src/kinocatch/report/__init__.py
-      - src/kinocatch/report/plotting.py
-      - src/kinocatch/runtime/__init__.py
-      - src/kinocatch/runtime/episodes.py
-      - src/kinocatch/runtime/fanout.py
-      - src/kinocatch/world/__init__.py
-      - src/kinocatch/world/assets.py
-      - src/kinocatch/world/env.py
-      - src/kinocatch/world/kinematics.py
-      - src/kinocatch/world/metrics.py
-      - src/kinocatch/world/objects.py
-      - src/kinocatch/world/perception.py
-      - src/kinocatch/world/randomization.py
-      - src/kinocatch/world/reward.py
-      - src/kinocatch/world/scene.py
-      - src/kinocatch/world/substeps.py
-      - src/kinocatch/world/throws.py
+      - src/kinocatch/params
+      - src/kinocatch/report
+      - src/kinocatch/runtime
+      - src/kinocatch/world
       - notebooks/01_train_rl.ipynb
       - assets
     params:
@@ -270,72 +169,31 @@ stages:
       - evaluate.n_bootstrap     # the paired margin over the zero-action base
       - evaluate.bootstrap_seed
     outs:
-      - models/residual_policy:
-          cache: false
-          persist: true
-      - notebooks/executed/01_train_residual.ipynb:
-          cache: false
-          persist: true
-      - figures/train_curves_residual.png:
-          cache: false
-          persist: true
-      - figures/train_curves_residual.pdf:
-          cache: false
-          persist: true
-      - results/train_residual_test_episodes.csv:
-          cache: false
-          persist: true
+      - models/residual_policy: {cache: false, persist: true}
+      - notebooks/executed/01_train_residual.ipynb: {cache: false, persist: true}
+      - figures/train_curves_residual.png: {cache: false, persist: true}
+      - figures/train_curves_residual.pdf: {cache: false, persist: true}
+      - results/train_residual_test_episodes.csv: {cache: false, persist: true}
     plots:
-      - plots/train_residual/learning_curve.csv:
-          cache: false
-          persist: true
-      - plots/train_residual/validation.csv:
-          cache: false
-          persist: true
+      - plots/train_residual/learning_curve.csv: {cache: false, persist: true}
+      - plots/train_residual/validation.csv: {cache: false, persist: true}
     metrics:
-      - metrics/train_residual.json:
-          cache: false
-          persist: true
+      - metrics/train_residual.json: {cache: false, persist: true}
   build_dataset:
     cmd: python -m kinocatch.notebook notebooks/02_build_dataset.ipynb
     deps:
       - src/kinocatch/__init__.py
       - src/kinocatch/artifacts.py
-      - src/kinocatch/control/__init__.py
-      - src/kinocatch/control/interceptor.py
+      - src/kinocatch/control
       - src/kinocatch/io.py
-      - src/kinocatch/learn/__init__.py
-      - src/kinocatch/learn/actions.py
-      - src/kinocatch/learn/envs.py
-      - src/kinocatch/learn/policy.py
-      - src/kinocatch/learn/vec.py
-      - src/kinocatch/manifold/__init__.py
-      - src/kinocatch/manifold/dataset.py
-      - src/kinocatch/manifold/impact_filter.py
-      - src/kinocatch/methods/__init__.py
-      - src/kinocatch/methods/policy.py
+      - src/kinocatch/learn
+      - src/kinocatch/manifold
+      - src/kinocatch/methods
       - src/kinocatch/notebook.py
-      - src/kinocatch/params/__init__.py
-      - src/kinocatch/params/stages.py
-      - src/kinocatch/params/types.py
-      - src/kinocatch/params/world.py
-      - src/kinocatch/report/__init__.py
-      - src/kinocatch/report/plotting.py
-      - src/kinocatch/runtime/__init__.py
-      - src/kinocatch/runtime/episodes.py
-      - src/kinocatch/runtime/fanout.py
-      - src/kinocatch/world/__init__.py
-      - src/kinocatch/world/assets.py
-      - src/kinocatch/world/env.py
-      - src/kinocatch/world/kinematics.py
-      - src/kinocatch/world/metrics.py
-      - src/kinocatch/world/objects.py
-      - src/kinocatch/world/perception.py
-      - src/kinocatch/world/randomization.py
-      - src/kinocatch/world/reward.py
-      - src/kinocatch/world/scene.py
-      - src/kinocatch/world/substeps.py
-      - src/kinocatch/world/throws.py
+      - src/kinocatch/params
+      - src/kinocatch/report
+      - src/kinocatch/runtime
+      - src/kinocatch/world
       - notebooks/02_build_dataset.ipynb
       - assets
       - models/${dataset.teacher}_policy  # only the teacher's policy is read
@@ -352,65 +210,27 @@ stages:
       - train_residual
       - dataset
     outs:
-      - data/dataset.npz:
-          cache: false
-          persist: true
-      - data/dataset_card.md:
-          cache: false
-          persist: true
-      - notebooks/executed/02_build_dataset.ipynb:
-          cache: false
-          persist: true
-      - figures/dataset_coverage.png:
-          cache: false
-          persist: true
-      - figures/dataset_coverage.pdf:
-          cache: false
-          persist: true
-      - figures/dataset_filter.png:
-          cache: false
-          persist: true
-      - figures/dataset_filter.pdf:
-          cache: false
-          persist: true
+      - data/dataset.npz: {cache: false, persist: true}
+      - data/dataset_card.md: {cache: false, persist: true}
+      - notebooks/executed/02_build_dataset.ipynb: {cache: false, persist: true}
+      - figures/dataset_coverage.png: {cache: false, persist: true}
+      - figures/dataset_coverage.pdf: {cache: false, persist: true}
+      - figures/dataset_filter.png: {cache: false, persist: true}
+      - figures/dataset_filter.pdf: {cache: false, persist: true}
     metrics:
-      - metrics/dataset.json:
-          cache: false
-          persist: true
+      - metrics/dataset.json: {cache: false, persist: true}
   fit_manifold:
     cmd: python -m kinocatch.notebook notebooks/03_fit_manifold.ipynb
     deps:
       - src/kinocatch/__init__.py
       - src/kinocatch/artifacts.py
       - src/kinocatch/io.py
-      - src/kinocatch/manifold/__init__.py
-      - src/kinocatch/manifold/dataset.py
-      - src/kinocatch/manifold/fit.py
-      - src/kinocatch/manifold/fk_torch.py
-      - src/kinocatch/manifold/geometry.py
-      - src/kinocatch/manifold/limits.py
-      - src/kinocatch/manifold/losses.py
-      - src/kinocatch/manifold/model.py
+      - src/kinocatch/manifold
       - src/kinocatch/notebook.py
-      - src/kinocatch/params/__init__.py
-      - src/kinocatch/params/stages.py
-      - src/kinocatch/params/types.py
-      - src/kinocatch/params/world.py
-      - src/kinocatch/report/__init__.py
-      - src/kinocatch/report/manifold_plots.py
-      - src/kinocatch/runtime/__init__.py
-      - src/kinocatch/runtime/fanout.py
-      - src/kinocatch/world/__init__.py
-      - src/kinocatch/world/assets.py
-      - src/kinocatch/world/env.py
-      - src/kinocatch/world/metrics.py
-      - src/kinocatch/world/objects.py
-      - src/kinocatch/world/perception.py
-      - src/kinocatch/world/randomization.py
-      - src/kinocatch/world/reward.py
-      - src/kinocatch/world/scene.py
-      - src/kinocatch/world/substeps.py
-      - src/kinocatch/world/throws.py
+      - src/kinocatch/params
+      - src/kinocatch/report
+      - src/kinocatch/runtime
+      - src/kinocatch/world
       - notebooks/03_fit_manifold.ipynb
       - data/dataset.npz
     params:
@@ -420,101 +240,36 @@ stages:
       - dataset
       - manifold
     outs:
-      - models/manifold:
-          cache: false
-          persist: true
-      - notebooks/executed/03_fit_manifold.ipynb:
-          cache: false
-          persist: true
-      - figures/manifold_training.png:
-          cache: false
-          persist: true
-      - figures/manifold_training.pdf:
-          cache: false
-          persist: true
-      - figures/manifold_latent.png:
-          cache: false
-          persist: true
-      - figures/manifold_latent.pdf:
-          cache: false
-          persist: true
-      - figures/manifold_reconstructions.png:
-          cache: false
-          persist: true
-      - figures/manifold_reconstructions.pdf:
-          cache: false
-          persist: true
-      - figures/manifold_interpolation.png:
-          cache: false
-          persist: true
-      - figures/manifold_interpolation.pdf:
-          cache: false
-          persist: true
+      - models/manifold: {cache: false, persist: true}
+      - notebooks/executed/03_fit_manifold.ipynb: {cache: false, persist: true}
+      - figures/manifold_training.png: {cache: false, persist: true}
+      - figures/manifold_training.pdf: {cache: false, persist: true}
+      - figures/manifold_latent.png: {cache: false, persist: true}
+      - figures/manifold_latent.pdf: {cache: false, persist: true}
+      - figures/manifold_reconstructions.png: {cache: false, persist: true}
+      - figures/manifold_reconstructions.pdf: {cache: false, persist: true}
+      - figures/manifold_interpolation.png: {cache: false, persist: true}
+      - figures/manifold_interpolation.pdf: {cache: false, persist: true}
     plots:
-      - plots/manifold/history.csv:
-          cache: false
-          persist: true
-          x: epoch
-          y: val_gen
+      - plots/manifold/history.csv: {cache: false, persist: true, x: epoch, y: val_gen}
     metrics:
-      - metrics/manifold.json:
-          cache: false
-          persist: true
+      - metrics/manifold.json: {cache: false, persist: true}
   evaluate:
     cmd: python -m kinocatch.notebook notebooks/04_evaluate.ipynb
     deps:
       - src/kinocatch/__init__.py
       - src/kinocatch/artifacts.py
-      - src/kinocatch/control/__init__.py
-      - src/kinocatch/control/impedance.py
-      - src/kinocatch/control/interceptor.py
-      - src/kinocatch/evaluation/__init__.py
-      - src/kinocatch/evaluation/statistics.py
+      - src/kinocatch/control
+      - src/kinocatch/evaluation
       - src/kinocatch/io.py
-      - src/kinocatch/learn/__init__.py
-      - src/kinocatch/learn/actions.py
-      - src/kinocatch/learn/envs.py
-      - src/kinocatch/learn/policy.py
-      - src/kinocatch/learn/vec.py
-      - src/kinocatch/manifold/__init__.py
-      - src/kinocatch/manifold/correction.py
-      - src/kinocatch/manifold/dataset.py
-      - src/kinocatch/manifold/fit.py
-      - src/kinocatch/manifold/fk_torch.py
-      - src/kinocatch/manifold/interception.py
-      - src/kinocatch/manifold/limits.py
-      - src/kinocatch/manifold/losses.py
-      - src/kinocatch/manifold/model.py
-      - src/kinocatch/manifold/synthesis.py
-      - src/kinocatch/methods/__init__.py
-      - src/kinocatch/methods/baselines.py
-      - src/kinocatch/methods/online_opt.py
-      - src/kinocatch/methods/policy.py
-      - src/kinocatch/methods/reference.py
-      - src/kinocatch/methods/registry.py
+      - src/kinocatch/learn
+      - src/kinocatch/manifold
+      - src/kinocatch/methods
       - src/kinocatch/notebook.py
-      - src/kinocatch/params/__init__.py
-      - src/kinocatch/params/stages.py
-      - src/kinocatch/params/types.py
-      - src/kinocatch/params/world.py
-      - src/kinocatch/report/__init__.py
-      - src/kinocatch/report/eval_plots.py
-      - src/kinocatch/report/tables.py
-      - src/kinocatch/runtime/__init__.py
-      - src/kinocatch/runtime/episodes.py
-      - src/kinocatch/runtime/fanout.py
-      - src/kinocatch/world/__init__.py
-      - src/kinocatch/world/assets.py
-      - src/kinocatch/world/env.py
-      - src/kinocatch/world/kinematics.py
-      - src/kinocatch/world/metrics.py
-      - src/kinocatch/world/objects.py
-      - src/kinocatch/world/perception.py
-      - src/kinocatch/world/randomization.py
-      - src/kinocatch/world/reward.py
-      - src/kinocatch/world/scene.py
-      - src/kinocatch/world/substeps.py
-      - src/kinocatch/world/throws.py
+      - src/kinocatch/params
+      - src/kinocatch/report
+      - src/kinocatch/runtime
+      - src/kinocatch/world
       - notebooks/04_evaluate.ipynb
       - models/direct_policy
       - models/residual_policy
@@ -537,102 +292,36 @@ stages:
       - online_opt
       - evaluate
     outs:
-      - notebooks/executed/04_evaluate.ipynb:
-          cache: false
-          persist: true
-      - results/eval_episodes.csv:
-          cache: false
-          persist: true
-      - tables/table1.md:
-          cache: false
-          persist: true
-      - tables/table1.csv:
-          cache: false
-          persist: true
-      - tables/table1.tex:
-          cache: false
-          persist: true
-      - tables/per_variant.md:
-          cache: false
-          persist: true
-      - tables/per_variant.csv:
-          cache: false
-          persist: true
-      - figures/impact_profiles.png:
-          cache: false
-          persist: true
-      - figures/catch_baseline.gif:
-          cache: false
-          persist: true
-      - figures/catch_ours.gif:
-          cache: false
-          persist: true
-      - figures/impact_profiles.pdf:
-          cache: false
-          persist: true
-      - figures/catch_sequences.png:
-          cache: false
-          persist: true
-      - figures/catch_sequences.pdf:
-          cache: false
-          persist: true
+      - notebooks/executed/04_evaluate.ipynb: {cache: false, persist: true}
+      - results/eval_episodes.csv: {cache: false, persist: true}
+      - tables/table1.md: {cache: false, persist: true}
+      - tables/table1.csv: {cache: false, persist: true}
+      - tables/table1.tex: {cache: false, persist: true}
+      - tables/per_variant.md: {cache: false, persist: true}
+      - tables/per_variant.csv: {cache: false, persist: true}
+      - figures/impact_profiles.png: {cache: false, persist: true}
+      - figures/catch_baseline.gif: {cache: false, persist: true}
+      - figures/catch_ours.gif: {cache: false, persist: true}
+      - figures/impact_profiles.pdf: {cache: false, persist: true}
+      - figures/catch_sequences.png: {cache: false, persist: true}
+      - figures/catch_sequences.pdf: {cache: false, persist: true}
     metrics:
-      - metrics/eval.json:
-          cache: false
-          persist: true
+      - metrics/eval.json: {cache: false, persist: true}
   sensitivity:
     cmd: python -m kinocatch.notebook notebooks/05_sensitivity.ipynb
     deps:
       - src/kinocatch/__init__.py
       - src/kinocatch/artifacts.py
-      - src/kinocatch/control/__init__.py
-      - src/kinocatch/control/impedance.py
-      - src/kinocatch/control/interceptor.py
-      - src/kinocatch/evaluation/__init__.py
-      - src/kinocatch/evaluation/sensitivity.py
-      - src/kinocatch/evaluation/statistics.py
+      - src/kinocatch/control
+      - src/kinocatch/evaluation
       - src/kinocatch/io.py
-      - src/kinocatch/learn/__init__.py
-      - src/kinocatch/learn/actions.py
-      - src/kinocatch/learn/envs.py
-      - src/kinocatch/learn/policy.py
-      - src/kinocatch/learn/vec.py
-      - src/kinocatch/manifold/__init__.py
-      - src/kinocatch/manifold/correction.py
-      - src/kinocatch/manifold/dataset.py
-      - src/kinocatch/manifold/fit.py
-      - src/kinocatch/manifold/fk_torch.py
-      - src/kinocatch/manifold/interception.py
-      - src/kinocatch/manifold/limits.py
-      - src/kinocatch/manifold/losses.py
-      - src/kinocatch/manifold/model.py
-      - src/kinocatch/manifold/synthesis.py
-      - src/kinocatch/methods/__init__.py
-      - src/kinocatch/methods/baselines.py
-      - src/kinocatch/methods/online_opt.py
-      - src/kinocatch/methods/policy.py
-      - src/kinocatch/methods/reference.py
-      - src/kinocatch/methods/registry.py
+      - src/kinocatch/learn
+      - src/kinocatch/manifold
+      - src/kinocatch/methods
       - src/kinocatch/notebook.py
-      - src/kinocatch/params/__init__.py
-      - src/kinocatch/params/stages.py
-      - src/kinocatch/params/types.py
-      - src/kinocatch/params/world.py
-      - src/kinocatch/runtime/__init__.py
-      - src/kinocatch/runtime/episodes.py
-      - src/kinocatch/runtime/fanout.py
-      - src/kinocatch/world/__init__.py
-      - src/kinocatch/world/assets.py
-      - src/kinocatch/world/env.py
-      - src/kinocatch/world/kinematics.py
-      - src/kinocatch/world/metrics.py
-      - src/kinocatch/world/objects.py
-      - src/kinocatch/world/perception.py
-      - src/kinocatch/world/randomization.py
-      - src/kinocatch/world/reward.py
-      - src/kinocatch/world/scene.py
-      - src/kinocatch/world/substeps.py
-      - src/kinocatch/world/throws.py
+      - src/kinocatch/params
+      - src/kinocatch/runtime
+      - src/kinocatch/world
       - notebooks/05_sensitivity.ipynb
       - models/direct_policy
       - models/residual_policy
@@ -659,22 +348,12 @@ stages:
       - online_opt
       - sensitivity
     outs:
-      - notebooks/executed/05_sensitivity.ipynb:
-          cache: false
-          persist: true
-      - results/sensitivity_runs.csv:
-          cache: false
-          persist: true
-      - figures/sensitivity.png:
-          cache: false
-          persist: true
-      - figures/sensitivity.pdf:
-          cache: false
-          persist: true
+      - notebooks/executed/05_sensitivity.ipynb: {cache: false, persist: true}
+      - results/sensitivity_runs.csv: {cache: false, persist: true}
+      - figures/sensitivity.png: {cache: false, persist: true}
+      - figures/sensitivity.pdf: {cache: false, persist: true}
     metrics:
-      - metrics/sensitivity.json:
-          cache: false
-          persist: true
+      - metrics/sensitivity.json: {cache: false, persist: true}
   teacher_policies:
     # the frontier's policy teachers that no other stage makes: snapshots of the direct run
     # (trained again, deterministic) and direct_give; the runs sit in checkpoints/teachers/
@@ -683,42 +362,15 @@ stages:
     deps:
       - src/kinocatch/__init__.py
       - src/kinocatch/artifacts.py
-      - src/kinocatch/control/__init__.py
-      - src/kinocatch/control/interceptor.py
+      - src/kinocatch/control
       - src/kinocatch/io.py
-      - src/kinocatch/learn/__init__.py
-      - src/kinocatch/learn/actions.py
-      - src/kinocatch/learn/envs.py
-      - src/kinocatch/learn/give.py
-      - src/kinocatch/learn/policy.py
-      - src/kinocatch/learn/snapshots.py
-      - src/kinocatch/learn/training.py
-      - src/kinocatch/learn/vec.py
-      - src/kinocatch/methods/__init__.py
-      - src/kinocatch/methods/policy.py
-      - src/kinocatch/methods/teachers.py
+      - src/kinocatch/learn
+      - src/kinocatch/methods
       - src/kinocatch/notebook.py
-      - src/kinocatch/params/__init__.py
-      - src/kinocatch/params/stages.py
-      - src/kinocatch/params/types.py
-      - src/kinocatch/params/world.py
-      - src/kinocatch/report/__init__.py
-      - src/kinocatch/report/frontier.py
-      - src/kinocatch/runtime/__init__.py
-      - src/kinocatch/runtime/episodes.py
-      - src/kinocatch/runtime/fanout.py
-      - src/kinocatch/world/__init__.py
-      - src/kinocatch/world/assets.py
-      - src/kinocatch/world/env.py
-      - src/kinocatch/world/kinematics.py
-      - src/kinocatch/world/metrics.py
-      - src/kinocatch/world/objects.py
-      - src/kinocatch/world/perception.py
-      - src/kinocatch/world/randomization.py
-      - src/kinocatch/world/reward.py
-      - src/kinocatch/world/scene.py
-      - src/kinocatch/world/substeps.py
-      - src/kinocatch/world/throws.py
+      - src/kinocatch/params
+      - src/kinocatch/report
+      - src/kinocatch/runtime
+      - src/kinocatch/world
       - notebooks/06_teacher_policies.ipynb
       - assets
     params:
@@ -737,26 +389,14 @@ stages:
       - teachers.stop_step
       - teachers.give
     outs:
-      - models/teachers:
-          cache: false
-          persist: true
-      - notebooks/executed/06_teacher_policies.ipynb:
-          cache: false
-          persist: true
-      - figures/teacher_validation.png:
-          cache: false
-          persist: true
-      - figures/teacher_validation.pdf:
-          cache: false
-          persist: true
+      - models/teachers: {cache: false, persist: true}
+      - notebooks/executed/06_teacher_policies.ipynb: {cache: false, persist: true}
+      - figures/teacher_validation.png: {cache: false, persist: true}
+      - figures/teacher_validation.pdf: {cache: false, persist: true}
     plots:
-      - plots/teachers:
-          cache: false
-          persist: true
+      - plots/teachers: {cache: false, persist: true}
     metrics:
-      - metrics/teacher_policies.json:
-          cache: false
-          persist: true
+      - metrics/teacher_policies.json: {cache: false, persist: true}
   teacher:
     # one teacher of the frontier: its rollouts, kept catches, manifold and paired test rows
     foreach: ${teachers.names}
@@ -765,57 +405,16 @@ stages:
       deps:
         - src/kinocatch/__init__.py
         - src/kinocatch/artifacts.py
-        - src/kinocatch/control/__init__.py
-        - src/kinocatch/control/impedance.py
-        - src/kinocatch/control/interceptor.py
-        - src/kinocatch/evaluation/__init__.py
-        - src/kinocatch/evaluation/frontier.py
-        - src/kinocatch/evaluation/statistics.py
+        - src/kinocatch/control
+        - src/kinocatch/evaluation
         - src/kinocatch/io.py
-        - src/kinocatch/learn/__init__.py
-        - src/kinocatch/learn/actions.py
-        - src/kinocatch/learn/envs.py
-        - src/kinocatch/learn/policy.py
-        - src/kinocatch/learn/vec.py
-        - src/kinocatch/manifold/__init__.py
-        - src/kinocatch/manifold/correction.py
-        - src/kinocatch/manifold/dataset.py
-        - src/kinocatch/manifold/fit.py
-        - src/kinocatch/manifold/fk_torch.py
-        - src/kinocatch/manifold/impact_filter.py
-        - src/kinocatch/manifold/interception.py
-        - src/kinocatch/manifold/limits.py
-        - src/kinocatch/manifold/losses.py
-        - src/kinocatch/manifold/model.py
-        - src/kinocatch/manifold/synthesis.py
-        - src/kinocatch/manifold/teacher_data.py
-        - src/kinocatch/methods/__init__.py
-        - src/kinocatch/methods/baselines.py
-        - src/kinocatch/methods/online_opt.py
-        - src/kinocatch/methods/policy.py
-        - src/kinocatch/methods/reference.py
-        - src/kinocatch/methods/registry.py
-        - src/kinocatch/methods/teachers.py
+        - src/kinocatch/learn
+        - src/kinocatch/manifold
+        - src/kinocatch/methods
         - src/kinocatch/notebook.py
-        - src/kinocatch/params/__init__.py
-        - src/kinocatch/params/stages.py
-        - src/kinocatch/params/types.py
-        - src/kinocatch/params/world.py
-        - src/kinocatch/runtime/__init__.py
-        - src/kinocatch/runtime/episodes.py
-        - src/kinocatch/runtime/fanout.py
-        - src/kinocatch/world/__init__.py
-        - src/kinocatch/world/assets.py
-        - src/kinocatch/world/env.py
-        - src/kinocatch/world/kinematics.py
-        - src/kinocatch/world/metrics.py
-        - src/kinocatch/world/objects.py
-        - src/kinocatch/world/perception.py
-        - src/kinocatch/world/randomization.py
-        - src/kinocatch/world/reward.py
-        - src/kinocatch/world/scene.py
-        - src/kinocatch/world/substeps.py
-        - src/kinocatch/world/throws.py
+        - src/kinocatch/params
+        - src/kinocatch/runtime
+        - src/kinocatch/world
         - notebooks/07_teacher.ipynb
         - assets
         - models/teachers
@@ -842,69 +441,24 @@ stages:
         - evaluate.plan_steps_per_method
         - teachers
       outs:
-        - teachers/${item}:
-            cache: false
-            persist: true
-        - notebooks/executed/07_teacher@${item}.ipynb:
-            cache: false
-            persist: true
+        - teachers/${item}: {cache: false, persist: true}
+        - notebooks/executed/07_teacher@${item}.ipynb: {cache: false, persist: true}
   teacher_union:
     # ours from the union of the policy teachers' kept catches, against direct_final
     cmd: python -m kinocatch.notebook notebooks/07_teacher.ipynb -p teacher union
     deps:
       - src/kinocatch/__init__.py
       - src/kinocatch/artifacts.py
-      - src/kinocatch/control/__init__.py
-      - src/kinocatch/control/impedance.py
-      - src/kinocatch/control/interceptor.py
-      - src/kinocatch/evaluation/__init__.py
-      - src/kinocatch/evaluation/frontier.py
-      - src/kinocatch/evaluation/statistics.py
+      - src/kinocatch/control
+      - src/kinocatch/evaluation
       - src/kinocatch/io.py
-      - src/kinocatch/learn/__init__.py
-      - src/kinocatch/learn/actions.py
-      - src/kinocatch/learn/envs.py
-      - src/kinocatch/learn/policy.py
-      - src/kinocatch/learn/vec.py
-      - src/kinocatch/manifold/__init__.py
-      - src/kinocatch/manifold/correction.py
-      - src/kinocatch/manifold/dataset.py
-      - src/kinocatch/manifold/fit.py
-      - src/kinocatch/manifold/fk_torch.py
-      - src/kinocatch/manifold/impact_filter.py
-      - src/kinocatch/manifold/interception.py
-      - src/kinocatch/manifold/limits.py
-      - src/kinocatch/manifold/losses.py
-      - src/kinocatch/manifold/model.py
-      - src/kinocatch/manifold/synthesis.py
-      - src/kinocatch/manifold/teacher_data.py
-      - src/kinocatch/methods/__init__.py
-      - src/kinocatch/methods/baselines.py
-      - src/kinocatch/methods/online_opt.py
-      - src/kinocatch/methods/policy.py
-      - src/kinocatch/methods/reference.py
-      - src/kinocatch/methods/registry.py
-      - src/kinocatch/methods/teachers.py
+      - src/kinocatch/learn
+      - src/kinocatch/manifold
+      - src/kinocatch/methods
       - src/kinocatch/notebook.py
-      - src/kinocatch/params/__init__.py
-      - src/kinocatch/params/stages.py
-      - src/kinocatch/params/types.py
-      - src/kinocatch/params/world.py
-      - src/kinocatch/runtime/__init__.py
-      - src/kinocatch/runtime/episodes.py
-      - src/kinocatch/runtime/fanout.py
-      - src/kinocatch/world/__init__.py
-      - src/kinocatch/world/assets.py
-      - src/kinocatch/world/env.py
-      - src/kinocatch/world/kinematics.py
-      - src/kinocatch/world/metrics.py
-      - src/kinocatch/world/objects.py
-      - src/kinocatch/world/perception.py
-      - src/kinocatch/world/randomization.py
-      - src/kinocatch/world/reward.py
-      - src/kinocatch/world/scene.py
-      - src/kinocatch/world/substeps.py
-      - src/kinocatch/world/throws.py
+      - src/kinocatch/params
+      - src/kinocatch/runtime
+      - src/kinocatch/world
       - notebooks/07_teacher.ipynb
       - assets
       - teachers/direct_35/data/dataset.npz
@@ -934,53 +488,23 @@ stages:
       - evaluate.plan_steps_per_method
       - teachers
     outs:
-      - teachers/union:
-          cache: false
-          persist: true
-      - notebooks/executed/07_teacher_union.ipynb:
-          cache: false
-          persist: true
+      - teachers/union: {cache: false, persist: true}
+      - notebooks/executed/07_teacher_union.ipynb: {cache: false, persist: true}
   frontier:
     cmd: python -m kinocatch.notebook notebooks/08_frontier.ipynb
     deps:
       - src/kinocatch/__init__.py
       - src/kinocatch/artifacts.py
-      - src/kinocatch/control/__init__.py
-      - src/kinocatch/control/interceptor.py
-      - src/kinocatch/evaluation/__init__.py
-      - src/kinocatch/evaluation/frontier.py
-      - src/kinocatch/evaluation/statistics.py
+      - src/kinocatch/control
+      - src/kinocatch/evaluation
       - src/kinocatch/io.py
-      - src/kinocatch/learn/__init__.py
-      - src/kinocatch/learn/actions.py
-      - src/kinocatch/learn/envs.py
-      - src/kinocatch/learn/policy.py
-      - src/kinocatch/learn/vec.py
-      - src/kinocatch/methods/__init__.py
-      - src/kinocatch/methods/policy.py
-      - src/kinocatch/methods/teachers.py
+      - src/kinocatch/learn
+      - src/kinocatch/methods
       - src/kinocatch/notebook.py
-      - src/kinocatch/params/__init__.py
-      - src/kinocatch/params/stages.py
-      - src/kinocatch/params/types.py
-      - src/kinocatch/params/world.py
-      - src/kinocatch/report/__init__.py
-      - src/kinocatch/report/frontier.py
-      - src/kinocatch/report/tables.py
-      - src/kinocatch/runtime/__init__.py
-      - src/kinocatch/runtime/fanout.py
-      - src/kinocatch/world/__init__.py
-      - src/kinocatch/world/assets.py
-      - src/kinocatch/world/env.py
-      - src/kinocatch/world/kinematics.py
-      - src/kinocatch/world/metrics.py
-      - src/kinocatch/world/objects.py
-      - src/kinocatch/world/perception.py
-      - src/kinocatch/world/randomization.py
-      - src/kinocatch/world/reward.py
-      - src/kinocatch/world/scene.py
-      - src/kinocatch/world/substeps.py
-      - src/kinocatch/world/throws.py
+      - src/kinocatch/params
+      - src/kinocatch/report
+      - src/kinocatch/runtime
+      - src/kinocatch/world
       - notebooks/08_frontier.ipynb
       - metrics/teacher_policies.json
       - teachers/direct_35/metrics.json
@@ -993,38 +517,19 @@ stages:
     params:
       - teachers
     outs:
-      - notebooks/executed/08_frontier.ipynb:
-          cache: false
-          persist: true
-      - tables/teachers.md:
-          cache: false
-          persist: true
-      - figures/teacher_frontier.png:
-          cache: false
-          persist: true
-      - figures/teacher_frontier.pdf:
-          cache: false
-          persist: true
+      - notebooks/executed/08_frontier.ipynb: {cache: false, persist: true}
+      - tables/teachers.md: {cache: false, persist: true}
+      - figures/teacher_frontier.png: {cache: false, persist: true}
+      - figures/teacher_frontier.pdf: {cache: false, persist: true}
     metrics:
-      - metrics/teachers.json:
-          cache: false
-          persist: true
+      - metrics/teachers.json: {cache: false, persist: true}
   report:
     cmd: python -m kinocatch.report
     deps:
       - src/kinocatch/__init__.py
       - src/kinocatch/io.py
-      - src/kinocatch/params/__init__.py
-      - src/kinocatch/params/stages.py
-      - src/kinocatch/params/types.py
-      - src/kinocatch/params/world.py
-      - src/kinocatch/report/__init__.py
-      - src/kinocatch/report/__main__.py
-      - src/kinocatch/report/claims.py
-      - src/kinocatch/report/diagnostics.py
-      - src/kinocatch/report/docsync.py
-      - src/kinocatch/report/document.py
-      - src/kinocatch/report/frontier.py
+      - src/kinocatch/params
+      - src/kinocatch/report
       - metrics/env_check.json
       - metrics/train.json
       - metrics/train_residual.json
@@ -1054,6 +559,4 @@ stages:
       - notebooks/executed/07_teacher_union.ipynb
       - notebooks/executed/08_frontier.ipynb
     outs:
-      - REPORT.md:
-          cache: false
-          persist: true
+      - REPORT.md: {cache: false, persist: true}

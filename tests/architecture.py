@@ -114,10 +114,15 @@ def entry_modules(cmd: str) -> set[str] | None:
 
 
 def stage_deps(cmd: str) -> list[str]:
-    """The ``src/kinocatch`` files a stage command runs, sorted."""
+    """What of ``src/kinocatch`` a stage command runs, sorted: each subpackage it imports
+    from as its folder, each top-level module as its file."""
     known, g = modules(), graph()
     mods = closure(entry_modules(cmd) or set(), g)
-    return sorted(str(known[m].relative_to(ROOT)) for m in mods)
+    out = set()
+    for m in mods:
+        rel = known[m].relative_to(ROOT)
+        out.add(str(rel.parents[len(rel.parts) - 4]) if len(rel.parts) > 3 else str(rel))
+    return sorted(out)
 
 
 def write_dvc_deps() -> None:
