@@ -1,10 +1,18 @@
-"""Atomic artifact writes: write to a temporary file beside the target, then rename."""
+"""Atomic artifact writes: write to a temporary file (or folder) beside the target, then rename.
+
+Every writer of an artifact goes through :func:`atomic_file` or :func:`atomic_dir`: the target
+is either the old one or the whole new one, never half written, and a new file gets an ordinary
+mode (the umask's), not ``mkstemp``'s 0600.
+"""
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
+import shutil
 import tempfile
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -29,6 +37,37 @@ def _tmp_path(path: Path) -> Path:
     return Path(tmp)
 
 
+@contextlib.contextmanager
+def atomic_file(path: str | Path) -> Iterator[Path]:
+    """``with atomic_file(p) as tmp:`` write ``tmp`` (same suffix as ``p``); on success it
+    replaces ``p``, on an error ``p`` is left as it was and ``tmp`` removed."""
+    path = Path(path)
+    tmp = _tmp_path(path)
+    try:
+        yield tmp
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+@contextlib.contextmanager
+def atomic_dir(path: str | Path) -> Iterator[Path]:
+    """``with atomic_dir(d) as tmp:`` fill the fresh folder ``tmp``; on success it replaces
+    ``d`` whole, on an error ``d`` is left as it was and ``tmp`` removed."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    shutil.rmtree(tmp, ignore_errors=True)
+    tmp.mkdir()
+    try:
+        yield tmp
+        if path.exists():
+            shutil.rmtree(path)
+        os.replace(tmp, path)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
 def _jsonable(x: Any) -> Any:
     if isinstance(x, dict):
         return {str(k): _jsonable(v) for k, v in x.items()}
@@ -45,14 +84,9 @@ def _jsonable(x: Any) -> Any:
 
 def write_json(path: str | Path, obj: Any) -> Path:
     """Write ``obj`` as JSON (numpy scalars/arrays converted, NaN -> null) atomically."""
-    path = Path(path)
-    tmp = _tmp_path(path)
-    try:
+    with atomic_file(path) as tmp:
         tmp.write_text(json.dumps(_jsonable(obj), indent=2, sort_keys=True) + "\n")
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
-    return path
+    return Path(path)
 
 
 def save_figure(fig, path_stem: str | Path, dpi: int = 150) -> list[Path]:
@@ -61,52 +95,24 @@ def save_figure(fig, path_stem: str | Path, dpi: int = 150) -> list[Path]:
     out = []
     for ext in (".png", ".pdf"):
         path = stem.with_suffix(ext)
-        tmp = _tmp_path(path)
-        try:
+        with atomic_file(path) as tmp:
             fig.savefig(tmp, dpi=dpi, bbox_inches="tight", format=ext[1:])
-            os.replace(tmp, path)
-        finally:
-            tmp.unlink(missing_ok=True)
         out.append(path)
     return out
 
 
-def write_image(path: str | Path, image: np.ndarray) -> Path:
-    """Write an RGB array as an image file atomically."""
-    import imageio.v3 as iio
-
-    path = Path(path)
-    tmp = _tmp_path(path)
-    try:
-        iio.imwrite(tmp, image, extension=path.suffix)
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
-    return path
-
-
 def write_csv(path: str | Path, df) -> Path:
     """Write a DataFrame as CSV (no index) atomically."""
-    path = Path(path)
-    tmp = _tmp_path(path)
-    try:
+    with atomic_file(path) as tmp:
         df.to_csv(tmp, index=False)
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
-    return path
+    return Path(path)
 
 
 def write_text(path: str | Path, text: str) -> Path:
     """Write a text file atomically."""
-    path = Path(path)
-    tmp = _tmp_path(path)
-    try:
+    with atomic_file(path) as tmp:
         tmp.write_text(text)
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
-    return path
+    return Path(path)
 
 
 VIDEO_SUFFIXES = (".gif", ".mp4")
@@ -119,13 +125,9 @@ def write_video(path, frames: list[np.ndarray], fps: int = 25) -> Path:
     path = Path(path)
     if path.suffix not in VIDEO_SUFFIXES:
         raise ValueError(f"video must be .gif or .mp4, got {path.suffix!r}")
-    tmp = path.with_name(f".{path.name}.tmp{path.suffix}")
-    try:
+    with atomic_file(path) as tmp:
         if path.suffix == ".gif":
             iio.imwrite(tmp, np.stack(frames), extension=".gif", duration=1000 / fps, loop=0)
         else:
             iio.imwrite(tmp, np.stack(frames), extension=".mp4", fps=fps)
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
     return path

@@ -35,6 +35,7 @@ from pathlib import Path
 import yaml
 
 from kinocatch.artifacts import check_inputs
+from kinocatch.io import write_text
 from kinocatch.params import REPO_ROOT, RUNS_DIR, Params, ParamsError, artifact_root, load_params
 
 
@@ -227,9 +228,7 @@ def _undo_bad_override(message: str) -> str:
     changed = {k for k in now.keys() | then.keys() if now.get(k) != then.get(k)}
     if not changed or not all(k in message for k in changed):
         return ""
-    tmp = path.with_name(".params.yaml.tmp")
-    tmp.write_text(base)
-    os.replace(tmp, path)
+    write_text(path, base)
     return f" (params.yaml put back as it was: {', '.join(sorted(changed))})"
 
 

@@ -6,39 +6,29 @@ catching method is :class:`kinocatch.methods.policy.PolicyMethod`.
 from __future__ import annotations
 
 import json
-import os
 import pickle
-import shutil
 from pathlib import Path
 
 from stable_baselines3 import PPO
 from stable_baselines3.common.vec_env import VecNormalize
 
-from kinocatch.io import write_json
+from kinocatch.io import atomic_dir, write_json
 from kinocatch.learn.envs import CONFIG_FILE, POLICY_FILE, VECNORM_FILE, train_config_hash
 from kinocatch.params import Params
 
 
 def save_policy(model: PPO, venv: VecNormalize, out_dir: Path, params: Params) -> None:
     """Policy + VecNormalize statistics + a small config, written atomically."""
-    out_dir = Path(out_dir)
-    tmp = out_dir.with_name(out_dir.name + ".tmp")
-    shutil.rmtree(tmp, ignore_errors=True)
-    tmp.mkdir(parents=True)
-    model.save(tmp / POLICY_FILE)
-    venv.save(str(tmp / VECNORM_FILE))
-    write_json(
-        tmp / CONFIG_FILE,
-        {
-            "format_version": 1,
-            "action_mode": params.train.action_mode,
-            "num_timesteps": int(model.num_timesteps),
-            "config_hash": train_config_hash(params),
-        },
-    )
-    if out_dir.exists():
-        shutil.rmtree(out_dir)
-    os.replace(tmp, out_dir)
+    cfg = {
+        "format_version": 1,
+        "action_mode": params.train.action_mode,
+        "num_timesteps": int(model.num_timesteps),
+        "config_hash": train_config_hash(params),
+    }
+    with atomic_dir(out_dir) as tmp:
+        model.save(tmp / POLICY_FILE)
+        venv.save(str(tmp / VECNORM_FILE))
+        write_json(tmp / CONFIG_FILE, cfg)
 
 
 def load_policy(policy_dir: str | Path, params: Params) -> tuple[PPO, VecNormalize]:

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 import shutil
 import time
 from collections.abc import Callable
@@ -32,7 +31,7 @@ from stable_baselines3.common.logger import Logger
 from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv
 
-from kinocatch.io import write_json
+from kinocatch.io import atomic_dir, write_json
 from kinocatch.learn.envs import (
     POLICY_FILE,
     behaviour_fingerprint,
@@ -237,17 +236,11 @@ def publish_snapshot(snap_dir: str | Path, step: int, out_dir: str | Path) -> No
     src = Path(snap_dir) / f"step_{int(step):09d}"
     if not src.exists():
         raise FileNotFoundError(f"snapshot {src} is missing: run the teacher stage again")
-    out_dir = Path(out_dir)
-    out_dir.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out_dir.with_name(out_dir.name + ".tmp")
-    shutil.rmtree(tmp, ignore_errors=True)
-    shutil.copytree(src, tmp)
     model = PPO.load(src / POLICY_FILE, device="cpu")
     pol = model.policy
     pol.optimizer = pol.optimizer_class(
         pol.parameters(), lr=model.lr_schedule(1.0), **pol.optimizer_kwargs
     )
-    model.save(tmp / POLICY_FILE)
-    if out_dir.exists():
-        shutil.rmtree(out_dir)
-    os.replace(tmp, out_dir)
+    with atomic_dir(Path(out_dir)) as tmp:
+        shutil.copytree(src, tmp, dirs_exist_ok=True)
+        model.save(tmp / POLICY_FILE)

@@ -37,7 +37,7 @@ from stable_baselines3.common.logger import Logger
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 from tqdm.auto import tqdm
 
-from kinocatch.io import write_json
+from kinocatch.io import atomic_dir, write_json
 from kinocatch.learn.envs import (
     CONFIG_FILE,
     POLICY_FILE,
@@ -264,21 +264,15 @@ def save_checkpoint(
 
     ``fingerprint``: :func:`behaviour_fingerprint` of the code that trains on from it.
     """
-    ckpt_dir.mkdir(parents=True, exist_ok=True)
     name = f"step_{model.num_timesteps:09d}"
-    tmp = ckpt_dir / (name + ".tmp")
-    shutil.rmtree(tmp, ignore_errors=True)
-    tmp.mkdir()
-    model.save(tmp / POLICY_FILE)
-    model.get_env().save(str(tmp / VECNORM_FILE))
-    write_json(tmp / "history.json", history.to_json())
     cfg = {"config_hash": cfg_hash, "num_timesteps": model.num_timesteps}
     if fingerprint is not None:
         cfg["behaviour_fingerprint"] = fingerprint
-    write_json(tmp / CONFIG_FILE, cfg)
-    if (ckpt_dir / name).exists():
-        shutil.rmtree(ckpt_dir / name)
-    os.replace(tmp, ckpt_dir / name)
+    with atomic_dir(ckpt_dir / name) as tmp:
+        model.save(tmp / POLICY_FILE)
+        model.get_env().save(str(tmp / VECNORM_FILE))
+        write_json(tmp / "history.json", history.to_json())
+        write_json(tmp / CONFIG_FILE, cfg)
     for old in sorted(ckpt_dir.glob("step_*")):
         if old.name != name:
             shutil.rmtree(old)
@@ -421,10 +415,5 @@ def _publish(best: Path, out_dir: Path) -> None:
     """Copy the kept checkpoint ``best`` to ``out_dir`` (whole or not at all)."""
     if not best.exists():
         raise RuntimeError(f"no validated policy in {best}")
-    out_dir.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out_dir.with_name(out_dir.name + ".tmp")
-    shutil.rmtree(tmp, ignore_errors=True)
-    shutil.copytree(best, tmp)
-    if out_dir.exists():
-        shutil.rmtree(out_dir)
-    os.replace(tmp, out_dir)
+    with atomic_dir(out_dir) as tmp:
+        shutil.copytree(best, tmp, dirs_exist_ok=True)

@@ -20,7 +20,6 @@ physics time) is mapped onto the control clock by interpolating the step times.
 from __future__ import annotations
 
 import hashlib
-import os
 import zipfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -29,6 +28,7 @@ import numpy as np
 import pandas as pd
 from scipy.interpolate import CubicHermiteSpline
 
+from kinocatch.io import atomic_file
 from kinocatch.params import DatasetFilterParams, DatasetParams
 from kinocatch.runtime.fanout import Recipe
 
@@ -215,8 +215,12 @@ def build(
 def save(ds: Dataset, path: str | Path) -> Path:
     """Write ``ds`` as a compressed npz, atomically (temp file + rename)."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp.npz")
+    with atomic_file(path) as tmp:
+        _savez(tmp, ds)
+    return path
+
+
+def _savez(tmp: Path, ds: Dataset) -> None:
     np.savez_compressed(
         tmp,
         version=DATASET_VERSION,
@@ -231,8 +235,6 @@ def save(ds: Dataset, path: str | Path) -> Path:
         post_window_s=ds.post_window_s,
         interpolation=ds.interpolation,
     )
-    os.replace(tmp, path)
-    return path
 
 
 def validate(ds: Dataset, q_range: np.ndarray | None = None, qd_limit: float | None = None):

@@ -16,8 +16,6 @@
 from __future__ import annotations
 
 import json
-import os
-import shutil
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -25,6 +23,7 @@ import numpy as np
 import torch
 from torch import nn
 
+from kinocatch.io import atomic_dir
 from kinocatch.manifold.dataset import N_JOINTS, Dataset, grid_params
 
 FORMAT_VERSION = 1
@@ -230,10 +229,6 @@ class ManifoldModel:
     def save(self, out_dir: str | Path) -> Path:
         """Weights + JSON config (normalization and limits inside), written atomically."""
         out_dir = Path(out_dir)
-        tmp = out_dir.with_name(out_dir.name + ".tmp")
-        shutil.rmtree(tmp, ignore_errors=True)
-        tmp.mkdir(parents=True)
-        torch.save(self.net.state_dict(), tmp / WEIGHTS_FILE)
         cfg = dict(self.config)
         cfg["format_version"] = FORMAT_VERSION
         cfg["normalizer"] = self.norm.to_json()
@@ -243,10 +238,9 @@ class ManifoldModel:
             "qd_max": self.lim.qd_max,
             "qdd_max": self.lim.qdd_max,
         }
-        (tmp / CONFIG_FILE).write_text(json.dumps(cfg, indent=1))
-        if out_dir.exists():
-            shutil.rmtree(out_dir)
-        os.replace(tmp, out_dir)
+        with atomic_dir(out_dir) as tmp:
+            torch.save(self.net.state_dict(), tmp / WEIGHTS_FILE)
+            (tmp / CONFIG_FILE).write_text(json.dumps(cfg, indent=1))
         return out_dir
 
     @classmethod

@@ -13,7 +13,6 @@ the evaluated one).
 
 from __future__ import annotations
 
-import os
 from dataclasses import replace
 from pathlib import Path
 
@@ -21,6 +20,7 @@ import numpy as np
 import pandas as pd
 import torch
 
+from kinocatch.io import atomic_file
 from kinocatch.manifold.dataset import Dataset
 from kinocatch.manifold.impact_filter import LAUNCH_COLUMNS, contact_ratio, local_rank
 from kinocatch.manifold.model import WEIGHTS_FILE, ManifoldModel
@@ -80,7 +80,6 @@ def save_compact(model: ManifoldModel, out_dir: str | Path) -> Path:
             p.copy_(p.float().to(p.dtype))
     out = model.save(out_dir)
     weights = {k: v.float() for k, v in model.net.state_dict().items()}
-    tmp = out / (WEIGHTS_FILE + ".tmp")
-    torch.save(weights, tmp)
-    os.replace(tmp, out / WEIGHTS_FILE)
+    with atomic_file(out / WEIGHTS_FILE) as tmp:
+        torch.save(weights, tmp)
     return out
