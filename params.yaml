@@ -304,7 +304,6 @@ dataset:                     # build_dataset stage
   horizon_pre: 35            # [choice] samples over [0, t_c]
   horizon_post: 15           # [choice] samples over [t_c, t_c + post_window_s]  -> H = 50, D = 700
   post_window_s: 0.3  # [choice]
-  retime_tol_rad: 0.01  # [choice]
   interpolation: linear      # [choice] keeps the recorded reference inside the velocity/acceleration limits
   filter:                    # impact-aware filter of the successes (studies/dataset_filter.py)
     max_rel_contact_ratio:  # [tuned: studies/dataset_filter.py] relative contact speed / incoming speed, one bound for all throws
@@ -409,6 +408,8 @@ evaluate:                    # evaluate stage: Table I on the test throws
   - 16
   - 24
   plan_steps_per_method:      # the best schedule per method in the same sweep; others: plan_steps
+    ours_once:  # [fixed: paper] one synthesis from the launch reading
+    - 0
     ours_replan:  # [tuned: studies/validation_sweep.py] (and then every step until contact)
     - 3
     ours_replan_corrected:  # [tuned: studies/validation_sweep.py] ours_replan's
@@ -436,6 +437,7 @@ evaluate:                    # evaluate stage: Table I on the test throws
   - nearest
   - promp
   - online_opt
+  fit_forgetting: 1.0  # [tuned: studies/estimator_forgetting.py] the planning methods' launch fit weighs a reading forgetting^age
   n_test_throws: 300         # [choice] Table I's test throws (never trained on, validated on or tuned on)
   test_seed: 2024            # [choice] the one test seed: train_rl's test episodes are its first train.n_test_throws
   n_bootstrap: 2000  # [choice]
@@ -457,12 +459,26 @@ evaluate:                    # evaluate stage: Table I on the test throws
   gif_max_tries: 20  # [choice]
 
 sensitivity:                 # sensitivity stage
-  methods:  # [choice]
+  methods:  # [choice] the paper's plan-once pipeline, the re-querying and re-planning ones, both policies, the optimizer
   - baseline
+  - residual_rl
   - ours
-  - ours_stiff
-  - ours_no_geo
+  - ours_once
   - ours_replan
+  - online_opt
+  readings:  # [choice] how long the error lasts, each its own curve (window_0 is launch)
+  - launch
+  - window_4
+  - window_8
+  - window_16
+  - window_24
+  - window_all
+  - per_reading
+  full_levels:  # [choice] run at every level; the other readings at level 1 (the duration figure)
+  - launch
+  - window_24
+  - window_all
+  - per_reading
   n_levels: 6  # [choice]
   n_eval_seeds: 5  # [choice]
   n_throws: 40               # [choice] per (method, level, evaluation seed)

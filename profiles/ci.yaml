@@ -56,7 +56,9 @@ evaluate:
   gif_window_s: [-0.04, 0.04]
   gif_max_tries: 1
 sensitivity:
-  methods: [baseline, ours]
+  methods: [baseline, ours, ours_once]
+  readings: [launch, window_4, window_all, per_reading]
+  full_levels: [launch]
   n_levels: 2
   n_eval_seeds: 2
   n_throws: 1

@@ -12,7 +12,6 @@ CFG = DatasetParams(
     horizon_pre=35,
     horizon_post=15,
     post_window_s=0.3,
-    retime_tol_rad=0.01,
     filter=DatasetFilterParams(
         max_rel_contact_ratio=1.0, max_peak_force_n=100.0, min_trajectories=0
     ),
@@ -50,7 +49,6 @@ def test_retime_round_trip_within_tolerance():
         q_h, qd_h = kd.resample(t, q, qd, t_c, CFG)
         sel = t <= t_c + CFG.post_window_s
         q_back, qd_back = kd.retime(q_h, qd_h, t_c, CFG, t[sel])
-        assert np.abs(q_back - q[sel]).max() < CFG.retime_tol_rad
         assert np.abs(q_back - q[sel]).max() < 1e-3
 
 
@@ -142,7 +140,7 @@ def test_linear_resampling_keeps_velocity_and_acceleration_bounds():
     assert np.abs(qd_h).max() <= 3.14 + 1e-9
     assert np.abs(np.diff(qd_h, axis=0) / np.diff(g)[:, None]).max() <= 20.0 + 1e-6
     q_back, _ = kd.retime(q_h, qd_h, 0.66, cfg, t[t <= 0.96])
-    assert np.abs(q_back - q[t <= 0.96]).max() < cfg.retime_tol_rad
+    assert np.abs(q_back - q[t <= 0.96]).max() < 0.01
 
 
 def test_contact_time_is_mapped_onto_the_control_clock():

@@ -379,10 +379,14 @@ def test_sensitivity_rows_are_the_same_for_one_and_two_workers(from_disk):
     p, root, ds = from_disk
     methods = build_methods(p, root, ds, ["ours"])
     out = [
-        run_sensitivity(p.model_copy(update={"compute": ComputeParams(workers=w)}), methods, False)
+        run_sensitivity(
+            p.model_copy(update={"compute": ComputeParams(workers=w)}), methods, r, False
+        )
         for w in (1, 2)
+        for r in ("launch", "per_reading")
     ]
-    pd.testing.assert_frame_equal(out[0], out[1])
+    pd.testing.assert_frame_equal(out[0], out[2])
+    pd.testing.assert_frame_equal(out[1], out[3])
 
 
 def test_recorded_commands_come_back_from_the_workers(params):
@@ -493,3 +497,81 @@ def test_batched_interception_geometry_gives_the_single_state_bits():
     targets = pos + velocity_frames(vel) @ off
     for k in (0, 57, 199):
         assert np.array_equal(targets[k], interception_target(x0, float(t[k]), g, off))
+
+
+def test_per_reading_noise_is_fresh_on_every_reading_and_bounded(artifacts):
+    p, root, ds = artifacts
+    meth = build_methods(p, root, ds, ["ours"])["ours"]
+    env0 = meth.make_env(p)
+    env = PerturbedPerception(meth.make_env(p), 1.0, 0.05, 0.3, salt=1, per_reading=True)
+    o0, _ = env0.reset(seed=5)
+    o1, _ = env.reset(seed=5)
+    gaps = [o1[:6] - o0[:6]]
+    for _ in range(5):
+        o0, *_ = env0.unwrapped.step(np.zeros(8))
+        o1, *_ = env.unwrapped.step(np.zeros(8))
+        gaps.append(o1[:6] - o0[:6])
+    gaps = np.asarray(gaps)
+    bound = np.r_[[0.05] * 3, [0.3] * 3]
+    assert np.all(np.abs(gaps) <= bound + 1e-6) and np.abs(gaps).max() > 1e-3
+    assert np.abs(np.diff(gaps, axis=0)).min(axis=1).max() > 0  # a new draw each reading
+    env_b = PerturbedPerception(meth.make_env(p), 1.0, 0.05, 0.3, salt=1, bias_steps=None)
+    env_b.reset(seed=5)  # a bias reading after a noise reading: the noise is off again
+    assert env_b.unwrapped.perception.noise_bound is None
+
+
+def test_launch_fit_with_forgetting_follows_a_flight_and_sheds_a_wrong_start():
+    """After ten readings off by a launch-state error, then clean ones: the fit converges to
+    the analytic flight, and with forgetting 0.8 the error halves within 2 clean readings and
+    is below 2 mm after 30, where the plain fit still carries 5 cm of it."""
+    from kinocatch.world.throws import LaunchFit, ballistic_state
+
+    g = np.array([0.0, 0.0, -9.81])
+    x0 = np.array([2.5, 0.1, 1.1, -4.0, -0.2, 2.0])
+    d = np.r_[[0.05] * 3, [0.3] * 3]
+    errs = {}
+    for lam in (1.0, 0.8):
+        fit, e = LaunchFit(g, forgetting=lam), []
+        for k in range(40):
+            t = 0.02 * k
+            off = np.r_[d[:3] + d[3:] * t, d[3:]] if k < 10 else 0.0
+            fit.add(t, ballistic_state(x0, t, g) + off)
+            e.append(np.abs(fit.estimate() - x0).max())
+        errs[lam] = np.asarray(e)
+    e = errs[0.8]
+    assert e[9] == pytest.approx(0.3)  # the whole error, while every reading carries it
+    assert e[11] <= 0.5 * e[9] and e[-1] < 2e-3
+    assert errs[1.0][-1] > 0.04  # every reading alike: the wrong start stays in the fit
+    clean = LaunchFit(g, forgetting=0.8)
+    for k in range(5):
+        clean.add(0.02 * k, ballistic_state(x0, 0.02 * k, g))
+    np.testing.assert_allclose(clean.estimate(), x0, atol=1e-9)
+    with pytest.raises(ValueError, match="forgetting"):
+        LaunchFit(g, forgetting=0.0)
+
+
+def test_readings_map_to_how_long_the_error_lasts(params):
+    from kinocatch.params import ParamsError, load_params
+
+    s = params.sensitivity
+    assert s.bias_steps("launch") == 0 and s.bias_steps("window_24") == 24
+    assert s.bias_steps("window_all") is None
+    with pytest.raises(ValueError):
+        s.bias_steps("per_reading")
+    for bad in (["window_-1"], ["nope"], ["launch", "launch"]):
+        with pytest.raises(ParamsError, match="sensitivity.readings"):
+            load_params(overrides={"sensitivity.readings": bad})
+    with pytest.raises(ParamsError, match="sensitivity.full_levels"):
+        load_params(overrides={"sensitivity.full_levels": ["window_3"]})
+
+
+def test_open_loop_bound_and_capture_tolerance():
+    from kinocatch.evaluation.sensitivity import capture_tolerance, catch_point_error
+
+    b = catch_point_error([0.0, 0.5, 1.0], [0.7], 0.05, 0.3, n=4000)
+    assert b["catch_error_m"][0] == 0.0
+    assert b["catch_error_m"][2] == pytest.approx(2 * b["catch_error_m"][1])  # linear in s
+    assert 0.1 < b["catch_error_m"][2] < 0.25  # |dp + dv T| for 0.05 m, 0.3 m/s, 0.7 s
+    tol = capture_tolerance([0.0, 0.5, 1.0], [0.9, 0.45, 0.1], b)
+    assert tol == pytest.approx(b["catch_error_m"][1])
+    assert capture_tolerance([0.0, 1.0], [0.9, 0.8], b) is None

@@ -148,18 +148,21 @@ def test_dvc_repro_ci_profile(tmp_path):
         for k in EVAL_KEYS:
             assert k in r and f"{k}_ci95" in r, f"eval.json {name}: missing {k}"
     sens = json.loads((ci / "metrics/sensitivity.json").read_text())
-    for summary in (sens, sens["transient"]):  # the persistent and the transient analysis
-        assert summary["levels"] == sens["levels"]
+    assert set(sens["readings"]) >= set(
+        yaml.safe_load((work / "profiles" / "ci.yaml").read_text())["sensitivity"]["readings"]
+    )
+    for summary in (sens, *sens["readings"].values()):  # every reading of the error
         assert set(summary["methods"]) == set(sens["methods"])
         for r in summary["methods"].values():
-            assert len(r["success_mean"]) == len(r["success_std"]) == len(sens["levels"])
+            assert len(r["success_mean"]) == len(r["success_std"]) == len(summary["levels"])
+    assert len(sens["bound"]["catch_error_m"]) == len(sens["levels"]) and sens["estimator"]
     frontier = json.loads((ci / "metrics/teachers.json").read_text())["teachers"]
     assert set(frontier) == {*TEACHERS["names"], "union"}
     for name, r in frontier.items():
         for k in TEACHER_KEYS:
             assert k in r, f"teachers.json {name}: missing {k}"
     report = (ci / "REPORT.md").read_text()
-    assert "## The paper's claims" in report and "second sensitivity analysis" in report
+    assert "## The paper's claims" in report and "## Sensitivity, reading by reading" in report
     # the command-line entry point on the ci artifacts, with a video
     cli = _run(
         [

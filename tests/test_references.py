@@ -29,7 +29,16 @@ def dotted_exists(tok: str) -> bool:
     return False
 
 
+IGNORED = {
+    line.strip().strip("/")
+    for line in (ROOT / ".gitignore").read_text().splitlines()
+    if line.strip() and not line.startswith("#")
+}
+
+
 def path_exists(tok: str, page) -> bool:
+    if tok.split("/")[0] in IGNORED:  # a folder the runs make (runs/, checkpoints/)
+        return True
     bases = [ROOT, page.parent, ROOT / "src" / "kinocatch"]
     exts = ("", ".png", ".json", ".csv", ".md", ".py")  # a figure or file named by its stem
     return any((b / (tok + e)).exists() for b in bases for e in exts)

@@ -47,7 +47,6 @@ def grid_params(
         horizon_pre=horizon_pre,
         horizon_post=horizon_post,
         post_window_s=post_window_s,
-        retime_tol_rad=1.0,
         interpolation=interpolation,
         # unused by the grid functions; the filter that keeps every success
         filter=DatasetFilterParams(

@@ -83,7 +83,8 @@ class ReferenceMethod:
 
     def reset(self, env, obs: np.ndarray, info: dict) -> None:
         base = env.unwrapped
-        self.fit = LaunchFit(base.g)  # the launch fit of every object reading so far
+        # the launch fit of every object reading so far (older ones fading with forgetting)
+        self.fit = LaunchFit(base.g, forgetting=self.params.evaluate.fit_forgetting)
         self.fit.add(base.data.time, obs[:6])
         self._q_start = base.data.qpos[base.scene.ix.arm_qpos].copy()
         self.planned = False

@@ -130,6 +130,8 @@ METHOD_BUILDERS: dict[str, Callable[[_BuildContext], object]] = {
     "baseline": _policy,  # the direct policy executed directly: the paper's baseline
     "residual_rl": lambda ctx: _policy(ctx, "residual"),  # this artifact's stronger baseline
     "ours": lambda ctx: ReferenceMethod("ours", ctx.params, ctx.synth("ours")),
+    # the paper's literal pipeline: one synthesis from the launch reading, never re-queried
+    "ours_once": lambda ctx: ReferenceMethod("ours_once", ctx.params, ctx.synth("ours")),
     "ours_refined": _refined,
     "ours_stiff": lambda ctx: ReferenceMethod(
         "ours_stiff", ctx.params, ctx.synth("ours"), stiff=True

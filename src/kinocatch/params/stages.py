@@ -94,7 +94,6 @@ class DatasetParams(_Strict):
     horizon_pre: Annotated[int, Field(ge=2)]
     horizon_post: Annotated[int, Field(ge=2)]
     post_window_s: PosFloat
-    retime_tol_rad: PosFloat
     interpolation: Literal["hermite", "linear"] = "hermite"
     filter: DatasetFilterParams
 
@@ -201,6 +200,7 @@ class ControlParams(_Strict):
 # the methods that plan from a launch-state estimate (kinocatch.methods.reference.ReferenceMethod)
 PLANNING_METHODS = (
     "ours",
+    "ours_once",
     "ours_refined",
     "ours_stiff",
     "ours_no_geo",
@@ -264,6 +264,9 @@ class EvaluateParams(_Strict):
     gif_window_s: Range  # the catch GIFs, relative to first contact
     gif_fps: PosInt  # one frame per control step, so below 50 fps is slow motion
     gif_max_tries: PosInt  # test throws tried to find a caught one per GIF
+    # the planning methods' launch-state fit weighs a reading forgetting^age (1: every reading
+    # alike), so a wrong start fades as later readings come in
+    fit_forgetting: Annotated[float, Field(gt=0, le=1)] = 1.0
 
     @model_validator(mode="after")
     def _check(self):
@@ -288,8 +291,16 @@ class EvaluateParams(_Strict):
         return list(self.plan_steps_per_method.get(method, self.plan_steps))
 
 
+READING_RE = r"^(launch|per_reading|window_all|window_(0|[1-9][0-9]*))$"
+
+
 class SensitivityParams(_Strict):
     methods: list[str]
+    # how long the error lasts, each its own curve: ``launch`` (the launch reading only; the
+    # later ones clean), ``window_<k>`` (the launch reading and the next k), ``window_all``
+    # (every reading), ``per_reading`` (bounded noise drawn afresh on every reading)
+    readings: list[Annotated[str, Field(pattern=READING_RE)]]
+    full_levels: list[str]  # the readings run at every level; the others at level 1 only
     n_levels: Annotated[int, Field(ge=2)]
     n_eval_seeds: PosInt
     n_throws: PosInt
@@ -300,7 +311,23 @@ class SensitivityParams(_Strict):
     @model_validator(mode="after")
     def _check(self):
         check_methods("sensitivity.methods", self.methods)
+        if len(set(self.readings)) != len(self.readings):
+            raise ValueError(f"sensitivity.readings: a reading is listed twice in {self.readings}")
+        extra = [r for r in self.full_levels if r not in self.readings]
+        if extra:
+            raise ValueError(f"sensitivity.full_levels: {extra} are not in sensitivity.readings")
         return self
+
+    def bias_steps(self, reading: str) -> int | None:
+        """The readings a ``reading``'s launch-state error lasts after the launch one (None:
+        all); ``per_reading`` has none (its noise is fresh on every reading)."""
+        if reading == "launch":
+            return 0
+        if reading == "window_all":
+            return None
+        if reading.startswith("window_"):
+            return int(reading.removeprefix("window_"))
+        raise ValueError(f"{reading!r} carries no launch-state error")
 
 
 # --------------------------------------------------------------------------------------------

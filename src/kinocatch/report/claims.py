@@ -123,21 +123,40 @@ def contrast_claims(ev: dict) -> list[tuple[str, str, str, str]]:
     ]
 
 
+def sensitivity_claims(sens: dict) -> list[tuple[str, str, str, str]]:
+    """The paper's sensitivity sentence (above 70 % at errors of the estimated initial state up
+    to 0.05 m and 0.3 m/s) under the ``launch`` reading, the error on the estimate a synthesis is
+    conditioned on: by its own plan-once pipeline (``ours_once``) and by ``ours``, which
+    re-queries from the later readings."""
+    top = sens.get("readings", {}).get("launch", sens)
+    rows = []
+    for name, what in (
+        ("ours_once", "the paper's plan-once pipeline `ours_once`"),
+        ("ours", "`ours`, re-querying from later readings"),
+    ):
+        r = top.get("methods", {}).get(name)
+        if r is None:
+            continue
+        v = r["success_mean"][-1]
+        rows.append(
+            (
+                f"Sensitivity: {what} above 70 % at the largest error of the launch estimate "
+                "(0.05 m, 0.3 m/s; reading `launch`)",
+                "> 70 %",
+                f"{v:.1%} (+- {r['success_std'][-1]:.1%})",
+                verdict(v > 0.7),
+            )
+        )
+    return rows
+
+
 def paper_claims(train: dict, ev: dict, sens: dict):
     """(claim, paper, this reproduction, verdict) rows of what the paper states, from the
     stages' metrics: its Table I, its contrast, its sensitivity sentence and "real-time
     synthesis without online nonlinear optimization" (a plan within one control period)."""
     claims = table1_claims(ev) + contrast_claims(ev)
     ours = ev["methods"].get("ours", {})
-    top = sens["methods"].get("ours", {}).get("success_mean", [None])[-1]
-    claims.append(
-        (
-            "Sensitivity: ours above 70 % at the largest perturbation (0.05 m, 0.3 m/s)",
-            "> 70 %",
-            "-" if top is None else f"{top:.1%}",
-            verdict(None if top is None else top > 0.7),
-        )
-    )
+    claims += sensitivity_claims(sens)
     lat = ours.get("plan_latency_ms")
     control_period_ms = ev.get("control_period_ms", float("nan"))
     claims.append(

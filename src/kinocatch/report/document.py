@@ -180,19 +180,58 @@ def _additions_section(ev: dict, sens: dict, syn: dict) -> list[str]:
         f"- Methods whose 95 % success interval lies above the baseline's "
         f"({ci(base, 'success_rate', 100)} %): " + (", ".join(above) or "none") + "."
     )
-    tr = sens.get("transient")
-    if tr:
+    return lines + sensitivity_section(sens)
 
-        def at_max(summary: dict) -> str:
-            return ", ".join(
-                f"{n} {r['success_mean'][-1]:.1%}" for n, r in summary["methods"].items()
-            )
 
+def sensitivity_section(sens: dict) -> list[str]:
+    """The paper's sensitivity sentence against each reading of how long the error lasts."""
+    readings = sens.get("readings")
+    if not readings:
+        return []
+    bound = sens.get("bound", {})
+    names = next(iter(readings.values()))["methods"].keys()
+    lines = [
+        "",
+        "## Sensitivity, reading by reading",
+        "",
+        "The paper: bounded uniform errors of the estimated initial object state, up to 0.05 m "
+        "and 0.3 m/s, leave success above 70 %. Success at the largest error (level 1), mean "
+        f"+- std over {sens.get('n_eval_seeds')} evaluation seeds, per reading of how long the "
+        "error lasts (`launch`: the launch reading only; `window_k`: it and the next k; "
+        "`window_all`: every reading; `per_reading`: fresh noise on every reading):",
+        "",
+        "| reading | " + " | ".join(f"`{n}`" for n in names) + " |",
+        "|---|" + "---|" * len(names),
+    ]
+    for r, s in readings.items():
+        if r == "window_0":
+            continue
+        cells = [
+            f"{100 * s['methods'][n]['success_mean'][-1]:.1f} +- "
+            f"{100 * s['methods'][n]['success_std'][-1]:.1f}"
+            for n in names
+        ]
+        lines.append(f"| `{r}` | " + " | ".join(cells) + " |")
+    if bound:
+        err = bound["catch_error_m"][-1]
+        tol = bound.get("capture_tolerance_m")
+        lines += [
+            "",
+            f"The open-loop bound: a plan-once method that never looks again misses the catch "
+            f"point by a median {100 * err:.1f} cm at level 1 (90th percentile "
+            f"{100 * bound['catch_error_p90_m'][-1]:.1f} cm) over the throws' flight times"
+            + (
+                f", against a capture tolerance of {100 * tol:.1f} cm (the error at which "
+                "`ours_once` under `launch` has lost half its catches)."
+                if tol
+                else "."
+            ),
+        ]
+    est = sens.get("estimator", {})
+    if est:
         lines.append(
-            f"- A second sensitivity analysis: the same launch-state errors, but lasting only for "
-            f"the first {tr['bias_steps'] + 1} object estimates (the launch-estimation window). "
-            f"Success at the largest level: {at_max(tr)} (error for the whole episode: "
-            f"{at_max(sens)})."
+            f"The re-querying methods' estimator: {est.get('kind')}; forgetting "
+            f"{est.get('forgetting')}."
         )
     return lines
 

@@ -264,10 +264,6 @@ class SceneIndex:
         return self.model.jnt_dofadr[self._ids(mujoco.mjtObj.mjOBJ_JOINT, ARM_JOINTS)]
 
     @cached_property
-    def hand_qpos(self) -> np.ndarray:
-        return self.model.jnt_qposadr[self._ids(mujoco.mjtObj.mjOBJ_JOINT, HAND_JOINTS)]
-
-    @cached_property
     def hand_dof(self) -> np.ndarray:
         return self.model.jnt_dofadr[self._ids(mujoco.mjtObj.mjOBJ_JOINT, HAND_JOINTS)]
 

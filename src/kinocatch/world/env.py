@@ -211,15 +211,16 @@ class CatchEnv(gym.Env):
         """
         self.perception.set_bias(delta, steps)
 
+    def set_reading_noise(self, bound, seed) -> None:
+        """Bounded uniform noise drawn afresh on every object reading (the sensitivity
+        analysis' ``per_reading``); see :meth:`Perception.set_reading_noise`."""
+        self.perception.set_reading_noise(bound, seed)
+
     @property
     def estimate_bias(self) -> np.ndarray:
         """The launch-state error of the perception set by :meth:`set_estimate_bias` (6,)."""
         b = self.perception.bias
         return np.zeros(6) if b is None else b.copy()
-
-    @property
-    def estimate_bias_steps(self) -> int | None:
-        return self.perception.bias_steps
 
     @property
     def model(self) -> mujoco.MjModel:

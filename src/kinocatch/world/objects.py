@@ -56,19 +56,6 @@ class ObjectVariant:
             return float(np.hypot(s[0], s[1]))
         return float(s[0] + s[1])  # capsule
 
-    @property
-    def volume_m3(self) -> float:
-        s = self.mj_size
-        if self.geom_type == "box":
-            return float((2 * s[0]) ** 3)
-        if self.geom_type == "sphere":
-            return float(4 / 3 * np.pi * s[0] ** 3)
-        if self.geom_type == "ellipsoid":
-            return float(4 / 3 * np.pi * s[0] * s[1] * s[2])
-        if self.geom_type == "cylinder":
-            return float(np.pi * s[0] ** 2 * 2 * s[1])
-        return float(np.pi * s[0] ** 2 * 2 * s[1] + 4 / 3 * np.pi * s[0] ** 3)
-
 
 def _mj_size(shape_type: str, dims_m: list[float]) -> tuple[float, ...]:
     if shape_type == "box":  # edge length -> half-size, cube

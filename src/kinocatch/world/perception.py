@@ -22,6 +22,8 @@ class Perception:
         self.approach = approach
         self.bias: np.ndarray | None = None  # None: no launch-state error (all zeros)
         self.bias_steps: int | None = None
+        self.noise_bound: np.ndarray | None = None  # None: no extra noise on each reading
+        self._noise_rng: np.random.Generator | None = None
 
     def set_bias(self, delta, steps: int | None = None) -> None:
         """Perceive the object as if it had been launched from ``x_o0 + delta``.
@@ -38,12 +40,23 @@ class Perception:
         self.bias = d if d.any() else None
         self.bias_steps = None if steps is None else int(steps)
 
+    def set_reading_noise(self, bound, seed) -> None:
+        """Add bounded uniform noise, drawn afresh on every object reading, ``U(-bound, bound)``
+        per component (6 bounds; zeros remove it), from a generator seeded by ``seed``."""
+        b = np.array(bound, dtype=float).reshape(-1)
+        if b.shape != (6,) or not np.all(np.isfinite(b)) or np.any(b < 0):
+            raise ValueError(f"reading noise bounds must be 6 finite numbers >= 0, got {bound!r}")
+        self.noise_bound = b if b.any() else None
+        self._noise_rng = np.random.default_rng(seed) if b.any() else None
+
     def read(self, proprio: np.ndarray, obj: np.ndarray, t: float, step: int):
         """Perceived (proprioception, object state) at time ``t`` after ``step`` control steps."""
         proprio, est = self.randomizer.observe(proprio, obj)
         if self.bias is not None and (self.bias_steps is None or step <= self.bias_steps):
             d = self.bias
             est = est + np.concatenate([d[:3] + d[3:] * t, d[3:]])
+        if self.noise_bound is not None:
+            est = est + self._noise_rng.uniform(-1.0, 1.0, 6) * self.noise_bound
         return proprio, est
 
     def features(

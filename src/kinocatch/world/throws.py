@@ -206,10 +206,16 @@ class LaunchFit:
     per-call cost dominates on 3-vectors).
     """
 
-    def __init__(self, g, pos_sigma: float = 0.015, vel_sigma: float = 0.1):
+    def __init__(
+        self, g, pos_sigma: float = 0.015, vel_sigma: float = 0.1, forgetting: float = 1.0
+    ):
+        if not 0.0 < forgetting <= 1.0:
+            raise ValueError(f"LaunchFit: forgetting must be in (0, 1], got {forgetting}")
         self.g = [float(v) for v in np.asarray(g, dtype=float).reshape(3)]
         self.ps, self.vs = pos_sigma, vel_sigma
-        self.n = 0
+        self.forgetting = float(forgetting)
+        self.n = 0  # readings so far
+        self._w = 0.0  # their summed weight (n when nothing is forgotten)
         self._st = self._stt = 0.0
         self._syp, self._styp, self._syv = [0.0] * 3, [0.0] * 3, [0.0] * 3
         self.last = np.full(6, np.nan)  # the latest reading
@@ -221,7 +227,10 @@ class LaunchFit:
         xs = x.tolist()
         if not math.isfinite(t + math.fsum(xs)):
             raise ValueError("LaunchFit.add: non-finite observation")
+        if self.forgetting != 1.0:  # older readings weigh forgetting^age: a wrong start fades
+            self._forget(self.forgetting)
         self.n += 1
+        self._w += 1.0
         self._st += t
         self._stt += t * t
         for i, gi in enumerate(self.g):
@@ -231,12 +240,21 @@ class LaunchFit:
             self._syv[i] += xs[3 + i] - t * gi
         self.last = x
 
+    def _forget(self, lam: float) -> None:
+        self._w *= lam
+        self._st *= lam
+        self._stt *= lam
+        self._syp = [v * lam for v in self._syp]
+        self._styp = [v * lam for v in self._styp]
+        self._syv = [v * lam for v in self._syv]
+
     def estimate(self) -> np.ndarray:
-        """The launch state ``[p0, v0]`` fitted to every reading so far."""
+        """The launch state ``[p0, v0]`` fitted to every reading so far (with forgetting < 1,
+        each weighted by forgetting^age)."""
         if self.n == 0:
             raise ValueError("LaunchFit.estimate: no readings yet")
         p0, v0 = _solve_launch(
-            self.n, self._st, self._stt, self._syp, self._styp, self._syv, self.ps, self.vs
+            self._w, self._st, self._stt, self._syp, self._styp, self._syv, self.ps, self.vs
         )
         return np.array(p0 + v0)
 

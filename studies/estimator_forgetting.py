@@ -1,0 +1,94 @@
+"""How fast should the planning methods' launch-state fit forget its oldest readings?
+
+The methods that re-query or re-plan (``ours``, ``ours_replan``, ``online_opt``, ...) fit the
+launch state to every object reading so far.  When the first readings are wrong (the
+sensitivity reading ``window_24``: the launch reading and the next 24, about half the flight),
+a fit that weighs every reading alike keeps the error until contact.  With
+``evaluate.fit_forgetting`` < 1 a reading of age ``a`` weighs ``forgetting^a``, so the wrong
+start fades as clean readings come in, at the price of a noisier fit from fewer effective
+readings.  This runs ``ours_replan`` and ``ours`` on the studies' validation throws, clean
+(Table I's randomization) and under ``window_24`` at the largest error, for several factors.
+
+The rule: keep 1 (every reading alike) unless a factor raises ``ours_replan``'s ``window_24``
+success while its clean success and ``ours``' clean success each stay within
+:data:`CLEAN_SLACK` of the factor 1's on these throws; among such factors the one with the
+highest ``window_24`` success (the larger factor on ties).
+
+Usage: ``python studies/estimator_forgetting.py [n_throws [factors]]``; writes
+``studies/results/estimator_forgetting.json``.
+"""
+
+from __future__ import annotations
+
+import functools
+import sys
+
+import harness
+import torch
+
+from kinocatch.evaluation.sensitivity import PerturbedPerception
+from kinocatch.manifold import dataset as kd
+from kinocatch.methods.registry import build_methods
+from kinocatch.params import REPO_ROOT, load_params
+from kinocatch.runtime.episodes import EpisodeJob, run_episode_jobs
+
+FACTORS = [1.0, 0.9, 0.8, 0.7]
+METHODS = ["ours_replan", "ours"]
+CLEAN_SLACK = 0.02
+READING = "window_24"
+
+
+def choose(rows: list[dict]) -> float:
+    """The rule of the module docstring; ``rows[0]`` is factor 1."""
+    base = rows[0]
+    ok = [
+        r
+        for r in rows
+        if r["window_24"]["ours_replan"] > base["window_24"]["ours_replan"]
+        and all(r["clean"][m] >= base["clean"][m] - CLEAN_SLACK for m in METHODS)
+    ]
+    if not ok:
+        return base["forgetting"]
+    return max(ok, key=lambda r: (r["window_24"]["ours_replan"], r["forgetting"]))["forgetting"]
+
+
+def main(n: int = 150, factors: list[float] | None = None) -> dict:
+    torch.set_num_threads(1)
+    factors = factors or FACTORS
+    seeds = harness.validation_seeds(n)
+    ds = kd.load(REPO_ROOT / "data" / "dataset.npz")
+    rows = []
+    for lam in factors:
+        p = load_params(overrides={"evaluate.fit_forgetting": lam})
+        s = p.sensitivity
+        methods = build_methods(p, REPO_ROOT, ds, METHODS)
+        wrap = functools.partial(
+            PerturbedPerception,
+            level=1.0,
+            pos_max_m=s.pos_max_m,
+            vel_max_m_s=s.vel_max_m_s,
+            salt=1000 + s.n_levels - 1,
+            bias_steps=s.bias_steps(READING),
+        )
+        row = {"forgetting": lam, "clean": {}, READING: {}}
+        for name, meth in methods.items():
+            clean, off = run_episode_jobs(
+                p, meth, [EpisodeJob(seeds), EpisodeJob(seeds, wrap=wrap)], desc=f"{name} {lam}"
+            )
+            row["clean"][name] = float(clean["success"].mean())
+            row[READING][name] = float(off["success"].mean())
+        print(row)
+        rows.append(row)
+    lam = choose(rows)
+    harness.write_results(
+        "estimator_forgetting",
+        {"n_throws": n, "rows": rows, "rule_clean_slack": CLEAN_SLACK},
+        {"evaluate.fit_forgetting": lam},
+    )
+    print(f"chose evaluate.fit_forgetting = {lam}")
+    return {"rows": rows, "chose": lam}
+
+
+if __name__ == "__main__":
+    n = int(sys.argv[1]) if len(sys.argv) > 1 else 150
+    main(n, harness.floats(sys.argv[2]) if len(sys.argv) > 2 else None)
