@@ -438,6 +438,8 @@ evaluate:                    # evaluate stage: Table I on the test throws
   - promp
   - online_opt
   fit_forgetting: 1.0  # [tuned: studies/estimator_forgetting.py] the planning methods' launch fit weighs a reading forgetting^age
+  fit_reset_sigma: 4.0  # [tuned: studies/estimator_forgetting.py] ... and restarts when this many noise levels off (null: never)
+  fit_reset_count: 3  # [tuned: studies/estimator_forgetting.py] ... for this many readings in a row
   n_test_throws: 300         # [choice] Table I's test throws (never trained on, validated on or tuned on)
   test_seed: 2024            # [choice] the one test seed: train_rl's test episodes are its first train.n_test_throws
   n_bootstrap: 2000  # [choice]

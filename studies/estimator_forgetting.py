@@ -1,4 +1,4 @@
-"""How fast should the planning methods' launch-state fit forget its oldest readings?
+"""How should the planning methods' launch-state fit let go of readings that were wrong?
 
 The methods that re-query or re-plan (``ours``, ``ours_replan``, ``online_opt``, ...) fit the
 launch state to every object reading so far.  When the first readings are wrong (the
@@ -6,15 +6,18 @@ sensitivity reading ``window_24``: the launch reading and the next 24, about hal
 a fit that weighs every reading alike keeps the error until contact.  With
 ``evaluate.fit_forgetting`` < 1 a reading of age ``a`` weighs ``forgetting^a``, so the wrong
 start fades as clean readings come in, at the price of a noisier fit from fewer effective
-readings.  This runs ``ours_replan`` and ``ours`` on the studies' validation throws, clean
-(Table I's randomization) and under ``window_24`` at the largest error, for several factors.
+readings; with ``evaluate.fit_reset_sigma`` the fit notices when ``fit_reset_count`` readings in
+a row lie farther than that many noise levels from its prediction and restarts from them, and
+is otherwise the plain fit.  This runs ``ours_replan`` and ``ours`` on the studies' validation
+throws, clean (Table I's randomization) and under ``window_24`` at the largest error, for each
+estimator of :data:`VARIANTS`.
 
-The rule: keep 1 (every reading alike) unless a factor raises ``ours_replan``'s ``window_24``
+The rule: keep the plain fit unless an estimator raises ``ours_replan``'s ``window_24``
 success while its clean success and ``ours``' clean success each stay within
-:data:`CLEAN_SLACK` of the factor 1's on these throws; among such factors the one with the
-highest ``window_24`` success (the larger factor on ties).
+:data:`CLEAN_SLACK` of the plain fit's on these throws; among such estimators the one with the
+highest ``window_24`` success (the earlier listed on ties).
 
-Usage: ``python studies/estimator_forgetting.py [n_throws [factors]]``; writes
+Usage: ``python studies/estimator_forgetting.py [n_throws [variants]]``; writes
 ``studies/results/estimator_forgetting.json``.
 """
 
@@ -32,14 +35,21 @@ from kinocatch.methods.registry import build_methods
 from kinocatch.params import REPO_ROOT, load_params
 from kinocatch.runtime.episodes import EpisodeJob, run_episode_jobs
 
-FACTORS = [1.0, 0.9, 0.8, 0.7]
+# the estimators tried: every reading alike (the committed fit), forgetting, and the restart on
+# disagreement at two thresholds (noise levels of the observation randomization)
+VARIANTS = {
+    "plain": {},
+    "forget_0.9": {"evaluate.fit_forgetting": 0.9},
+    "reset_4sigma": {"evaluate.fit_reset_sigma": 4.0},
+    "reset_3sigma": {"evaluate.fit_reset_sigma": 3.0},
+}
 METHODS = ["ours_replan", "ours"]
 CLEAN_SLACK = 0.02
 READING = "window_24"
 
 
-def choose(rows: list[dict]) -> float:
-    """The rule of the module docstring; ``rows[0]`` is factor 1."""
+def choose(rows: list[dict]) -> dict:
+    """The rule of the module docstring; ``rows[0]`` is the committed fit."""
     base = rows[0]
     ok = [
         r
@@ -48,18 +58,18 @@ def choose(rows: list[dict]) -> float:
         and all(r["clean"][m] >= base["clean"][m] - CLEAN_SLACK for m in METHODS)
     ]
     if not ok:
-        return base["forgetting"]
-    return max(ok, key=lambda r: (r["window_24"]["ours_replan"], r["forgetting"]))["forgetting"]
+        return base["overrides"]
+    return max(ok, key=lambda r: (r["window_24"]["ours_replan"], -rows.index(r)))["overrides"]
 
 
-def main(n: int = 150, factors: list[float] | None = None) -> dict:
+def main(n: int = 150, names: list[str] | None = None) -> dict:
     torch.set_num_threads(1)
-    factors = factors or FACTORS
+    names = names or list(VARIANTS)
     seeds = harness.validation_seeds(n)
     ds = kd.load(REPO_ROOT / "data" / "dataset.npz")
     rows = []
-    for lam in factors:
-        p = load_params(overrides={"evaluate.fit_forgetting": lam})
+    for variant in names:
+        p = load_params(overrides=VARIANTS[variant])
         s = p.sensitivity
         methods = build_methods(p, REPO_ROOT, ds, METHODS)
         wrap = functools.partial(
@@ -70,25 +80,30 @@ def main(n: int = 150, factors: list[float] | None = None) -> dict:
             salt=1000 + s.n_levels - 1,
             bias_steps=s.bias_steps(READING),
         )
-        row = {"forgetting": lam, "clean": {}, READING: {}}
+        row = {"variant": variant, "overrides": VARIANTS[variant], "clean": {}, READING: {}}
         for name, meth in methods.items():
             clean, off = run_episode_jobs(
-                p, meth, [EpisodeJob(seeds), EpisodeJob(seeds, wrap=wrap)], desc=f"{name} {lam}"
+                p, meth, [EpisodeJob(seeds), EpisodeJob(seeds, wrap=wrap)], desc=f"{name} {variant}"
             )
             row["clean"][name] = float(clean["success"].mean())
             row[READING][name] = float(off["success"].mean())
         print(row)
         rows.append(row)
-    lam = choose(rows)
+    chose = {
+        "evaluate.fit_forgetting": 1.0,
+        "evaluate.fit_reset_sigma": None,
+        "evaluate.fit_reset_count": 3,
+        **choose(rows),
+    }
     harness.write_results(
         "estimator_forgetting",
         {"n_throws": n, "rows": rows, "rule_clean_slack": CLEAN_SLACK},
-        {"evaluate.fit_forgetting": lam},
+        chose,
     )
-    print(f"chose evaluate.fit_forgetting = {lam}")
-    return {"rows": rows, "chose": lam}
+    print(f"chose {chose}")
+    return {"rows": rows, "chose": chose}
 
 
 if __name__ == "__main__":
     n = int(sys.argv[1]) if len(sys.argv) > 1 else 150
-    main(n, harness.floats(sys.argv[2]) if len(sys.argv) > 2 else None)
+    main(n, sys.argv[2].split(",") if len(sys.argv) > 2 else None)

@@ -84,7 +84,13 @@ class ReferenceMethod:
     def reset(self, env, obs: np.ndarray, info: dict) -> None:
         base = env.unwrapped
         # the launch fit of every object reading so far (older ones fading with forgetting)
-        self.fit = LaunchFit(base.g, forgetting=self.params.evaluate.fit_forgetting)
+        ev = self.params.evaluate
+        self.fit = LaunchFit(
+            base.g,
+            forgetting=ev.fit_forgetting,
+            reset_sigma=ev.fit_reset_sigma,
+            reset_count=ev.fit_reset_count,
+        )
         self.fit.add(base.data.time, obs[:6])
         self._q_start = base.data.qpos[base.scene.ix.arm_qpos].copy()
         self.planned = False

@@ -267,6 +267,10 @@ class EvaluateParams(_Strict):
     # the planning methods' launch-state fit weighs a reading forgetting^age (1: every reading
     # alike), so a wrong start fades as later readings come in
     fit_forgetting: Annotated[float, Field(gt=0, le=1)] = 1.0
+    # ... and restarts from the latest readings when fit_reset_count of them in a row lie
+    # farther than fit_reset_sigma noise levels from its prediction (None: never)
+    fit_reset_sigma: PosFloat | None = None
+    fit_reset_count: PosInt = 3
 
     @model_validator(mode="after")
     def _check(self):

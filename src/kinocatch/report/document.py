@@ -230,8 +230,9 @@ def sensitivity_section(sens: dict) -> list[str]:
     est = sens.get("estimator", {})
     if est:
         lines.append(
-            f"The re-querying methods' estimator: {est.get('kind')}; forgetting "
-            f"{est.get('forgetting')}."
+            f"The re-querying methods' estimator: {est.get('kind')} (forgetting "
+            f"{est.get('forgetting')}, reset_sigma {est.get('reset_sigma')}, reset_count "
+            f"{est.get('reset_count')})."
         )
     return lines
 

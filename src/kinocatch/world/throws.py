@@ -207,10 +207,24 @@ class LaunchFit:
     """
 
     def __init__(
-        self, g, pos_sigma: float = 0.015, vel_sigma: float = 0.1, forgetting: float = 1.0
+        self,
+        g,
+        pos_sigma: float = 0.015,
+        vel_sigma: float = 0.1,
+        forgetting: float = 1.0,
+        reset_sigma: float | None = None,
+        reset_count: int = 3,
     ):
         if not 0.0 < forgetting <= 1.0:
             raise ValueError(f"LaunchFit: forgetting must be in (0, 1], got {forgetting}")
+        if reset_sigma is not None and (reset_sigma <= 0 or reset_count < 1):
+            raise ValueError("LaunchFit: reset_sigma must be > 0 and reset_count >= 1")
+        # the disagreement test: a reading farther than reset_sigma noise levels from the fit's
+        # prediction is a strike; reset_count strikes in a row restart the fit from them
+        self.reset_sigma, self.reset_count = reset_sigma, int(reset_count)
+        self._recent: list[tuple[float, list[float]]] = []
+        self._strikes = 0
+        self.resets = 0
         self.g = [float(v) for v in np.asarray(g, dtype=float).reshape(3)]
         self.ps, self.vs = pos_sigma, vel_sigma
         self.forgetting = float(forgetting)
@@ -227,9 +241,38 @@ class LaunchFit:
         xs = x.tolist()
         if not math.isfinite(t + math.fsum(xs)):
             raise ValueError("LaunchFit.add: non-finite observation")
+        if self.reset_sigma is not None and self._disagrees(t, xs):
+            self._restart()
         if self.forgetting != 1.0:  # older readings weigh forgetting^age: a wrong start fades
             self._forget(self.forgetting)
+        self._accumulate(t, xs)
         self.n += 1
+        self.last = x
+
+    def _disagrees(self, t: float, xs: list[float]) -> bool:
+        """Count a strike if the reading is far from the fit; True after ``reset_count`` in a
+        row (the strikes are the readings kept in ``_recent``)."""
+        if self.n >= self.reset_count:
+            pred = ballistic_state(self.estimate(), t, self.g)
+            z = max(
+                max(abs(xs[i] - pred[i]) for i in range(3)) / self.ps,
+                max(abs(xs[i] - pred[i]) for i in range(3, 6)) / self.vs,
+            )
+            self._strikes = self._strikes + 1 if z > self.reset_sigma else 0
+        self._recent = (self._recent + [(t, xs)])[-self.reset_count :]
+        return self._strikes >= self.reset_count
+
+    def _restart(self) -> None:
+        """Forget every reading but the disagreeing ones (the current one is added after)."""
+        kept = self._recent[:-1]
+        self._w = self._st = self._stt = 0.0
+        self._syp, self._styp, self._syv = [0.0] * 3, [0.0] * 3, [0.0] * 3
+        for t, xs in kept:
+            self._accumulate(t, xs)
+        self._strikes = 0
+        self.resets += 1
+
+    def _accumulate(self, t: float, xs: list[float]) -> None:
         self._w += 1.0
         self._st += t
         self._stt += t * t
@@ -238,7 +281,6 @@ class LaunchFit:
             self._syp[i] += yp
             self._styp[i] += t * yp
             self._syv[i] += xs[3 + i] - t * gi
-        self.last = x
 
     def _forget(self, lam: float) -> None:
         self._w *= lam
@@ -250,8 +292,8 @@ class LaunchFit:
 
     def estimate(self) -> np.ndarray:
         """The launch state ``[p0, v0]`` fitted to every reading so far (with forgetting < 1,
-        each weighted by forgetting^age)."""
-        if self.n == 0:
+        each weighted by forgetting^age; after a restart, those since)."""
+        if self.n == 0 or self._w == 0.0:
             raise ValueError("LaunchFit.estimate: no readings yet")
         p0, v0 = _solve_launch(
             self._w, self._st, self._stt, self._syp, self._styp, self._syv, self.ps, self.vs
