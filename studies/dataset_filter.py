@@ -17,13 +17,12 @@ successes) is carried over as it is.  ``params.yaml``'s ``dataset.filter`` holds
 from __future__ import annotations
 
 import json
-import math
 import sys
 
 import harness
 import numpy as np
 import torch
-from harness import VALIDATION_SEED
+from harness import VALIDATION_SEED, thresholds
 
 from kinocatch.manifold.impact_filter import contact_ratio, impact_filter
 from kinocatch.methods.policy import PolicyMethod
@@ -32,21 +31,6 @@ from kinocatch.runtime.episodes import episode_seeds, run_episodes
 
 DEFAULT_QUANTILES = {"ratio_quantile": 0.75, "force_quantile": 0.90}
 SWEEP = REPO_ROOT / "benchmarks" / "results" / "filter_sweep.json"
-
-
-def thresholds(
-    ratio: np.ndarray, force: np.ndarray, rq: float | None, fq: float | None
-) -> dict[str, float | None]:
-    """The filter's thresholds: quantile ``rq`` of the successes' ratios, ``fq`` of their forces.
-
-    A quantile of ``None`` leaves that criterion out (its threshold is ``None``: off).
-    """
-    out: dict[str, float | None] = {"max_rel_contact_ratio": None, "max_peak_force_n": None}
-    if rq is not None:
-        out["max_rel_contact_ratio"] = math.ceil(np.nanquantile(ratio, rq) * 100) / 100
-    if fq is not None:
-        out["max_peak_force_n"] = float(math.ceil(np.nanquantile(force, fq)))
-    return out
 
 
 def main(n: int = 300) -> dict:

@@ -39,16 +39,13 @@ import harness
 import numpy as np
 import pandas as pd
 import torch
-from harness import VALIDATION_SEED
+from harness import VALIDATION_SEED, ExactReplay, StepRecorder, key_of, stored_references
 
-from kinocatch.control.impedance import CompliantController
 from kinocatch.manifold import dataset as kd
-from kinocatch.manifold.synthesis import Reference
 from kinocatch.methods.reference import ReferenceMethod
 from kinocatch.methods.registry import build_methods
 from kinocatch.params import REPO_ROOT, load_params
 from kinocatch.runtime.episodes import run_episodes
-from kinocatch.world.env import CatchEnv
 
 LINKS = [
     "teacher",
@@ -62,65 +59,6 @@ LINKS = [
     "generation_true_state",
     "ours",
 ]
-
-
-def _key(x0) -> tuple:
-    return tuple(np.round(np.asarray(x0, dtype=float), 9))
-
-
-class StepRecorder(kd.CommandRecorder):
-    """:class:`~kinocatch.manifold.dataset.CommandRecorder` that also keeps every control
-    step's joint-target velocity and synergy command, keyed by the episode's launch state."""
-
-    def __init__(self, method):
-        super().__init__(method)
-        self.recipe = None  # in this process: the hook below lives on this env
-        self.steps: dict[tuple, list] = {}
-
-    def reset(self, env, obs, info) -> None:
-        base = env.unwrapped
-        if not getattr(base, "_study_hooked", False):
-            simulate = base._simulate
-
-            def hooked(qd_new, synergy):
-                self._log.append((np.array(qd_new, dtype=float), np.array(synergy, dtype=float)))
-                return simulate(qd_new, synergy)
-
-            base._simulate, base._study_hooked = hooked, True
-        self._log = self.steps.setdefault(_key(info["x0"]), [])
-        self._log.clear()
-        super().reset(env, obs, info)
-
-
-class ExactReplay:
-    """Plays back recorded step commands open loop; given ``refs`` (the stored references,
-    for the controller's t_c) the compliant controller sets the servo gains (``gains``) and
-    the synergy (``hand``) as its ``step`` does, in place of the recorded ones."""
-
-    def __init__(self, name, params, steps: dict, refs=None, gains=True, hand=True):
-        self.name, self.params, self.steps, self.refs = name, params, steps, refs
-        self.ctrl = CompliantController(params.control) if refs is not None else None
-        self.gains, self.hand = gains, hand
-
-    def make_env(self, params, randomize: bool = True, render_mode: str | None = None):
-        return CatchEnv(params, randomize=randomize, render_mode=render_mode)
-
-    def reset(self, env, obs, info) -> None:
-        key = _key(info["x0"])
-        self._cmds, self._k = self.steps[key], 0
-        if self.ctrl is not None:
-            r = self.refs[key]
-            self.ctrl.reset(env.unwrapped, r.times[0], r.q[0], r.qd[0], r.t_c[0])
-
-    def step(self, env, obs):
-        base = env.unwrapped
-        qd, syn = self._cmds[min(self._k, len(self._cmds) - 1)]
-        self._k += 1
-        if self.ctrl is not None:  # CompliantController.step, with the recorded arm command
-            ctrl_syn = self.ctrl.adapt(base, obs, gains=self.gains)
-            if self.hand:
-                syn = ctrl_syn
-        return base._advance(qd, syn)
 
 
 class TrueStateReference(ReferenceMethod):
@@ -144,28 +82,11 @@ def _lookup(refs: dict):
 
     def plan(x0_true):
         try:
-            return refs[_key(x0_true)]
+            return refs[key_of(x0_true)]
         except KeyError:
             raise KeyError(f"no stored reference for launch state {x0_true}") from None
 
     return plan
-
-
-def stored_references(ds: kd.Dataset, q: np.ndarray, qd: np.ndarray, tc: np.ndarray) -> dict:
-    """One :class:`Reference` per dataset row (arrays (N, H, 7), t_c (N,)), keyed by its
-    condition (the true launch state)."""
-    g = ds.grid
-    out = {}
-    for k in range(len(ds)):
-        out[_key(ds.cond[k])] = Reference(
-            q[k : k + 1].astype(np.float64),
-            qd[k : k + 1].astype(np.float64),
-            np.array([tc[k]]),
-            kd.time_grid(float(tc[k]), g)[None],
-            np.zeros(1),
-            np.zeros(1, dtype=bool),
-        )
-    return out
 
 
 def teacher_synergy(df: pd.DataFrame, trajs: list[dict], steps: dict, window: int) -> dict:
@@ -175,7 +96,7 @@ def teacher_synergy(df: pd.DataFrame, trajs: list[dict], steps: dict, window: in
     for (_, row), tr in zip(df.iterrows(), trajs, strict=True):
         if not row["success"]:
             continue
-        syn = np.array([np.mean(s) for _, s in steps[_key([row[f"x0_{i}"] for i in range(6)])]])
+        syn = np.array([np.mean(s) for _, s in steps[key_of([row[f"x0_{i}"] for i in range(6)])]])
         k = int(np.searchsorted(np.asarray(tr["t_phys"])[1:], row["first_contact_time_s"]))
         before.append(syn[max(0, k - window) : k])
         after.append(syn[k : k + window])
@@ -188,7 +109,7 @@ def teacher_synergy(df: pd.DataFrame, trajs: list[dict], steps: dict, window: in
 
 def _on(df: pd.DataFrame, caught: set) -> pd.DataFrame:
     x0 = df[[f"x0_{i}" for i in range(6)]].to_numpy()
-    return df[[_key(r) in caught for r in x0]]
+    return df[[key_of(r) in caught for r in x0]]
 
 
 def main(n: int) -> dict:
@@ -204,7 +125,7 @@ def main(n: int) -> dict:
     df_t = run_episodes(p, rec, seeds, desc="teacher")
     variants = sorted(df_t["variant"].unique())
     ds = kd.build(df_t, rec.arrays(), p.dataset, variants)  # the teacher's successes
-    caught = {_key(c) for c in ds.cond}
+    caught = {key_of(c) for c in ds.cond}
     seeds_caught = df_t.loc[df_t["success"].astype(bool), "seed"].to_numpy()
     print(f"teacher caught {len(ds)} of {len(df_t)}")
 
@@ -212,7 +133,7 @@ def main(n: int) -> dict:
     replay = stored_references(ds, q, qd, ds.t_c)
     z = synth.model.encode(ds.xi.astype(np.float64), ds.cond)
     rec_ref = synth.synthesize(ds.cond, z=z)
-    recon = {_key(ds.cond[k]): rec_ref[k] for k in range(len(ds))}
+    recon = {key_of(ds.cond[k]): rec_ref[k] for k in range(len(ds))}
 
     runs = {
         "replay_exact": ExactReplay("replay_exact", p, rec.steps),

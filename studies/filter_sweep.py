@@ -31,8 +31,7 @@ from pathlib import Path
 import harness
 import numpy as np
 import torch
-from dataset_filter import thresholds
-from harness import VALIDATION_SEED
+from harness import VALIDATION_SEED, thresholds
 
 from kinocatch.manifold import dataset as kd
 from kinocatch.manifold.impact_filter import (

@@ -22,15 +22,13 @@ import sys
 
 import harness
 import torch
-from distillation_gap import ExactReplay, StepRecorder, stored_references
-from harness import VALIDATION_SEED
+from harness import PRESHAPES, VALIDATION_SEED, ExactReplay, StepRecorder, stored_references
 
 from kinocatch.manifold import dataset as kd
 from kinocatch.methods.registry import build_methods
 from kinocatch.params import REPO_ROOT, load_params
 from kinocatch.runtime.episodes import run_episodes
 
-PRESHAPES = [1.2, 1.6, 2.0, 2.4, 2.8]
 DISTANCES = [0.12]
 
 

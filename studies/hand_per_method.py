@@ -21,19 +21,13 @@ import sys
 
 import harness
 import torch
-from harness import VALIDATION_SEED
+from harness import PRESHAPES, VALIDATION_SEED, best_row
 
 from kinocatch.manifold import dataset as kd
 from kinocatch.methods.registry import build_methods
 from kinocatch.params import REPO_ROOT, load_params
 
 METHODS = ["nearest", "promp", "online_opt"]
-PRESHAPES = [1.2, 1.6, 2.0, 2.4, 2.8]
-
-
-def best_row(rows: list[dict]) -> dict:
-    """The row that catches most; the lower mean peak force on ties, then the first listed."""
-    return min(rows, key=lambda row: (-row["success_rate"], row["peak_contact_force_n"]))
 
 
 def best_preshape(rows: list[dict]) -> float:

@@ -12,6 +12,7 @@ as scripts from this folder (``python studies/<name>.py``) and import this modul
 
 from __future__ import annotations
 
+import math
 import tempfile
 import time
 from pathlib import Path
@@ -21,11 +22,13 @@ import numpy as np
 import pandas as pd
 import torch
 
+from kinocatch.control.impedance import CompliantController
 from kinocatch.evaluation.statistics import method_summary
 from kinocatch.io import write_json
 from kinocatch.learn.training import train
 from kinocatch.manifold import dataset as kd
 from kinocatch.manifold.fit import StageFit
+from kinocatch.manifold.synthesis import Reference
 from kinocatch.methods.policy import PolicyMethod
 from kinocatch.methods.registry import build_methods
 from kinocatch.params import REPO_ROOT, Params, load_params
@@ -113,3 +116,120 @@ def ours_on_rollouts(
     torch.set_num_threads(1)
     ours = build_methods(params, Path(root), ds, ["ours"])["ours"]
     return run_episodes(params, ours, seeds, desc=desc), held
+
+
+# ---- shared by several studies -----------------------------------------------------------
+PRESHAPES = [1.2, 1.6, 2.0, 2.4, 2.8]  # the hand pre-shapes the hand studies sweep
+# one query after a window of k steps, and starts at launch with later refinements
+SCHEDULES = [
+    [0],
+    [3],
+    [5],
+    [8],
+    [12],
+    [0, 8],
+    [0, 12],
+    [0, 8, 16],
+    [0, 8, 16, 24],
+    [0, 4, 8, 12, 16],
+    [0, 4, 8, 12, 16, 20, 24],
+    [0, 4, 8, 12, 16, 20, 24, 28],
+    list(range(0, 25, 2)),
+]
+
+
+def best_row(rows: list[dict]) -> dict:
+    """The row that catches most; the lower mean peak force on ties, then the first listed."""
+    return min(rows, key=lambda row: (-row["success_rate"], row["peak_contact_force_n"]))
+
+
+def thresholds(
+    ratio: np.ndarray, force: np.ndarray, rq: float | None, fq: float | None
+) -> dict[str, float | None]:
+    """The filter's thresholds: quantile ``rq`` of the successes' ratios, ``fq`` of their forces.
+
+    A quantile of ``None`` leaves that criterion out (its threshold is ``None``: off).
+    """
+    out: dict[str, float | None] = {"max_rel_contact_ratio": None, "max_peak_force_n": None}
+    if rq is not None:
+        out["max_rel_contact_ratio"] = math.ceil(np.nanquantile(ratio, rq) * 100) / 100
+    if fq is not None:
+        out["max_peak_force_n"] = float(math.ceil(np.nanquantile(force, fq)))
+    return out
+
+
+def key_of(x0) -> tuple:
+    """An episode's launch state as a dictionary key (rounded to 1e-9)."""
+    return tuple(np.round(np.asarray(x0, dtype=float), 9))
+
+
+class StepRecorder(kd.CommandRecorder):
+    """:class:`~kinocatch.manifold.dataset.CommandRecorder` that also keeps every control
+    step's joint-target velocity and synergy command, keyed by the episode's launch state."""
+
+    def __init__(self, method):
+        super().__init__(method)
+        self.recipe = None  # in this process: the hook below lives on this env
+        self.steps: dict[tuple, list] = {}
+
+    def reset(self, env, obs, info) -> None:
+        base = env.unwrapped
+        if not getattr(base, "_study_hooked", False):
+            simulate = base._simulate
+
+            def hooked(qd_new, synergy):
+                self._log.append((np.array(qd_new, dtype=float), np.array(synergy, dtype=float)))
+                return simulate(qd_new, synergy)
+
+            base._simulate, base._study_hooked = hooked, True
+        self._log = self.steps.setdefault(key_of(info["x0"]), [])
+        self._log.clear()
+        super().reset(env, obs, info)
+
+
+class ExactReplay:
+    """Plays back recorded step commands open loop; given ``refs`` (the stored references,
+    for the controller's t_c) the compliant controller sets the servo gains (``gains``) and
+    the synergy (``hand``) as its ``step`` does, in place of the recorded ones."""
+
+    def __init__(self, name, params, steps: dict, refs=None, gains=True, hand=True):
+        self.name, self.params, self.steps, self.refs = name, params, steps, refs
+        self.ctrl = CompliantController(params.control) if refs is not None else None
+        self.gains, self.hand = gains, hand
+
+    def make_env(self, params, randomize: bool = True, render_mode: str | None = None):
+        return CatchEnv(params, randomize=randomize, render_mode=render_mode)
+
+    def reset(self, env, obs, info) -> None:
+        key = key_of(info["x0"])
+        self._cmds, self._k = self.steps[key], 0
+        if self.ctrl is not None:
+            r = self.refs[key]
+            self.ctrl.reset(env.unwrapped, r.times[0], r.q[0], r.qd[0], r.t_c[0])
+
+    def step(self, env, obs):
+        base = env.unwrapped
+        qd, syn = self._cmds[min(self._k, len(self._cmds) - 1)]
+        self._k += 1
+        if self.ctrl is not None:  # CompliantController.step, with the recorded arm command
+            ctrl_syn = self.ctrl.adapt(base, obs, gains=self.gains)
+            if self.hand:
+                syn = ctrl_syn
+        return base._advance(qd, syn)
+
+
+def stored_references(ds: kd.Dataset, q: np.ndarray, qd: np.ndarray, tc: np.ndarray) -> dict:
+    """One :class:`Reference` per dataset row (arrays (N, H, 7), t_c (N,)), keyed by its
+    condition (the true launch state)."""
+    g = ds.grid
+    out = {}
+    for k in range(len(ds)):
+        out[key_of(ds.cond[k])] = Reference(
+            q[k : k + 1].astype(np.float64),
+            qd[k : k + 1].astype(np.float64),
+            np.array([tc[k]]),
+            kd.time_grid(float(tc[k]), g)[None],
+            np.zeros(1),
+            np.zeros(1, dtype=bool),
+        )
+    return out

@@ -19,8 +19,7 @@ import sys
 
 import harness
 import torch
-from hand_per_method import PRESHAPES, best_row
-from validation_sweep import SCHEDULES
+from harness import PRESHAPES, SCHEDULES, best_row
 
 from kinocatch.manifold import dataset as kd
 from kinocatch.methods.registry import build_methods

@@ -19,7 +19,7 @@ import sys
 
 import harness
 import torch
-from harness import VALIDATION_SEED
+from harness import SCHEDULES, VALIDATION_SEED
 
 from kinocatch.manifold import dataset as kd
 from kinocatch.methods.registry import build_methods
@@ -27,22 +27,6 @@ from kinocatch.params import REPO_ROOT, load_params
 from kinocatch.runtime.episodes import episode_seeds
 
 SEED = VALIDATION_SEED
-# one query after a window of k steps, and starts at launch with later refinements
-SCHEDULES = [
-    [0],
-    [3],
-    [5],
-    [8],
-    [12],
-    [0, 8],
-    [0, 12],
-    [0, 8, 16],
-    [0, 8, 16, 24],
-    [0, 4, 8, 12, 16],
-    [0, 4, 8, 12, 16, 20, 24],
-    [0, 4, 8, 12, 16, 20, 24, 28],
-    list(range(0, 25, 2)),
-]
 METHODS = ["ours", "ours_replan", "nearest", "promp", "online_opt"]
 ONE_QUERY = {"online_opt"}  # an IPOPT solve per query: only single-query schedules are swept
 

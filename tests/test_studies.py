@@ -32,6 +32,15 @@ def test_every_study_has_a_page_in_the_index():
         )
 
 
+def test_no_study_imports_another_study():
+    """Shared pieces live in the harness (or in src), so a study can be read and run alone."""
+    for name in SCRIPTS:
+        text = (STUDIES / f"{name}.py").read_text()
+        for other in SCRIPTS:
+            pattern = rf"^\s*(from {other} import|import {other}\b)"
+            assert not re.search(pattern, text, re.M), f"studies/{name}.py imports {other}"
+
+
 def test_no_script_defines_its_own_summary():
     for folder in ("studies", "benchmarks"):
         for p in (REPO_ROOT / folder).glob("*.py"):
