@@ -188,6 +188,55 @@ def mechanism_lines(metrics: dict) -> list[str]:
     return out
 
 
+GIVE_RATIO = 0.8  # a teacher gives when it meets the object at most at this share of its speed
+
+
+def giving_lines(metrics: dict) -> list[str]:
+    """Which teachers give (median contact ratio <= :data:`GIVE_RATIO`) and whether `ours`
+    distilled from them is softer than the final direct policy (force intervals apart)."""
+    rows = metrics["teachers"]
+    final = rows.get("direct_final")
+    giving = [
+        n
+        for n, r in rows.items()
+        if r["teacher_rel_contact_ratio"] <= GIVE_RATIO and r.get("reference_teacher", n) == n
+    ]
+    if not giving:
+        return [
+            f"No teacher gives (median contact ratio <= {GIVE_RATIO}): the lowest is "
+            + ", ".join(f"`{n}` {r['teacher_rel_contact_ratio']:.2f}" for n, r in rows.items())
+            + "."
+        ]
+    out = []
+    g = rows.get("direct_give")
+    if g is not None:
+        meets = g["teacher_rel_contact_ratio"] <= GIVE_RATIO and g["teacher_success"] >= 0.8
+        out.append(
+            f"- `direct_give`, the direct policy trained with the give term, meets the object at "
+            f"{g['teacher_rel_contact_ratio']:.2f} of its speed and catches "
+            f"{100 * g['teacher_success']:.1f} % (target: <= {GIVE_RATIO} and >= 80 %: "
+            f"{'met' if meets else '**not met**'})."
+        )
+    for n in giving:
+        r = rows[n]
+        line = (
+            f"`{n}` gives (median contact ratio {r['teacher_rel_contact_ratio']:.2f}); `ours` "
+            f"from it meets the object at {r['ours_rel_contact_ratio']:.2f} of its speed, "
+            f"median peak force {_fmt(r['ours_force_n'], r['ours_force_n_ci95'])} N"
+        )
+        if final is not None and np.isfinite(r["ours_force_n"]):
+            below = r["ours_force_n_ci95"][1] < final["teacher_force_n_ci95"][0]
+            line += (
+                f" against the final direct policy's "
+                f"{_fmt(final['teacher_force_n'], final['teacher_force_n_ci95'])} N "
+                f"({r['ours_force_n'] / final['teacher_force_n']:.2f} x; intervals "
+                f"{'apart' if below else 'overlapping'}), catching "
+                f"{100 * r['ours_success']:.1f} %."
+            )
+        out.append("- " + line)
+    return out
+
+
 def _or_dash(v) -> str:
     return "-" if v is None or not np.isfinite(v) else f"{v:.2f}"
 
@@ -217,5 +266,6 @@ def frontier_section(metrics: dict, table_md: str) -> list[str]:
         lines += ["", "No teacher's test success lies in the paper's regime (45-65 %)."]
     lines += ["", table_md, "", "What decides each row:", ""]
     lines += mechanism_lines(metrics)
+    lines += ["", *giving_lines(metrics)]
     lines += ["", "![teacher frontier](figures/teacher_frontier.png)"]
     return lines
