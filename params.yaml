@@ -428,6 +428,7 @@ evaluate:                    # evaluate stage: Table I on the test throws
   - baseline
   - residual_rl
   - ours
+  - ours_once
   - ours_refined
   - ours_stiff
   - ours_no_geo

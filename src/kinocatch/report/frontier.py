@@ -201,13 +201,13 @@ def giving_lines(metrics: dict) -> list[str]:
         for n, r in rows.items()
         if r["teacher_rel_contact_ratio"] <= GIVE_RATIO and r.get("reference_teacher", n) == n
     ]
+    out = []
     if not giving:
-        return [
-            f"No teacher gives (median contact ratio <= {GIVE_RATIO}): the lowest is "
+        out.append(
+            f"- No teacher gives (median contact ratio <= {GIVE_RATIO}): "
             + ", ".join(f"`{n}` {r['teacher_rel_contact_ratio']:.2f}" for n, r in rows.items())
             + "."
-        ]
-    out = []
+        )
     g = rows.get("direct_give")
     if g is not None:
         meets = g["teacher_rel_contact_ratio"] <= GIVE_RATIO and g["teacher_success"] >= 0.8
