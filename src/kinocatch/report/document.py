@@ -183,6 +183,29 @@ def _additions_section(ev: dict, sens: dict, syn: dict) -> list[str]:
     return lines + sensitivity_section(sens)
 
 
+SENSITIVITY_TARGETS = [  # (reading, method, goal at level 1): this artifact's own targets
+    ("launch", "ours", 0.85),
+    ("launch", "ours_replan", 0.85),
+    ("per_reading", "ours_replan", 0.85),
+    ("window_24", "ours_replan", 0.50),
+]
+
+
+def sensitivity_targets(readings: dict) -> list[str]:
+    """This artifact's targets for the readings, met or not."""
+    lines = ["| target (level 1) | goal | here | verdict |", "|---|---|---|---|"]
+    for reading, method, goal in SENSITIVITY_TARGETS:
+        r = readings.get(reading, {}).get("methods", {}).get(method)
+        if r is None:
+            continue
+        v = r["success_mean"][-1]
+        lines.append(
+            f"| `{method}` under `{reading}` | >= {goal:.0%} | {v:.1%} | "
+            f"{'met' if v >= goal else '**missed**'} |"
+        )
+    return lines
+
+
 def sensitivity_section(sens: dict) -> list[str]:
     """The paper's sensitivity sentence against each reading of how long the error lasts."""
     readings = sens.get("readings")
@@ -227,6 +250,7 @@ def sensitivity_section(sens: dict) -> list[str]:
                 else "."
             ),
         ]
+    lines += ["", *sensitivity_targets(readings)]
     est = sens.get("estimator", {})
     if est:
         lines.append(
