@@ -226,9 +226,13 @@ def sensitivity_section(sens: dict) -> list[str]:
         "| reading | " + " | ".join(f"`{n}`" for n in names) + " |",
         "|---|" + "---|" * len(names),
     ]
+
+    def order(r: str) -> tuple:
+        k = {"launch": 0, "window_all": 10**6, "per_reading": 10**7}.get(r)
+        return (k if k is not None else int(r.split("_")[1]), r)
+
+    readings = {r: readings[r] for r in sorted(readings, key=order) if r != "window_0"}
     for r, s in readings.items():
-        if r == "window_0":
-            continue
         cells = [
             f"{100 * s['methods'][n]['success_mean'][-1]:.1f} +- "
             f"{100 * s['methods'][n]['success_std'][-1]:.1f}"
@@ -244,13 +248,23 @@ def sensitivity_section(sens: dict) -> list[str]:
             f"point by a median {100 * err:.1f} cm at level 1 (90th percentile "
             f"{100 * bound['catch_error_p90_m'][-1]:.1f} cm) over the throws' flight times"
             + (
-                f", against a capture tolerance of {100 * tol:.1f} cm (the error at which "
-                "`ours_once` under `launch` has lost half its catches)."
+                f"; `ours_once`, which plans from the launch reading alone, has lost half of "
+                f"its catches at an error of {100 * tol:.1f} cm."
                 if tol
                 else "."
             ),
         ]
-    lines += ["", *sensitivity_targets(readings)]
+    holds = []
+    for r, s in readings.items():
+        above = [f"`{n}`" for n, v in s["methods"].items() if v["success_mean"][-1] > 0.7]
+        holds.append(f"`{r}`: {', '.join(above) if above else 'no method'}")
+    lines += [
+        "",
+        "Where the paper's sentence (above 70 % at level 1) holds: " + "; ".join(holds) + ".",
+        "",
+        *sensitivity_targets(readings),
+        "",
+    ]
     est = sens.get("estimator", {})
     if est:
         lines.append(

@@ -143,7 +143,15 @@ def frontier_claims(metrics: dict, names: tuple[str, ...]) -> list[tuple[str, st
         if r is None:
             continue
         gain_ok = bool(np.isfinite(r["success_gain_pts"]) and r["success_gain_ci95"][0] > 0)
-        ratio_ok = bool(np.isfinite(r["force_ratio"]) and r["force_ratio_ci95"][1] < 1.0)
+        lo, hi = r["force_ratio_ci95"]
+        if not np.isfinite(r["force_ratio"]):
+            ratio_verdict = "-"
+        elif lo <= paper["force_ratio"]:
+            ratio_verdict = "reproduced"
+        elif hi < 1.0:
+            ratio_verdict = f"**not reproduced** (gentler, but far from {paper['force_ratio']:.2f})"
+        else:
+            ratio_verdict = "**not reproduced**"
         rows += [
             (
                 f"`{n}`: the teacher executed directly, success",
@@ -157,13 +165,22 @@ def frontier_claims(metrics: dict, names: tuple[str, ...]) -> list[tuple[str, st
                 f"`{n}`: success gain, ours from it minus it (paired)",
                 f"{paper['success_gain_pts']:+.1f} points",
                 _fmt(r["success_gain_pts"], r["success_gain_ci95"], sign=True) + " points",
-                "reproduced" if gain_ok else "**not reproduced**",
+                (
+                    "reproduced"
+                    + (
+                        " (a smaller gain)"
+                        if r["success_gain_ci95"][1] < paper["success_gain_pts"]
+                        else ""
+                    )
+                )
+                if gain_ok
+                else "**not reproduced**",
             ),
             (
                 f"`{n}`: mean peak force, ours from it / it (paired)",
                 f"{paper['force_ratio']:.2f}",
                 _fmt(r["force_ratio"], r["force_ratio_ci95"], digits=2),
-                "reproduced" if ratio_ok else "**not reproduced**",
+                ratio_verdict,
             ),
         ]
     return rows
