@@ -321,6 +321,11 @@ def _pipeline_section(root: Path, m: dict[str, dict]) -> list[str]:
             train_s = float(metrics.get("train_wall_s", 0.0))
             if stage in dur and dur[stage] < train_s:
                 dur[stage] += train_s
+        # the teacher runs, trained once and reused from checkpoints/teachers/ when unchanged
+        runs = _load_if_present(root, "metrics/teacher_policies.json").get("runs", {})
+        train_s = sum(float(r.get("train_wall_s", 0.0)) for r in runs.values())
+        if "teacher_policies" in dur and dur["teacher_policies"] < train_s:
+            dur["teacher_policies"] += train_s
         lines += [
             "",
             "Stage wall times of the last run of each stage (papermill; the training stages "
