@@ -94,5 +94,10 @@ def teacher_only_row(episodes: pd.DataFrame, teacher: str, n_boot: int, seed: in
 def frontier(rows: dict[str, dict]) -> dict:
     """``metrics/teachers.json``: every teacher's row, ordered by the teacher's success, and
     the paper's point."""
-    order = sorted(rows, key=lambda n: (np.nan_to_num(rows[n]["teacher_success"], nan=2.0), n))
+
+    def key(n: str) -> tuple:
+        v = rows[n].get("teacher_success")
+        return (2.0 if v is None or not np.isfinite(v) else float(v), n)
+
+    order = sorted(rows, key=key)
     return {"teachers": {n: rows[n] for n in order}, "paper": PAPER_POINT}

@@ -6,6 +6,15 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 
+def with_nan(x):
+    """``x`` with every JSON null (a NaN written out) back as NaN, so comparisons hold."""
+    if isinstance(x, dict):
+        return {k: with_nan(v) for k, v in x.items()}
+    if isinstance(x, list):
+        return [with_nan(v) for v in x]
+    return float("nan") if x is None else x
+
+
 def _err(row: dict, key: str, ci: str, scale: float = 1.0) -> tuple[float, list[list[float]]]:
     v = row[key] * scale
     lo, hi = (np.asarray(row[ci], dtype=float) * scale).tolist()
@@ -16,6 +25,7 @@ def frontier_figure(metrics: dict):
     """Two panels over the teacher's test success (%): ours minus the teacher in points, and
     the ratio of mean peak contact forces (ours / teacher); 95 % paired intervals; the paper's
     point as a star."""
+    metrics = with_nan(metrics)
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     paper = metrics["paper"]
     for name, row in metrics["teachers"].items():
@@ -87,7 +97,7 @@ def teachers_table(metrics: dict):
     import pandas as pd
 
     out = []
-    for name, r in metrics["teachers"].items():
+    for name, r in with_nan(metrics)["teachers"].items():
         out.append(
             {
                 "teacher": name,
@@ -262,6 +272,7 @@ def frontier_section(metrics: dict, table_md: str) -> list[str]:
     """REPORT.md's section on the teacher frontier (empty without its metrics)."""
     if not metrics:
         return []
+    metrics = with_nan(metrics)
     regime = regime_teacher(metrics)
     shown = tuple(n for n in (regime, "direct_final") if n)
     lines = [
