@@ -93,7 +93,9 @@ objects:
   mass_range_kg:  # [fixed: paper]
   - 0.045
   - 0.055
-  scales: {smaller: 0.9, larger: 1.25}  # [fixed: paper]
+  scales:
+    smaller: 0.9  # [fixed: paper]
+    larger: 1.25  # [fixed: paper]
   colors:
     smaller:  # [choice]
     - 0.95
@@ -106,15 +108,51 @@ objects:
     - 0.15
     - 1.0
   shapes:                    # base sizes: box edge, sphere r, ellipsoid semi-axes, (r, h) for cyl/capsule
-    box: {type: box, size_mm: [25.0]}  # [fixed: paper]
-    sphere: {type: sphere, size_mm: [27.0]}  # [fixed: paper]
-    ellipsoid: {type: ellipsoid, size_mm: [30.0, 20.0, 25.0]}  # [fixed: paper]
-    cylinder: {type: cylinder, size_mm: [20.0, 25.0]}  # [fixed: paper]
-    capsule: {type: capsule, size_mm: [20.0, 20.0]}  # [fixed: paper]
-
+    box:
+      type: box  # [fixed: paper]
+      size_mm:  # [fixed: paper]
+      - 25.0
+    sphere:
+      type: sphere  # [fixed: paper]
+      size_mm:  # [fixed: paper]
+      - 27.0
+    ellipsoid:
+      type: ellipsoid  # [fixed: paper]
+      size_mm:  # [fixed: paper]
+      - 30.0
+      - 20.0
+      - 25.0
+    cylinder:
+      type: cylinder  # [fixed: paper]
+      size_mm:  # [fixed: paper]
+      - 20.0
+      - 25.0
+    capsule:
+      type: capsule  # [fixed: paper]
+      size_mm:  # [fixed: paper]
+      - 20.0
+      - 20.0
 throws:
-  launch: {x: [2.0, 3.0], y: [-0.5, 0.5], z: [0.8, 1.4]}  # [fixed: paper]
-  target: {x: [0.35, 0.60], y: [-0.25, 0.25], z: [0.35, 0.70]}  # [fixed: paper]
+  launch:
+    x:  # [fixed: paper]
+    - 2.0
+    - 3.0
+    y:  # [fixed: paper]
+    - -0.5
+    - 0.5
+    z:  # [fixed: paper]
+    - 0.8
+    - 1.4
+  target:
+    x:  # [fixed: paper]
+    - 0.35
+    - 0.60
+    y:  # [fixed: paper]
+    - -0.25
+    - 0.25
+    z:  # [fixed: paper]
+    - 0.35
+    - 0.70
   flight_time_s:  # [fixed: paper]
   - 0.55
   - 0.85

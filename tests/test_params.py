@@ -162,3 +162,14 @@ def test_a_dvc_exp_run_override_changes_one_line(tmp_path, override):
 def test_unknown_names_stop_at_load_naming_the_key(key, value):
     with pytest.raises(ParamsError, match=key.replace(".", r"\.")):
         load_params(overrides={key: value})
+
+
+def test_params_yaml_has_no_flow_collections():
+    """``dvc exp run -S`` writes every list back in block style; a flow list or map would turn
+    a one-key sweep into a diff of many lines."""
+    flow = [
+        line
+        for line in (REPO_ROOT / "params.yaml").read_text().splitlines()
+        if re.search(r":\s*[\[{]", line.split("#")[0])
+    ]
+    assert not flow, flow

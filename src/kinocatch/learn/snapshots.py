@@ -39,7 +39,6 @@ from kinocatch.learn.envs import (
     make_vec_env,
     train_config_hash,
 )
-from kinocatch.learn.policy import save_policy
 from kinocatch.learn.training import (
     History,
     ProgressCallback,
@@ -49,8 +48,7 @@ from kinocatch.learn.training import (
 )
 from kinocatch.learn.vec import BlockVecEnv
 from kinocatch.params import Params
-from kinocatch.runtime.episodes import episode_seeds, run_episodes
-from kinocatch.runtime.fanout import Recipe, local_cores
+from kinocatch.runtime.fanout import local_cores
 
 DONE_FILE = "snapshots.json"
 
@@ -94,16 +92,8 @@ class SnapshotCallback(TrainingCallback):
             self._stop = True
 
     def _validate(self) -> None:
-        # as TrainingCallback._validate: the candidate goes to disk and only the workers load
-        # it (loading here would re-seed the generator the training samples from)
         step = int(self.num_timesteps)
-        cand = self.snap_dir / f"step_{step:09d}"
-        save_policy(self.model, self.model.get_env(), cand, self.params)
-        cls = self.policy_method
-        recipe = Recipe(cls.load, (str(cand.resolve()), self.params))
-        method = cls(self.model, self.model.get_env(), self.params, recipe=recipe)
-        seeds = episode_seeds(self.cfg.n_val_throws, self.cfg.val_seed)
-        df = run_episodes(self.params, method, seeds, progress=False)
+        df = self.validation_episodes(self.snap_dir / f"step_{step:09d}")  # kept: a snapshot
         row = validation_row(df, step)
         self.rows.append(row)
         if self.verbose:

@@ -222,18 +222,24 @@ class TrainingCallback(BaseCallback):
                 self.model, self.ckpt_dir, self.history, self.cfg_hash, self.fingerprint
             )
 
-    def _validate(self) -> None:
-        # the candidate goes to disk and its recipe points there, so its episodes fan out to
-        # the workers (the env processes wait meanwhile).  Only the workers load it: loading
-        # a PPO model here would re-seed torch's global generator, which the training samples
-        # its actions from.  A folder per step, so no worker reuses an earlier candidate.
-        cand = self.ckpt_dir / f"val_{int(self.num_timesteps):09d}"
+    def validation_episodes(self, cand: Path):
+        """Save the policy being trained to ``cand`` and run it on the validation throws.
+
+        The candidate goes to disk and its recipe points there, so its episodes fan out to the
+        workers (the env processes wait meanwhile).  Only the workers load it: loading a PPO
+        model here would re-seed torch's global generator, which the training samples its
+        actions from.  A folder per step, so no worker reuses an earlier candidate.
+        """
         save_policy(self.model, self.model.get_env(), cand, self.params)
         cls = self.policy_method
         recipe = Recipe(cls.load, (str(cand.resolve()), self.params))
         method = cls(self.model, self.model.get_env(), self.params, recipe=recipe)
         seeds = episode_seeds(self.cfg.n_val_throws, self.cfg.val_seed)
-        df = run_episodes(self.params, method, seeds, progress=False)
+        return run_episodes(self.params, method, seeds, progress=False)
+
+    def _validate(self) -> None:
+        cand = self.ckpt_dir / f"val_{int(self.num_timesteps):09d}"
+        df = self.validation_episodes(cand)
         sr = float(df["success"].mean())
         score = validation_score(df, self.params.reward)
         self.history.val.append(
