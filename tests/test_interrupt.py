@@ -58,23 +58,38 @@ def work(tmp_path_factory):
     return work
 
 
+def _stage(dvc: subprocess.Popen) -> list[psutil.Process]:
+    """The runner and, where the shell stays in between (dash), the shell."""
+    return [
+        p
+        for p in psutil.Process(dvc.pid).children(recursive=True)
+        if "kinocatch.notebook" in " ".join(p.cmdline())
+    ]
+
+
+# DVC runs a stage's command through $SHELL -c: bash execs the command (the runner is dvc's
+# child), dash (/bin/sh on Debian, and what dvc uses when SHELL is unset) stays in between.
 @pytest.mark.slow
 @pytest.mark.parametrize(
-    "sig, to_group, code",
+    "sig, to_group, shell",
     [
-        (signal.SIGINT, True, 130),
-        (signal.SIGTERM, True, 143),
-        (signal.SIGTERM, False, 143),
-        (signal.SIGKILL, False, 143),
+        (signal.SIGINT, True, "/bin/sh"),
+        (signal.SIGINT, True, "/bin/bash"),
+        (signal.SIGTERM, True, "/bin/sh"),
+        (signal.SIGTERM, False, "/bin/sh"),
+        (signal.SIGKILL, False, "/bin/sh"),
+        (signal.SIGKILL, False, "/bin/bash"),
     ],
-    ids=["ctrl-c", "sigterm-group", "sigterm-dvc", "sigkill-dvc"],
+    ids=["ctrl-c-sh", "ctrl-c-bash", "sigterm-group-sh", "sigterm-dvc-sh", "sigkill-dvc-sh",
+         "sigkill-dvc-bash"],
 )
-def test_a_stopped_stage_exits_restores_and_leaves_no_process(work, sig, to_group, code):
+def test_a_stopped_stage_exits_restores_and_leaves_no_process(work, sig, to_group, shell):
     out = work / "runs" / "ci" / "metrics" / "train.json"
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_bytes(MARKER)
     env = dict(os.environ, PYTHONPATH=str(work / "src"), MUJOCO_GL="egl", KINOCATCH_PROFILE="ci")
     env["PATH"] = str(Path(sys.executable).parent) + os.pathsep + env.get("PATH", "")
+    env["SHELL"] = shell
     dvc = subprocess.Popen(
         ["dvc", "repro", "-s", "--force", "train_rl"],
         cwd=work,
@@ -89,22 +104,21 @@ def test_a_stopped_stage_exits_restores_and_leaves_no_process(work, sig, to_grou
         assert time.monotonic() < deadline, "Ray never started"
         time.sleep(0.5)
     time.sleep(2.0)  # mid-stage
-    stage = [
-        p
-        for p in psutil.Process(dvc.pid).children()
-        if "kinocatch.notebook" in " ".join(p.cmdline())
-    ]
+    stage = _stage(dvc)
     assert stage, "no stage process under dvc"
     t0 = time.monotonic()
     if to_group:
         os.killpg(dvc.pid, sig)
     else:
         dvc.send_signal(sig)
-    stage[0].wait(timeout=10)  # the stage process is gone within 10 s ...
-    assert time.monotonic() - t0 < 10
+    psutil.wait_procs(stage, timeout=10)  # the stage is gone within 10 s ...
+    assert time.monotonic() - t0 < 10, [p.cmdline() for p in stage if p.is_running()]
     text = dvc.communicate(timeout=30)[0].decode()
-    if sig == signal.SIGINT:  # ... with its exit status, which dvc (ignoring SIGINT) reports
-        assert dvc.returncode != 0 and f"exited with {code}" in text, text[-3000:]
+    if sig == signal.SIGINT:  # ... and dvc (ignoring SIGINT) reports how: the runner's 130, or
+        # dash, which got the SIGINT too, re-raising it on itself once the runner exits (-2)
+        assert dvc.returncode != 0, text[-3000:]
+        assert "exited with 130" in text or "exited with -2" in text, text[-3000:]
+        assert "stopped by SIGINT; its outputs are as they were" in text, text[-3000:]
     deadline = time.monotonic() + 10
     while (left := _of_run(work)) and time.monotonic() < deadline:
         time.sleep(0.5)

@@ -311,8 +311,45 @@ def _stop_handler(tag: str, stage: str, guard: OutputGuard, tmp: Path):
     return handler
 
 
+SHELLS = {"sh", "dash", "bash", "zsh", "ksh", "mksh", "fish"}
+
+
+def _ppid(pid: int) -> int | None:
+    """The parent of ``pid`` from ``/proc`` (None when it is gone or there is no ``/proc``)."""
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return None
+    return int(stat.rsplit(")", 1)[1].split()[1])
+
+
+def _name(pid: int) -> str:
+    try:
+        return Path(f"/proc/{pid}/comm").read_text().strip()
+    except OSError:
+        return ""
+
+
+def _watch_starter(shell: int, starter: int, period_s: float = 0.25) -> None:
+    """SIGTERM this process once ``shell`` (our parent) no longer has ``starter`` as its
+    parent: the starter died and the shell was handed to init."""
+    import threading
+    import time
+
+    def watch() -> None:
+        while _ppid(shell) == starter:
+            time.sleep(period_s)
+        os.kill(os.getpid(), signal.SIGTERM)
+
+    threading.Thread(target=watch, name="kinocatch-watch-starter", daemon=True).start()
+
+
 def _die_with_parent() -> None:
-    """SIGTERM this process when the one that started it (dvc) dies, even by SIGKILL."""
+    """SIGTERM this process when the one that started it (dvc) dies, even by SIGKILL.
+
+    DVC runs each command through ``$SHELL -c``.  bash replaces itself with the command, so
+    dvc is our parent and the kernel's death signal covers it; dash (``/bin/sh`` on Debian)
+    stays in between and outlives dvc, so a thread watches the shell's parent as well."""
     import ctypes
 
     try:
@@ -320,8 +357,14 @@ def _die_with_parent() -> None:
         libc.prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
     except (OSError, AttributeError):  # not Linux: Ctrl-C and SIGTERM still stop the run
         return
-    if os.getppid() == 1:  # the parent died before the call
+    parent = os.getppid()
+    if parent == 1:  # the parent died before the call
         os.kill(os.getpid(), signal.SIGTERM)
+        return
+    if _name(parent) in SHELLS:
+        starter = _ppid(parent)
+        if starter is not None and starter > 1:
+            _watch_starter(parent, starter)
 
 
 def _one_line(err: BaseException) -> str:
