@@ -80,8 +80,14 @@ def _stage(dvc: subprocess.Popen) -> list[psutil.Process]:
         (signal.SIGKILL, False, "/bin/sh"),
         (signal.SIGKILL, False, "/bin/bash"),
     ],
-    ids=["ctrl-c-sh", "ctrl-c-bash", "sigterm-group-sh", "sigterm-dvc-sh", "sigkill-dvc-sh",
-         "sigkill-dvc-bash"],
+    ids=[
+        "ctrl-c-sh",
+        "ctrl-c-bash",
+        "sigterm-group-sh",
+        "sigterm-dvc-sh",
+        "sigkill-dvc-sh",
+        "sigkill-dvc-bash",
+    ],
 )
 def test_a_stopped_stage_exits_restores_and_leaves_no_process(work, sig, to_group, shell):
     out = work / "runs" / "ci" / "metrics" / "train.json"
