@@ -2,6 +2,7 @@
 #   make repro   - create/reuse .venv, install pinned deps + the package, run `dvc repro`
 #   make test    - create/reuse .venv, install, ruff + pytest (incl. the ci-profile dvc smoke run)
 #   make lab     - create/reuse .venv, install, start JupyterLab
+#   make browser - Debian's Chromium for the replay page's browser test (make test runs it)
 VENV ?= .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
@@ -10,7 +11,10 @@ RUN := env PATH="$(BIN):$$PATH" MUJOCO_GL=egl
 # the CPU torch wheel lies on local disk on the project's machines; never pull a CUDA build
 FIND_LINKS := $(if $(wildcard /opt/wheels),--find-links /opt/wheels,)
 
-.PHONY: setup repro test lab bench clean-venv
+# root installs Debian packages itself; anyone else through sudo
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+.PHONY: setup browser repro test lab bench clean-venv
 
 $(STAMP): pyproject.toml requirements.lock
 	test -x $(PY) || python3 -m venv $(VENV)
@@ -23,10 +27,14 @@ $(STAMP): pyproject.toml requirements.lock
 
 setup: $(STAMP)
 
+browser:
+	command -v chromium >/dev/null || { $(SUDO) apt-get update -qq && \
+	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends chromium >/dev/null; }
+
 repro: setup
 	$(RUN) dvc repro
 
-test: setup
+test: setup browser
 	$(RUN) ruff check src tests benchmarks studies notebooks
 	$(RUN) $(PY) -m pytest -q
 

@@ -291,6 +291,7 @@ stages:
       - control
       - online_opt
       - evaluate
+      - replay
     outs:
       - notebooks/executed/04_evaluate.ipynb: {cache: false, persist: true}
       - results/eval_episodes.csv: {cache: false, persist: true}
@@ -305,6 +306,7 @@ stages:
       - figures/impact_profiles.pdf: {cache: false, persist: true}
       - figures/catch_sequences.png: {cache: false, persist: true}
       - figures/catch_sequences.pdf: {cache: false, persist: true}
+      - results/replay.json: {cache: false, persist: true}
     metrics:
       - metrics/eval.json: {cache: false, persist: true}
   sensitivity:
@@ -542,6 +544,7 @@ stages:
       - benchmarks/results/synthesis.json  # read for the latency claim (written by make bench)
       - studies/results/train_rerun.json  # other train_rl runs, for the policy-margin claim
       - tables/table1.md
+      - results/replay.json  # drawn as figures/replay.html
       - notebooks/executed/00_env_check.ipynb
       - notebooks/executed/01_train_rl.ipynb
       - notebooks/executed/01_train_residual.ipynb
@@ -560,3 +563,4 @@ stages:
       - notebooks/executed/08_frontier.ipynb
     outs:
       - REPORT.md: {cache: false, persist: true}
+      - figures/replay.html: {cache: false, persist: true}

@@ -499,6 +499,14 @@ evaluate:                    # evaluate stage: Table I on the test throws
   gif_fps: 10                       # [choice] one frame per 20 ms control step: 5x slow motion
   gif_max_tries: 20  # [choice]
 
+replay:                      # evaluate stage: the 3D replay page (figures/replay.html)
+  methods:  # [choice] shown side by side; the first two sort the test throws into four outcomes
+  - baseline
+  - ours
+  per_outcome: 1  # [choice] throws recorded per outcome: both catch, only one, the other, neither
+  speeds:  # [choice] playback speeds offered (1 = real time)
+  - 1.0
+  - 0.25
 sensitivity:                 # sensitivity stage
   methods:  # [choice] the paper's plan-once pipeline, the re-querying and re-planning ones, both policies, the optimizer
   - baseline

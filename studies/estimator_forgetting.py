@@ -51,15 +51,16 @@ READING = "window_24"
 def choose(rows: list[dict]) -> dict:
     """The rule of the module docstring; ``rows[0]`` is the committed fit."""
     base = rows[0]
-    ok = [
-        r
-        for r in rows
-        if r["window_24"]["ours_replan"] > base["window_24"]["ours_replan"]
-        and all(r["clean"][m] >= base["clean"][m] - CLEAN_SLACK for m in METHODS)
-    ]
-    if not ok:
-        return base["overrides"]
-    return max(ok, key=lambda r: (r["window_24"]["ours_replan"], -rows.index(r)))["overrides"]
+    r = harness.best_row(
+        rows,
+        score=lambda r: r["window_24"]["ours_replan"],
+        force=None,  # the rows keep success rates only
+        allowed=lambda r: (
+            r["window_24"]["ours_replan"] > base["window_24"]["ours_replan"]
+            and all(r["clean"][m] >= base["clean"][m] - CLEAN_SLACK for m in METHODS)
+        ),
+    )
+    return (base if r is None else r)["overrides"]
 
 
 def main(n: int = 150, names: list[str] | None = None) -> dict:

@@ -64,11 +64,10 @@ def allowed(row: dict, n_rollouts: int, n_val: int) -> bool:
 
 
 def best_setting(rows: list[dict], n_rollouts: int, n_val: int) -> dict | None:
-    """The allowed setting with the highest validation success (the earliest listed on ties)."""
-    ok = [r for r in rows if allowed(r, n_rollouts, n_val)]
-    if not ok:
+    """The allowed setting :func:`harness.best_row` keeps (the most validation catches)."""
+    row = harness.best_row(rows, allowed=lambda r: allowed(r, n_rollouts, n_val))
+    if row is None:
         return None
-    row = max(ok, key=lambda r: (r["success_rate"], -rows.index(r)))
     return {k: row.get(k) for k in ("ratio_quantile", "force_quantile", "local_quantile")}
 
 

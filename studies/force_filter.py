@@ -81,14 +81,16 @@ def filter_rows(episodes: pd.DataFrame, cfg, by_variant: bool = False) -> Filter
 def choose(rows: list[dict], min_trajectories: int) -> dict:
     """The rule of the module docstring; ``rows[0]`` is the params' setting."""
     floor = rows[0]["ours"]["success_rate"] - SUCCESS_SLACK
-    ok = [
-        r
-        for r in rows
-        if "ours" in r
-        and r["n_trajectories"] >= min_trajectories
-        and r["ours"]["success_rate"] >= floor
-    ]
-    return min(ok, key=lambda r: (r["ours"]["peak_contact_force_n"], rows.index(r)))
+    return harness.best_row(  # the gentlest of the settings that catch enough
+        rows,
+        score=lambda r: -r["ours"]["peak_contact_force_n"],
+        force=lambda r: r["ours"]["peak_contact_force_n"],
+        allowed=lambda r: (
+            "ours" in r
+            and r["n_trajectories"] >= min_trajectories
+            and r["ours"]["success_rate"] >= floor
+        ),
+    )
 
 
 def main(n: int = 300, names: list[str] | None = None) -> dict:

@@ -33,12 +33,11 @@ DISTANCES = [0.12]
 
 
 def best_setting(out: dict) -> dict:
-    """The rule: the setting whose ``ours`` catches most; the lower mean peak force on ties,
-    then the first listed."""
-    rows = out["settings"]
-    r = min(
-        rows,
-        key=lambda row: (-row["ours"]["success_rate"], row["ours"]["peak_contact_force_n"]),
+    """The rule (:func:`harness.best_row`): the setting whose ``ours`` catches most."""
+    r = harness.best_row(
+        out["settings"],
+        score=lambda row: row["ours"]["success_rate"],
+        force=lambda row: row["ours"]["peak_contact_force_n"],
     )
     return {"preshape_synergy": r["preshape_synergy"], "close_distance_m": r["close_distance_m"]}
 

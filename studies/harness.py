@@ -15,6 +15,7 @@ from __future__ import annotations
 import math
 import tempfile
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -138,9 +139,37 @@ SCHEDULES = [
 ]
 
 
-def best_row(rows: list[dict]) -> dict:
-    """The row that catches most; the lower mean peak force on ties, then the first listed."""
-    return min(rows, key=lambda row: (-row["success_rate"], row["peak_contact_force_n"]))
+def success_of(row: dict) -> float:
+    return row["success_rate"]
+
+
+def force_of(row: dict) -> float:
+    return row["peak_contact_force_n"]
+
+
+def best_row(
+    rows: list[dict],
+    score: Callable[[dict], float] = success_of,
+    force: Callable[[dict], float] | None = force_of,
+    allowed: Callable[[dict], bool] | None = None,
+) -> dict | None:
+    """The one rule every study chooses by: among the ``allowed`` rows (all by default), the
+    one with the highest ``score`` (validation success by default); on a tie the lower mean
+    peak ``force``; then the first listed.  None when no row is allowed.
+
+    A study that wants the gentlest setting among those that catch enough scores by the
+    negative force and allows the rows above its success floor."""
+    ok = [r for r in rows if allowed is None or allowed(r)]
+    if not ok:
+        return None
+
+    def key(i_row):
+        i, row = i_row
+        f = force(row) if force is not None else 0.0
+        f = math.inf if f is None or not math.isfinite(f) else f
+        return (-score(row), f, i)
+
+    return min(enumerate(ok), key=key)[1]
 
 
 def thresholds(

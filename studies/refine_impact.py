@@ -37,10 +37,13 @@ def best_setting(out: dict) -> dict:
     """The rule: the lowest mean peak force among the settings that catch at least as often
     as ``ours`` on these throws; the first listed on ties."""
     floor = out["ours"]["success_rate"]
-    ok = [r for r in out["settings"] if r["success_rate"] >= floor]
-    if not ok:
+    r = harness.best_row(  # :func:`harness.best_row`, scoring the gentlest
+        out["settings"],
+        score=lambda row: -row["peak_contact_force_n"],
+        allowed=lambda row: row["success_rate"] >= floor,
+    )
+    if r is None:
         return {}
-    r = min(ok, key=lambda row: (row["peak_contact_force_n"], out["settings"].index(row)))
     return {"refine_impact_weight": r["refine_impact_weight"], "refine_steps": r["refine_steps"]}
 
 

@@ -36,11 +36,8 @@ def schedules_of(name: str) -> list[list[int]]:
 
 
 def best_schedules(out: dict) -> dict[str, list[int]]:
-    """Per method, the schedule with the highest validation success (the earliest on ties)."""
-    return {
-        m: max(r, key=lambda row: (row["success_rate"], -r.index(row)))["plan_steps"]
-        for m, r in out["success_rate"].items()
-    }
+    """Per method, the schedule :func:`harness.best_row` keeps (the most validation catches)."""
+    return {m: harness.best_row(r)["plan_steps"] for m, r in out["success_rate"].items()}
 
 
 def main(n: int = 100, methods: list[str] | None = None) -> dict:

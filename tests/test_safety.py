@@ -65,6 +65,24 @@ def test_guard_restores_a_killed_runs_copy_first(tmp_path):
     guard.discard()
 
 
+def test_put_back_restores_files_folders_bytes_and_absence(tmp_path):
+    kept = tmp_path / "kept"
+    (kept / "sub").mkdir(parents=True)
+    (kept / "sub" / "a.txt").write_text("a")
+    (tmp_path / "one.txt").write_text("kept file")
+    target = tmp_path / "out"
+    target.write_text("a file where the folder was")
+    io.put_back(target, kept)
+    assert (target / "sub" / "a.txt").read_text() == "a" and not list(tmp_path.glob("*.tmp"))
+    io.put_back(target, tmp_path / "one.txt")
+    assert target.read_text() == "kept file"
+    io.put_back(target, b"bytes")
+    assert target.read_bytes() == b"bytes"
+    io.put_back(target, None)
+    assert not target.exists()
+    io.put_back(target, None)  # nothing there, nothing kept: nothing to do
+
+
 def test_every_stage_output_is_persistent_and_found_by_the_runner():
     import yaml
 

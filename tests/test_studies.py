@@ -41,6 +41,28 @@ def test_no_study_imports_another_study():
             assert not re.search(pattern, text, re.M), f"studies/{name}.py imports {other}"
 
 
+def test_every_study_chooses_by_the_one_rule(harness):
+    """A study keeps a row only through harness.best_row: the highest score, then the lower
+    mean peak force, then the first listed."""
+    for name in SCRIPTS:
+        text = (STUDIES / f"{name}.py").read_text()
+        assert not re.search(r"\b(max|min)\([^)]*key=", text), f"studies/{name}.py picks its own"
+    rows = [
+        {"success_rate": 0.8, "peak_contact_force_n": 40.0, "id": 0},
+        {"success_rate": 0.9, "peak_contact_force_n": 50.0, "id": 1},
+        {"success_rate": 0.9, "peak_contact_force_n": 45.0, "id": 2},
+        {"success_rate": 0.9, "peak_contact_force_n": 45.0, "id": 3},
+        {"success_rate": 0.9, "peak_contact_force_n": float("nan"), "id": 4},
+    ]
+    assert harness.best_row(rows)["id"] == 2
+    assert harness.best_row(rows, force=None)["id"] == 1
+    gentlest = harness.best_row(
+        rows, score=lambda r: -r["peak_contact_force_n"], allowed=lambda r: r["id"] < 4
+    )
+    assert gentlest["id"] == 0
+    assert harness.best_row(rows, allowed=lambda r: False) is None
+
+
 def test_no_script_defines_its_own_summary():
     for folder in ("studies", "benchmarks"):
         for p in (REPO_ROOT / folder).glob("*.py"):

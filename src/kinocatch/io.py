@@ -68,6 +68,31 @@ def atomic_dir(path: str | Path) -> Iterator[Path]:
         shutil.rmtree(tmp, ignore_errors=True)
 
 
+def put_back(target: str | Path, kept: Path | bytes | None) -> None:
+    """Make ``target`` what was kept, atomically: a kept file or folder is copied into place,
+    kept bytes are written, ``None`` (nothing was there) removes ``target``.  The one way
+    anything is restored: a stage's outputs after a failure, a rejected ``params.yaml``."""
+    target = Path(target)
+    if kept is None:
+        if target.is_dir() and not target.is_symlink():
+            shutil.rmtree(target)
+        else:
+            target.unlink(missing_ok=True)
+    elif isinstance(kept, bytes):
+        with atomic_file(target) as tmp:
+            tmp.write_bytes(kept)
+    elif Path(kept).is_dir():
+        if target.exists() and not target.is_dir():
+            target.unlink()
+        with atomic_dir(target) as tmp:
+            shutil.copytree(kept, tmp, symlinks=True, dirs_exist_ok=True)
+    else:
+        if target.is_dir() and not target.is_symlink():
+            shutil.rmtree(target)
+        with atomic_file(target) as tmp:
+            shutil.copy2(kept, tmp)
+
+
 def _jsonable(x: Any) -> Any:
     if isinstance(x, dict):
         return {str(k): _jsonable(v) for k, v in x.items()}

@@ -35,7 +35,7 @@ from pathlib import Path
 import yaml
 
 from kinocatch.artifacts import check_inputs
-from kinocatch.io import write_text
+from kinocatch.io import put_back
 from kinocatch.params import REPO_ROOT, RUNS_DIR, Params, ParamsError, artifact_root, load_params
 
 
@@ -137,12 +137,6 @@ class OutputGuard:
         else:
             shutil.copy2(src, dst)
 
-    def _remove(self, path: Path) -> None:
-        if path.is_dir() and not path.is_symlink():
-            shutil.rmtree(path)
-        elif path.exists() or path.is_symlink():
-            path.unlink()
-
     def keep(self) -> None:
         """Copy the outputs that exist now (restoring a killed run's copy first)."""
         if (self.backup / ".complete").exists():
@@ -158,10 +152,8 @@ class OutputGuard:
         """Put every output back as it was kept (outputs that did not exist are removed)."""
         listed = (self.backup / ".complete").read_text().split()
         for rel in listed:
-            kept, target = self.backup / "files" / rel, self.root / rel
-            self._remove(target)
-            if kept.exists():
-                self._copy(kept, target)
+            kept = self.backup / "files" / rel
+            put_back(self.root / rel, kept if kept.exists() else None)
         self.discard()
 
     def discard(self) -> None:
@@ -228,7 +220,7 @@ def _undo_bad_override(message: str) -> str:
     changed = {k for k in now.keys() | then.keys() if now.get(k) != then.get(k)}
     if not changed or not all(k in message for k in changed):
         return ""
-    write_text(path, base)
+    put_back(path, base.encode())
     return f" (params.yaml put back as it was: {', '.join(sorted(changed))})"
 
 

@@ -29,6 +29,7 @@ from kinocatch.params.stages import (
     EvaluateParams,
     ManifoldParams,
     OnlineOptParams,
+    ReplayParams,
     SensitivityParams,
     TeacherGiveParams,
     TeachersParams,
@@ -98,6 +99,7 @@ __all__ = [
     "Params",
     "ParamsError",
     "RandomizationParams",
+    "ReplayParams",
     "RewardParams",
     "RewardWeights",
     "ScriptedParams",
@@ -132,6 +134,7 @@ class Params(_Strict):
     control: ControlParams
     online_opt: OnlineOptParams
     evaluate: EvaluateParams
+    replay: ReplayParams
     sensitivity: SensitivityParams
     teachers: TeachersParams
     compute: ComputeParams = ComputeParams()
@@ -160,6 +163,13 @@ class Params(_Strict):
             raise ValueError(
                 "train.val_seed must differ from evaluate.test_seed (validation != test throws)"
             )
+        return self
+
+    @model_validator(mode="after")
+    def _replay_is_evaluated(self):
+        missing = [m for m in self.replay.methods if m not in self.evaluate.methods]
+        if missing:
+            raise ValueError(f"replay.methods: {missing} are not in evaluate.methods")
         return self
 
     def _residual_train(self) -> dict[str, Any]:

@@ -295,6 +295,25 @@ class EvaluateParams(_Strict):
         return list(self.plan_steps_per_method.get(method, self.plan_steps))
 
 
+class ReplayParams(_Strict):
+    # the methods replayed on each chosen throw; the first two define the outcomes (both catch,
+    # only the first, only the second, neither), one throw of each being recorded
+    methods: list[str]
+    per_outcome: PosInt  # test throws recorded per outcome (the first ones in test order)
+    speeds: list[PosFloat]  # the playback speeds the page offers, the first one selected
+
+    @model_validator(mode="after")
+    def _check(self):
+        check_methods("replay.methods", self.methods)
+        if len(self.methods) < 2 or len(set(self.methods)) != len(self.methods):
+            raise ValueError(
+                f"replay.methods: need two or more distinct methods, got {self.methods}"
+            )
+        if not self.speeds:
+            raise ValueError("replay.speeds: need at least one playback speed")
+        return self
+
+
 READING_RE = r"^(launch|per_reading|window_all|window_(0|[1-9][0-9]*))$"
 
 

@@ -19,6 +19,7 @@ from kinocatch.report.claims import artifact_targets, ci, ci_above, paper_claims
 from kinocatch.report.diagnostics import build_diagnostics
 from kinocatch.report.docsync import sync_block, sync_values
 from kinocatch.report.frontier import FRONTIER_HEADING, frontier_section
+from kinocatch.report.replay_page import write_replay_page
 
 STAGES = [
     ("env_check", "00_env_check"),
@@ -342,6 +343,16 @@ def _pipeline_section(root: Path, m: dict[str, dict]) -> list[str]:
 def _figures_section(root: Path) -> list[str]:
     """The catch GIFs and the figures, each with its caption."""
     lines = ["", "## Figures", ""]
+    if (root / "results" / "replay.json").is_file():
+        lines += [
+            "**Catches in 3D.** [figures/replay.html](figures/replay.html) replays the methods "
+            "side by side on one test throw of each outcome: open it in a browser from the "
+            "clone (no network, no server); drag to orbit, scrub the time slider, and read the "
+            "contact force under it.",
+            "",
+        ]
+        if (root / "figures" / "replay.png").is_file():
+            lines += ["![The replay page](figures/replay.png)", ""]
     gifs = [m for m in ("baseline", "ours") if (root / "figures" / f"catch_{m}.gif").is_file()]
     if gifs:
         lines += ["**A caught test throw, close up (slow motion)**", ""]
@@ -449,6 +460,10 @@ def main(argv: list[str] | None = None) -> int:
             return 0
     write_text(root / "REPORT.md", build_report(root))
     print(f"wrote {root / 'REPORT.md'}")
+    if (root / "results" / "replay.json").is_file():
+        data = json.loads((root / "results" / "replay.json").read_text())
+        page = write_replay_page(root / "figures" / "replay.html", data)
+        print(f"wrote {page}")
     if sync:
         for page in sync_docs(root):
             print(f"synced {page}")

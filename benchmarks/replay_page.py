@@ -1,0 +1,90 @@
+"""Benchmark: the 3D replay page in headless Chromium (software WebGL, no GPU).
+
+    python benchmarks/replay_page.py [--page figures/replay.html] [--loads 5] [--play-s 3]
+
+Measures the page's size, its load time from the file system (navigation to the viewer ready,
+the median of ``--loads`` fresh loads) and its frame rate while playing (frames drawn per second
+over ``--play-s`` seconds at 1x, the median of the same loads), at a 1280 x 800 window.  Saves a
+still of the page (figures/replay.png, the README's picture of it) and writes
+benchmarks/results/replay_page.json.
+"""
+
+from __future__ import annotations
+
+import argparse
+import platform
+import time
+from pathlib import Path
+
+import numpy as np
+
+from kinocatch.io import atomic_file, write_json
+from kinocatch.params import REPO_ROOT
+from kinocatch.report.browser import chromium_path, open_page
+
+WIDTH, HEIGHT = 1280, 800
+
+
+def measure(page: Path, play_s: float, still: Path | None) -> dict:
+    t0 = time.perf_counter()
+    with open_page(page, WIDTH, HEIGHT) as (pg, messages):
+        pg.wait_for_function("window.replay && window.replay.ready", timeout=30000)
+        load_s = time.perf_counter() - t0
+        nav_ms = pg.evaluate("performance.now()")  # since navigation started
+        if still is not None:
+            st = pg.evaluate("window.replay.state()")
+            pg.evaluate(f"window.replay.setTime({st['t0']} + 0.62 * ({st['t1']} - {st['t0']}))")
+            png = pg.screenshot()
+            with atomic_file(still) as tmp:
+                tmp.write_bytes(png)
+        pg.evaluate("window.replay.setTime(window.replay.state().t0)")
+        pg.evaluate("window.replay.setPlaying(true)")
+        f0 = pg.evaluate("window.replay.state().frames")
+        w0 = time.perf_counter()
+        pg.wait_for_timeout(int(1000 * play_s))
+        f1 = pg.evaluate("window.replay.state().frames")
+        fps = (f1 - f0) / (time.perf_counter() - w0)
+        errors = [m for m in messages if m[0] in ("error", "pageerror")]
+    return {"load_s": load_s, "ready_after_navigation_ms": nav_ms, "fps": fps, "errors": errors}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--page", default=str(REPO_ROOT / "figures" / "replay.html"))
+    ap.add_argument("--loads", type=int, default=5)
+    ap.add_argument("--play-s", type=float, default=3.0)
+    ap.add_argument("--still", default=str(REPO_ROOT / "figures" / "replay.png"))
+    args = ap.parse_args()
+    page = Path(args.page)
+    runs = [
+        measure(page, args.play_s, Path(args.still) if k == 0 and args.still else None)
+        for k in range(args.loads)
+    ]
+    out = {
+        "machine": f"{platform.node()} ({platform.processor() or platform.machine()}), "
+        f"{__import__('os').cpu_count()} CPUs",
+        "browser": chromium_path(),
+        "window": [WIDTH, HEIGHT],
+        "page_bytes": page.stat().st_size,
+        "viewer_bytes": (REPO_ROOT / "src/kinocatch/report/assets/replay_viewer.js").stat().st_size,
+        "load_s_median": float(np.median([r["load_s"] for r in runs])),
+        "ready_after_navigation_ms_median": float(
+            np.median([r["ready_after_navigation_ms"] for r in runs])
+        ),
+        "fps_median": float(np.median([r["fps"] for r in runs])),
+        "runs": runs,
+        "targets": {"load_s": 2.0, "fps": 30.0, "page_bytes": 5_000_000},
+    }
+    print(f"page {out['page_bytes'] / 1e6:.2f} MB (viewer {out['viewer_bytes'] / 1e6:.2f} MB)")
+    print(
+        f"load {out['load_s_median']:.2f} s (browser start included), viewer ready "
+        f"{out['ready_after_navigation_ms_median']:.0f} ms after navigation; "
+        f"{out['fps_median']:.1f} fps playing (median of {len(runs)})"
+    )
+    if any(r["errors"] for r in runs):
+        print("console errors:", [r["errors"] for r in runs])
+    write_json(REPO_ROOT / "benchmarks" / "results" / "replay_page.json", out)
+
+
+if __name__ == "__main__":
+    main()
