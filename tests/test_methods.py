@@ -27,13 +27,13 @@ from kinocatch.manifold.synthesis import Reference
 from kinocatch.methods.policy import PolicyMethod
 from kinocatch.methods.reference import ReferenceMethod
 from kinocatch.methods.registry import build_methods
-from kinocatch.params import PLANNING_METHODS, load_params, policy_params
+from kinocatch.params import METHODS, MethodSpec, ParamsError, load_params, policy_params
 from kinocatch.report.tables import table1, to_latex, to_markdown
 from kinocatch.runtime.episodes import episode_seeds, run_episodes
 from kinocatch.world.env import CatchEnv
 from kinocatch.world.throws import ballistic_state, ballistic_states
 
-ALL = ["baseline", "residual_rl", *PLANNING_METHODS]
+ALL = list(METHODS)
 
 
 def _dataset(params, n=60, seed=0):
@@ -318,10 +318,43 @@ def test_reference_method_queries_at_its_plan_steps(params):
     env.close()
 
 
-def test_method_registry_matches_the_planning_method_names():
-    from kinocatch.methods.registry import METHOD_BUILDERS
+class _Stay:
+    """A toy method: the arm holds its start pose and the hand stays open."""
 
-    assert list(METHOD_BUILDERS) == ["baseline", "residual_rl", *PLANNING_METHODS]
+    def make_env(self, params, randomize=True, render_mode=None):
+        return CatchEnv(params, randomize=randomize, render_mode=render_mode)
+
+    def reset(self, env, obs, info):
+        self.q = env.unwrapped.q_target.copy()
+
+    def step(self, env, obs):
+        return env.unwrapped.step_command(self.q, 0.0, np.zeros(7))
+
+
+def test_a_method_added_in_the_registry_alone_runs_from_the_params(artifacts, monkeypatch):
+    """The README's recipe: one registry entry, then its name in the params."""
+    p, root, ds = artifacts
+    monkeypatch.setitem(METHODS, "stay", MethodSpec(lambda ctx, name: _Stay(), plans=False))
+    q = load_params(profile="ci", overrides={"evaluate.methods": ["baseline", "ours", "stay"]})
+    with pytest.raises(ParamsError, match="control.preshape_per_method.*planning method"):
+        load_params(profile="ci", overrides={"control.preshape_per_method": {"stay": 1.0}})
+    meth = build_methods(q, root, ds, ["stay"])["stay"]
+    row = run_episodes(q, meth, [5], progress=False, workers=1).iloc[0]
+    assert row["method"] == "stay" and not row["success"]
+
+
+@pytest.mark.parametrize(
+    "key,value,fragment",
+    [
+        ("evaluate.methods", ["baseline", "ours", "teleport"], "evaluate.methods: unknown method"),
+        ("sensitivity.methods", ["teleport"], "sensitivity.methods: unknown method"),
+        ("evaluate.plan_steps_per_method", {"baseline": [3]}, "unknown planning method"),
+        ("control.preshape_per_method", {"baseline": 1.0}, "control.preshape_per_method"),
+    ],
+)
+def test_method_names_in_the_params_are_checked_against_the_registry(key, value, fragment):
+    with pytest.raises(ParamsError, match=fragment):
+        load_params(profile="paper", overrides={key: value})
 
 
 # --------------------------------------------------------------------------------------------

@@ -42,10 +42,10 @@ class _Parser(argparse.ArgumentParser):
 
 
 def method_names() -> list[str]:
-    """Every method the command can run (Table I's, without loading anything)."""
-    from kinocatch.params import PLANNING_METHODS
+    """Every method the command can run (the registry's, without loading anything)."""
+    from kinocatch.params import METHODS
 
-    return ["baseline", "residual_rl", *PLANNING_METHODS]
+    return list(METHODS)
 
 
 def profile_names() -> list[str]:

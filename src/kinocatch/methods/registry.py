@@ -1,16 +1,17 @@
-"""Every catching method behind one interface, for the episode runner.
+"""Building the catching methods of the method registry (:data:`kinocatch.params.METHODS`).
 
 A method implements ``make_env(params, randomize, render_mode)``, ``reset(env, obs, info)``
 and ``step(env, obs) -> gymnasium step tuple``.  It sees only what a real system would see:
 the noisy, delayed object observations ``obs[:6]``, from which the planning methods fit the
-launch state at their query steps (``evaluate.plan_steps``), and the policy its features.  To
-add a method, write such a class and put it in :data:`METHOD_BUILDERS`.
+launch state at their query steps (``evaluate.plan_steps``), and the policy its features.  The
+registry names each method and its builder here; a builder is called as
+``builder(ctx, name, **kwargs)`` with the :class:`BuildContext` (params, artifacts, FK).
 
 * ``baseline``: the direct RL policy executed directly, the paper's baseline
   (:class:`kinocatch.methods.policy.PolicyMethod` on ``models/direct_policy``);
 * ``residual_rl``: the residual policy over a scripted interceptor (``models/residual_policy``),
   this artifact's stronger baseline, not the paper's;
-* ``ours``, ``ours_no_geo``, ``ours_stiff``, ``ours_refined``, ``ours_replan``,
+* ``ours``, ``ours_once``, ``ours_no_geo``, ``ours_stiff``, ``ours_refined``, ``ours_replan``,
   ``ours_corrected``, ``ours_replan_corrected``, ``nearest``, ``promp``: a reference from a
   planner + the compliant controller (:class:`kinocatch.methods.reference.ReferenceMethod`);
 * ``online_opt``: the CasADi/IPOPT direct-transcription planner + the same controller.
@@ -18,7 +19,7 @@ add a method, write such a class and put it in :data:`METHOD_BUILDERS`.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import importlib
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
@@ -41,14 +42,14 @@ from kinocatch.methods.reference import (
     RefinedPlanner,
     palm_object_offset,
 )
-from kinocatch.params import Params, policy_params
+from kinocatch.params import METHODS, MethodSpec, Params, policy_params
 from kinocatch.runtime.fanout import Recipe, single_threaded
 from kinocatch.world.assets import SceneIndex
 from kinocatch.world.env import CatchEnv
 
 
 @dataclass
-class _BuildContext:
+class BuildContext:
     """What the method builders share: params, artifacts, the torch FK and the training split."""
 
     params: Params
@@ -75,14 +76,22 @@ class _BuildContext:
         return self.synths[variant]
 
 
-# name -> builder(ctx) of every method; add a method here (and, if it plans from a launch-state
-# estimate, to params.PLANNING_METHODS, which a test keeps equal to this minus "baseline")
-def _policy(ctx: _BuildContext, policy: str = "direct"):
+def policy(ctx: BuildContext, name: str, policy: str):
+    """A trained policy executed directly (``models/<policy>_policy``)."""
     folder = f"{policy}_policy"
     return PolicyMethod.load(ctx.root / "models" / folder, policy_params(ctx.params, policy))
 
 
-def _online_opt(ctx: _BuildContext):
+def reference(ctx: BuildContext, name: str, manifold: str = "ours", **kw):
+    """The compliant controller tracking a reference of ``models/manifold/<manifold>``."""
+    return ReferenceMethod(name, ctx.params, ctx.synth(manifold), **kw)
+
+
+def nearest(ctx: BuildContext, name: str):
+    return ReferenceMethod(name, ctx.params, NearestTrajectory(ctx.ds, ctx.train_idx))
+
+
+def online_opt(ctx: BuildContext, name: str):
     p, s = ctx.params, ctx.params.scripted
     planner = OnlineOptPlanner(
         p.online_opt,
@@ -98,13 +107,13 @@ def _online_opt(ctx: _BuildContext):
     return OnlineOptMethod(p, planner)
 
 
-def _refined(ctx: _BuildContext):
+def refined(ctx: BuildContext, name: str):
     p = ctx.params
     planner = RefinedPlanner(ctx.synth("ours"), p, ctx.fk, ctx.offset())
-    return ReferenceMethod("ours_refined", p, planner)
+    return ReferenceMethod(name, p, planner)
 
 
-def _corrected(ctx: _BuildContext, replan: bool):
+def corrected(ctx: BuildContext, name: str, replan: bool):
     p, m = ctx.params, ctx.params.manifold
     synth = ctx.synth("ours")
     correction = InterceptionCorrection(
@@ -116,52 +125,35 @@ def _corrected(ctx: _BuildContext, replan: bool):
         m.correct_ik_damping,
         m.correct_rest_weight,
     )
-    name = "ours_replan_corrected" if replan else "ours_corrected"
     return ReferenceMethod(name, p, CorrectedPlanner(synth, correction), replan=replan)
 
 
-def _promp(ctx: _BuildContext):
+def promp(ctx: BuildContext, name: str):
     ev = ctx.params.evaluate
-    promp = ConditionalProMP(ctx.ds, ev.promp_basis, ev.promp_ridge, ctx.train_idx)
-    return ReferenceMethod("promp", ctx.params, promp)
+    model = ConditionalProMP(ctx.ds, ev.promp_basis, ev.promp_ridge, ctx.train_idx)
+    return ReferenceMethod(name, ctx.params, model)
 
 
-METHOD_BUILDERS: dict[str, Callable[[_BuildContext], object]] = {
-    "baseline": _policy,  # the direct policy executed directly: the paper's baseline
-    "residual_rl": lambda ctx: _policy(ctx, "residual"),  # this artifact's stronger baseline
-    "ours": lambda ctx: ReferenceMethod("ours", ctx.params, ctx.synth("ours")),
-    # the paper's literal pipeline: one synthesis from the launch reading, never re-queried
-    "ours_once": lambda ctx: ReferenceMethod("ours_once", ctx.params, ctx.synth("ours")),
-    "ours_refined": _refined,
-    "ours_stiff": lambda ctx: ReferenceMethod(
-        "ours_stiff", ctx.params, ctx.synth("ours"), stiff=True
-    ),
-    "ours_no_geo": lambda ctx: ReferenceMethod("ours_no_geo", ctx.params, ctx.synth("no_geo")),
-    "ours_replan": lambda ctx: ReferenceMethod(
-        "ours_replan", ctx.params, ctx.synth("ours"), replan=True
-    ),
-    "ours_corrected": lambda ctx: _corrected(ctx, replan=False),
-    "ours_replan_corrected": lambda ctx: _corrected(ctx, replan=True),
-    "nearest": lambda ctx: ReferenceMethod(
-        "nearest", ctx.params, NearestTrajectory(ctx.ds, ctx.train_idx)
-    ),
-    "promp": _promp,
-    "online_opt": _online_opt,
-}
+def builder_of(spec: MethodSpec):
+    """The builder a registry entry names (its ``"module:function"`` imported)."""
+    if callable(spec.entry_point):
+        return spec.entry_point
+    module, _, fn = spec.entry_point.partition(":")
+    return getattr(importlib.import_module(module), fn)
 
 
 @single_threaded()  # as on a Ray worker
 def build_methods(params: Params, root: Path, ds: Dataset, names: list[str]) -> dict:
-    """Construct the named methods (:data:`METHOD_BUILDERS`) from the committed artifacts, each
-    with its own controller settings (``control.preshape_per_method``)."""
-    unknown = [n for n in names if n not in METHOD_BUILDERS]
+    """Construct the named methods (:data:`kinocatch.params.METHODS`) from the committed
+    artifacts, each with its own controller settings (``control.preshape_per_method``)."""
+    unknown = [n for n in names if n not in METHODS]
     if unknown:
-        raise ValueError(f"unknown method(s) {unknown}; known: {list(METHOD_BUILDERS)}")
+        raise ValueError(f"unknown method(s) {unknown}; known: {list(METHODS)}")
     m = params.manifold
     env = CatchEnv(params, variants=[next(iter(ds.variants))])
     ix = env.scene.ix
     train_idx, _, _ = stage_split(len(ds), m)
-    ctx = _BuildContext(
+    ctx = BuildContext(
         params,
         Path(root),
         ds,
@@ -178,7 +170,8 @@ def build_methods(params: Params, root: Path, ds: Dataset, names: list[str]) -> 
             if ctl is params.control
             else replace(ctx, params=params.model_copy(update={"control": ctl}))
         )
-        meth = METHOD_BUILDERS[name](own)
+        spec = METHODS[name]
+        meth = builder_of(spec)(own, name, **spec.kwargs)
         meth.name = name
         if source is not None:  # a dataset read from disk: a worker can rebuild the method
             meth.recipe = Recipe(build_method, (params, str(root), source, ds.content_hash(), name))

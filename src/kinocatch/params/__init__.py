@@ -20,8 +20,8 @@ from typing import Any
 import yaml
 from pydantic import ValidationError, field_validator, model_validator
 
+from kinocatch.params.methods import METHODS, MethodSpec, planning_methods
 from kinocatch.params.stages import (
-    PLANNING_METHODS,
     ComputeParams,
     ControlParams,
     DatasetFilterParams,
@@ -72,7 +72,9 @@ def artifact_root(profile: str) -> Path:
 
 
 __all__ = [
-    "PLANNING_METHODS",
+    "METHODS",
+    "MethodSpec",
+    "planning_methods",
     "PROFILE_ENV",
     "POLICIES",
     "REPO_ROOT",
@@ -227,8 +229,12 @@ def _set_dotted(d: dict, dotted: str, value: Any) -> None:
 def _format_validation_error(err: ValidationError) -> str:
     lines = []
     for e in err.errors():
-        key = ".".join(str(p) for p in e["loc"]) or "<root>"
-        lines.append(f"{key}: {e['msg']} (got {e.get('input')!r})")
+        key = ".".join(str(p) for p in e["loc"])
+        msg = e["msg"].removeprefix("Value error, ")
+        if isinstance(e.get("input"), dict):  # a check across a section: its message names keys
+            lines.append(f"{key}: {msg}" if key else msg)
+        else:
+            lines.append(f"{key or '<root>'}: {msg} (got {e.get('input')!r})")
     return "invalid parameters: " + "; ".join(lines)  # one line: the CLI and runner print it
 
 

@@ -8,6 +8,7 @@ from typing import Annotated, Literal
 
 from pydantic import Field, model_validator
 
+from kinocatch.params.methods import check_methods
 from kinocatch.params.types import (
     NonNegFloat,
     NonNegInt,
@@ -179,12 +180,7 @@ class ControlParams(_Strict):
     def _check(self):
         if self.soft_inner_m >= self.soft_outer_m:
             raise ValueError("control.soft_inner_m must be below control.soft_outer_m")
-        unknown = sorted(set(self.preshape_per_method) - set(PLANNING_METHODS))
-        if unknown:
-            raise ValueError(
-                f"control.preshape_per_method: {unknown} are not reference methods "
-                f"(known: {list(PLANNING_METHODS)})"
-            )
+        check_methods("control.preshape_per_method", self.preshape_per_method, planning=True)
         return self
 
     def for_method(self, name: str) -> ControlParams:
@@ -197,32 +193,6 @@ class ControlParams(_Strict):
 # --------------------------------------------------------------------------------------------
 # evaluate stage and the online-optimization baseline
 # --------------------------------------------------------------------------------------------
-# the methods that plan from a launch-state estimate (kinocatch.methods.reference.ReferenceMethod)
-PLANNING_METHODS = (
-    "ours",
-    "ours_once",
-    "ours_refined",
-    "ours_stiff",
-    "ours_no_geo",
-    "ours_replan",
-    "ours_corrected",
-    "ours_replan_corrected",
-    "nearest",
-    "promp",
-    "online_opt",
-)
-# every method a stage may run (kinocatch.methods.registry.METHOD_BUILDERS, a test keeps them
-# equal): the two policies, then the planning methods
-METHOD_NAMES = ("baseline", "residual_rl", *PLANNING_METHODS)
-
-
-def check_methods(key: str, names: list[str]) -> None:
-    """Raise naming ``key`` if ``names`` holds a method that does not exist."""
-    unknown = [n for n in names if n not in METHOD_NAMES]
-    if unknown:
-        raise ValueError(f"{key}: unknown method(s) {unknown}; known: {list(METHOD_NAMES)}")
-
-
 class OnlineOptParams(_Strict):
     n_nodes: Annotated[int, Field(ge=2)]
     n_post: PosInt
@@ -275,12 +245,8 @@ class EvaluateParams(_Strict):
     @model_validator(mode="after")
     def _check(self):
         check_methods("evaluate.methods", self.methods)
-        unknown = sorted(set(self.plan_steps_per_method) - set(PLANNING_METHODS))
-        if unknown:
-            raise ValueError(
-                f"evaluate.plan_steps_per_method: {unknown} are not planning methods "
-                f"(known: {list(PLANNING_METHODS)})"
-            )
+        keys = self.plan_steps_per_method
+        check_methods("evaluate.plan_steps_per_method", keys, planning=True)
         schedules = {"evaluate.plan_steps": self.plan_steps}
         schedules |= {
             f"evaluate.plan_steps_per_method.{k}": v for k, v in self.plan_steps_per_method.items()
