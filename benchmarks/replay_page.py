@@ -4,7 +4,9 @@
 
 Measures the page's size, its load time from the file system (navigation to the viewer ready,
 the median of ``--loads`` fresh loads) and its frame rate while playing (frames drawn per second
-over ``--play-s`` seconds at 1x, the median of the same loads), at a 1280 x 800 window.  Saves a
+over ``--play-s`` seconds at 1x after ``--warm-s`` seconds of playing, the median of the same
+loads), at a 1280 x 800 window, with the resolution scale the viewer settled on (it lowers its
+rendering resolution while playing when frames are slow, down to half).  Saves a
 still of the page (figures/replay.png, the README's picture of it) and writes
 benchmarks/results/replay_page.json.
 """
@@ -25,7 +27,7 @@ from kinocatch.report.browser import chromium_path, open_page
 WIDTH, HEIGHT = 1280, 800
 
 
-def measure(page: Path, play_s: float, still: Path | None) -> dict:
+def measure(page: Path, play_s: float, still: Path | None, warm_s: float = 2.0) -> dict:
     t0 = time.perf_counter()
     with open_page(page, WIDTH, HEIGHT) as (pg, messages):
         pg.wait_for_function("window.replay && window.replay.ready", timeout=30000)
@@ -39,13 +41,15 @@ def measure(page: Path, play_s: float, still: Path | None) -> dict:
                 tmp.write_bytes(png)
         pg.evaluate("window.replay.setTime(window.replay.state().t0)")
         pg.evaluate("window.replay.setPlaying(true)")
+        pg.wait_for_timeout(int(1000 * warm_s))
         f0 = pg.evaluate("window.replay.state().frames")
         w0 = time.perf_counter()
         pg.wait_for_timeout(int(1000 * play_s))
         f1 = pg.evaluate("window.replay.state().frames")
         fps = (f1 - f0) / (time.perf_counter() - w0)
+        scale = pg.evaluate("window.replay.state().scale")
         errors = [m for m in messages if m[0] in ("error", "pageerror")]
-    return {"load_s": load_s, "ready_after_navigation_ms": nav_ms, "fps": fps, "errors": errors}
+    return {"load_s": load_s, "ready_after_navigation_ms": nav_ms, "fps": fps, "scale": scale, "errors": errors}
 
 
 def main() -> None:
@@ -53,11 +57,14 @@ def main() -> None:
     ap.add_argument("--page", default=str(REPO_ROOT / "figures" / "replay.html"))
     ap.add_argument("--loads", type=int, default=5)
     ap.add_argument("--play-s", type=float, default=3.0)
+    ap.add_argument("--warm-s", type=float, default=2.0)
     ap.add_argument("--still", default=str(REPO_ROOT / "figures" / "replay.png"))
     args = ap.parse_args()
     page = Path(args.page)
     runs = [
-        measure(page, args.play_s, Path(args.still) if k == 0 and args.still else None)
+        measure(
+            page, args.play_s, Path(args.still) if k == 0 and args.still else None, args.warm_s
+        )
         for k in range(args.loads)
     ]
     out = {
@@ -72,6 +79,7 @@ def main() -> None:
             np.median([r["ready_after_navigation_ms"] for r in runs])
         ),
         "fps_median": float(np.median([r["fps"] for r in runs])),
+        "scale_median": float(np.median([r["scale"] for r in runs])),
         "runs": runs,
         "targets": {"load_s": 2.0, "fps": 30.0, "page_bytes": 5_000_000},
     }
@@ -79,7 +87,8 @@ def main() -> None:
     print(
         f"load {out['load_s_median']:.2f} s (browser start included), viewer ready "
         f"{out['ready_after_navigation_ms_median']:.0f} ms after navigation; "
-        f"{out['fps_median']:.1f} fps playing (median of {len(runs)})"
+        f"{out['fps_median']:.1f} fps playing at {out['scale_median']:.2f} of full "
+        f"resolution (median of {len(runs)})"
     )
     if any(r["errors"] for r in runs):
         print("console errors:", [r["errors"] for r in runs])

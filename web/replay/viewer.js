@@ -31,8 +31,10 @@ const css = `
   #view { width: 100%; height: 100%; display: block; }
   .label { position: absolute; top: 8px; padding: 4px 8px; background: rgba(255,255,255,.85);
            border-radius: 4px; pointer-events: none; }
-  #trace { width: 100%; height: 170px; display: block; background: #fff;
-           border-top: 1px solid #ddd; }
+  #tracebox { position: relative; height: 170px; background: #fff; border-top: 1px solid #ddd; }
+  #trace { width: 100%; height: 100%; display: block; }
+  #cursor { position: absolute; left: 0; width: 2px; background: #000; pointer-events: none;
+            will-change: transform; }
   footer { padding: 6px 12px; color: #666; }`;
 document.head.insertAdjacentHTML("beforeend", `<style>${css}</style>`);
 document.body.insertAdjacentHTML(
@@ -46,7 +48,7 @@ document.body.insertAdjacentHTML(
      <span id="clock"></span>
    </header>
    <div id="stage"><canvas id="view"></canvas></div>
-   <canvas id="trace"></canvas>
+   <div id="tracebox"><canvas id="trace"></canvas><div id="cursor"></div></div>
    <footer>Drag to orbit, wheel to zoom, right-drag to pan.  Force: the peak hand-object
      force of each control period.  Strip under the trace: approach, contact (the env's
      contact buffer), hold.</footer>`,
@@ -69,7 +71,8 @@ const labels = DATA.methods.map((m, i) => {
 
 // ------------------------------------------------------------------------------ the 3D scene
 const renderer = new THREE.WebGLRenderer({ canvas: $("view"), antialias: false });
-renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+const DPR = Math.min(window.devicePixelRatio, 2);
+renderer.setPixelRatio(DPR);
 renderer.setScissorTest(true);
 const camera = new THREE.PerspectiveCamera(40, 1, 0.01, 50);
 camera.up.set(0, 0, 1); // MuJoCo is z-up
@@ -192,7 +195,18 @@ const state = {
   fps: 0,
   cursorX: 0,
   drawn: 0,
+  scale: 1, // rendering resolution over the page's, lowered while playing if frames are slow
 };
+// while playing, a slow renderer (software WebGL) trades resolution for frame rate: each second
+// under FPS_LOW the resolution drops a step (never under SCALE_MIN), over FPS_HIGH it climbs back;
+// a paused frame is always drawn at full resolution
+const FPS_LOW = 30;
+const FPS_HIGH = 55;
+const SCALE_MIN = 0.5;
+function setScale(s) {
+  state.scale = Math.min(1, Math.max(SCALE_MIN, s));
+  renderer.setPixelRatio(DPR * state.scale);
+}
 let views = [];
 
 // where the object is at first contact (or, without contact, its last recorded place)
@@ -243,8 +257,9 @@ function setTime(t) {
 const trace = $("trace");
 const tctx = trace.getContext("2d");
 
-// the trace without its cursor is drawn once per throw and size, then copied under the cursor
-let traceCache = null;
+// the trace is drawn once per throw and size; the cursor is an element moved over it
+const cursorEl = $("cursor");
+let traceKey = null;
 
 function traceLayout(w, h, nRuns) {
   const strip = 7;
@@ -292,32 +307,21 @@ function drawTrace() {
   const h = trace.clientHeight;
   const W = Math.round(w * dpr);
   const H = Math.round(h * dpr);
-  if (trace.width !== W) trace.width = W;
-  if (trace.height !== H) trace.height = H;
   const th = DATA.throws[state.throwIndex];
   const runs = DATA.methods.map((m) => th.runs[m]);
   const L = traceLayout(w, h, runs.length);
   const key = `${state.throwIndex}:${state.t0}:${state.t1}:${W}x${H}`;
-  if (!traceCache || traceCache.key !== key) {
-    const off = document.createElement("canvas");
-    off.width = W;
-    off.height = H;
-    const octx = off.getContext("2d");
-    octx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    drawTraceBackground(octx, w, h, runs, L);
-    traceCache = { key, canvas: off };
+  if (traceKey !== key) {
+    trace.width = W;
+    trace.height = H;
+    tctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    drawTraceBackground(tctx, w, h, runs, L);
+    cursorEl.style.top = `${L.top}px`;
+    cursorEl.style.height = `${L.bottom + L.strip * runs.length + 4 - L.top}px`;
+    traceKey = key;
   }
-  tctx.setTransform(1, 0, 0, 1, 0, 0);
-  tctx.clearRect(0, 0, W, H);
-  tctx.drawImage(traceCache.canvas, 0, 0);
-  tctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   state.cursorX = L.x(state.t);
-  tctx.strokeStyle = "#000";
-  tctx.lineWidth = 1.5;
-  tctx.beginPath();
-  tctx.moveTo(state.cursorX, L.top);
-  tctx.lineTo(state.cursorX, L.bottom + L.strip * runs.length + 4);
-  tctx.stroke();
+  cursorEl.style.transform = `translateX(${(state.cursorX - 1).toFixed(1)}px)`;
 }
 
 // ------------------------------------------------------------------------------- drawing
@@ -364,6 +368,8 @@ function tick(now) {
   if (fpsFrom === null) fpsFrom = now;
   if (now - fpsFrom >= 1000) {
     state.fps = (1000 * fpsCount) / (now - fpsFrom);
+    if (state.fps < FPS_LOW && state.scale > SCALE_MIN) setScale(state.scale * 0.8);
+    else if (state.fps > FPS_HIGH && state.scale < 1) setScale(state.scale * 1.25);
     fpsFrom = now;
     fpsCount = 0;
   }
@@ -378,6 +384,10 @@ function setPlaying(on) {
   fpsFrom = null;
   fpsCount = 0;
   if (on) requestAnimationFrame(tick);
+  else if (state.scale < 1) {
+    setScale(1);
+    draw();
+  }
 }
 
 $("play").addEventListener("click", () => setPlaying(!state.playing));
