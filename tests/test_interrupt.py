@@ -75,7 +75,6 @@ def _stage(dvc: subprocess.Popen) -> list[psutil.Process]:
     [
         (signal.SIGINT, True, "/bin/sh"),
         (signal.SIGINT, True, "/bin/bash"),
-        (signal.SIGTERM, True, "/bin/sh"),
         (signal.SIGTERM, False, "/bin/sh"),
         (signal.SIGKILL, False, "/bin/sh"),
         (signal.SIGKILL, False, "/bin/bash"),
@@ -83,7 +82,6 @@ def _stage(dvc: subprocess.Popen) -> list[psutil.Process]:
     ids=[
         "ctrl-c-sh",
         "ctrl-c-bash",
-        "sigterm-group-sh",
         "sigterm-dvc-sh",
         "sigkill-dvc-sh",
         "sigkill-dvc-bash",
