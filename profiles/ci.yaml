@@ -70,7 +70,7 @@ teachers:
   stop_step: 1024
   give:
     val_every: 512
-  n_rollouts: 12
+  n_rollouts: 10             # under compute.min_episodes: the teachers run in process (no Ray start)
   n_kept: 6
   min_kept: 4
   n_test_throws: 2
