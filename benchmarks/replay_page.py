@@ -30,12 +30,25 @@ WIDTH, HEIGHT = 1280, 800
 SMALL = (640, 400)  # a half-size window: how the frame rate scales with the pixels drawn
 
 
+READY = "window.replay && window.replay.ready"
+
+
+def fps_playing(pg, warm_s: float, play_s: float) -> float:
+    """Frames drawn per second over ``play_s`` s of playing, after ``warm_s`` s of it."""
+    pg.evaluate("window.replay.setPlaying(true)")
+    pg.wait_for_timeout(int(1000 * warm_s))
+    f0 = pg.evaluate("window.replay.state().frames")
+    w0 = time.perf_counter()
+    pg.wait_for_timeout(int(1000 * play_s))
+    return (pg.evaluate("window.replay.state().frames") - f0) / (time.perf_counter() - w0)
+
+
 def measure(
     page: Path, play_s: float, still: Path | None, warm_s: float = 2.0, size=(WIDTH, HEIGHT)
 ) -> dict:
     t0 = time.perf_counter()
     with open_page(page, *size) as (pg, messages):
-        pg.wait_for_function("window.replay && window.replay.ready", timeout=30000)
+        pg.wait_for_function(READY, timeout=30000)
         load_s = time.perf_counter() - t0
         nav_ms = pg.evaluate("performance.now()")  # since navigation started
         if still is not None:
@@ -45,13 +58,7 @@ def measure(
             with atomic_file(still) as tmp:
                 tmp.write_bytes(png)
         pg.evaluate("window.replay.setTime(window.replay.state().t0)")
-        pg.evaluate("window.replay.setPlaying(true)")
-        pg.wait_for_timeout(int(1000 * warm_s))
-        f0 = pg.evaluate("window.replay.state().frames")
-        w0 = time.perf_counter()
-        pg.wait_for_timeout(int(1000 * play_s))
-        f1 = pg.evaluate("window.replay.state().frames")
-        fps = (f1 - f0) / (time.perf_counter() - w0)
+        fps = fps_playing(pg, warm_s, play_s)
         scale = pg.evaluate("window.replay.state().scale")
         errors = [m for m in messages if m[0] in ("error", "pageerror")]
     return {
@@ -83,15 +90,10 @@ def diagnose(page: Path, play_s: float, warm_s: float) -> dict:
     (the scene's draw calls and the trace, the GPU finished: median of 40 synchronous draws),
     and the frame rate while playing with the 3D canvas hidden (everything but showing it)."""
     with open_page(page, WIDTH, HEIGHT) as (pg, _):
-        pg.wait_for_function("window.replay && window.replay.ready", timeout=30000)
+        pg.wait_for_function(READY, timeout=30000)
         draw_ms = pg.evaluate(DRAW_MS)
         pg.evaluate("document.getElementById('view').style.visibility = 'hidden'")
-        pg.evaluate("window.replay.setPlaying(true)")
-        pg.wait_for_timeout(int(1000 * warm_s))
-        f0 = pg.evaluate("window.replay.state().frames")
-        w0 = time.perf_counter()
-        pg.wait_for_timeout(int(1000 * play_s))
-        fps = (pg.evaluate("window.replay.state().frames") - f0) / (time.perf_counter() - w0)
+        fps = fps_playing(pg, warm_s, play_s)
     return {"draw_ms_full_resolution": draw_ms, "fps_3d_canvas_hidden": fps}
 
 

@@ -30,6 +30,7 @@ import pandas as pd
 
 from kinocatch.evaluation.statistics import method_summary
 from kinocatch.params import Params
+from kinocatch.params.stages import error_steps
 from kinocatch.runtime.episodes import EpisodeJob, episode_seeds, run_episode_jobs
 
 
@@ -109,14 +110,13 @@ def run_sensitivity(
         )
         for li, k in keys
     ]
-    mode = reading
     rows = []
     for name, meth in methods.items():
-        tables = run_episode_jobs(params, meth, jobs, progress=progress, desc=f"{name} {mode}")
+        tables = run_episode_jobs(params, meth, jobs, progress=progress, desc=f"{name} {reading}")
         for (li, k), df in zip(keys, tables, strict=True):
             rows.append(
                 {
-                    "reading": mode,
+                    "reading": reading,
                     "method": name,
                     "level": float(levels[li]),
                     "eval_seed": k,
@@ -222,8 +222,8 @@ def duration_figure(readings: dict, order: list[str]):
     (``launch`` = 0, ``window_<k>`` = k, ``window_all`` at the right end), per method."""
     import matplotlib.pyplot as plt
 
-    ks = [0 if r == "launch" else int(r.split("_")[1]) for r in order if r != "window_all"]
     names = [r for r in order if r != "window_all"]
+    ks = [error_steps(r) for r in names]
     fig, ax = plt.subplots(figsize=(7, 4))
     methods = next(iter(readings.values()))["methods"].keys()
     x_all = max(ks) + 8

@@ -43,6 +43,7 @@ from kinocatch.methods.reference import (
     palm_object_offset,
 )
 from kinocatch.params import METHODS, MethodSpec, Params, policy_params
+from kinocatch.params.methods import check_methods
 from kinocatch.runtime.fanout import Recipe, single_threaded
 from kinocatch.world.assets import SceneIndex
 from kinocatch.world.env import CatchEnv
@@ -146,9 +147,7 @@ def builder_of(spec: MethodSpec):
 def build_methods(params: Params, root: Path, ds: Dataset, names: list[str]) -> dict:
     """Construct the named methods (:data:`kinocatch.params.METHODS`) from the committed
     artifacts, each with its own controller settings (``control.preshape_per_method``)."""
-    unknown = [n for n in names if n not in METHODS]
-    if unknown:
-        raise ValueError(f"unknown method(s) {unknown}; known: {list(METHODS)}")
+    check_methods("build_methods", names)
     m = params.manifold
     env = CatchEnv(params, variants=[next(iter(ds.variants))])
     ix = env.scene.ix

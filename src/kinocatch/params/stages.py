@@ -283,6 +283,18 @@ class ReplayParams(_Strict):
 READING_RE = r"^(launch|per_reading|window_all|window_(0|[1-9][0-9]*))$"
 
 
+def error_steps(reading: str) -> int | None:
+    """The readings a ``reading``'s launch-state error lasts after the launch one (None: all);
+    ``per_reading`` has none (its noise is fresh on every reading)."""
+    if reading == "launch":
+        return 0
+    if reading == "window_all":
+        return None
+    if reading.startswith("window_"):
+        return int(reading.removeprefix("window_"))
+    raise ValueError(f"{reading!r} carries no launch-state error")
+
+
 class SensitivityParams(_Strict):
     methods: list[str]
     # how long the error lasts, each its own curve: ``launch`` (the launch reading only; the
@@ -308,15 +320,8 @@ class SensitivityParams(_Strict):
         return self
 
     def bias_steps(self, reading: str) -> int | None:
-        """The readings a ``reading``'s launch-state error lasts after the launch one (None:
-        all); ``per_reading`` has none (its noise is fresh on every reading)."""
-        if reading == "launch":
-            return 0
-        if reading == "window_all":
-            return None
-        if reading.startswith("window_"):
-            return int(reading.removeprefix("window_"))
-        raise ValueError(f"{reading!r} carries no launch-state error")
+        """:func:`error_steps` of ``reading``."""
+        return error_steps(reading)
 
 
 # --------------------------------------------------------------------------------------------

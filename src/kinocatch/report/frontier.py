@@ -153,6 +153,12 @@ def frontier_claims(metrics: dict, names: tuple[str, ...]) -> list[tuple[str, st
         if r is None:
             continue
         gain_ok = bool(np.isfinite(r["success_gain_pts"]) and r["success_gain_ci95"][0] > 0)
+        if not gain_ok:
+            gain_verdict = "**not reproduced**"
+        elif r["success_gain_ci95"][1] < paper["success_gain_pts"]:
+            gain_verdict = "reproduced (a smaller gain)"
+        else:
+            gain_verdict = "reproduced"
         lo, hi = r["force_ratio_ci95"]
         if not np.isfinite(r["force_ratio"]):
             ratio_verdict = "-"
@@ -175,16 +181,7 @@ def frontier_claims(metrics: dict, names: tuple[str, ...]) -> list[tuple[str, st
                 f"`{n}`: success gain, ours from it minus it (paired)",
                 f"{paper['success_gain_pts']:+.1f} points",
                 _fmt(r["success_gain_pts"], r["success_gain_ci95"], sign=True) + " points",
-                (
-                    "reproduced"
-                    + (
-                        " (a smaller gain)"
-                        if r["success_gain_ci95"][1] < paper["success_gain_pts"]
-                        else ""
-                    )
-                )
-                if gain_ok
-                else "**not reproduced**",
+                gain_verdict,
             ),
             (
                 f"`{n}`: mean peak force, ours from it / it (paired)",

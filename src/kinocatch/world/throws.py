@@ -9,6 +9,7 @@ exactly at time T.  All positions are in the robot base (= world) frame.
 from __future__ import annotations
 
 import math
+from collections import deque
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -222,7 +223,7 @@ class LaunchFit:
         # the disagreement test: a reading farther than reset_sigma noise levels from the fit's
         # prediction is a strike; reset_count strikes in a row restart the fit from them
         self.reset_sigma, self.reset_count = reset_sigma, int(reset_count)
-        self._recent: list[tuple[float, list[float]]] = []
+        self._recent: deque[tuple[float, list[float]]] = deque(maxlen=self.reset_count)
         self._strikes = 0
         self.resets = 0
         self.g = [float(v) for v in np.asarray(g, dtype=float).reshape(3)]
@@ -259,12 +260,12 @@ class LaunchFit:
                 max(abs(xs[i] - pred[i]) for i in range(3, 6)) / self.vs,
             )
             self._strikes = self._strikes + 1 if z > self.reset_sigma else 0
-        self._recent = (self._recent + [(t, xs)])[-self.reset_count :]
+        self._recent.append((t, xs))
         return self._strikes >= self.reset_count
 
     def _restart(self) -> None:
         """Forget every reading but the disagreeing ones (the current one is added after)."""
-        kept = self._recent[:-1]
+        kept = list(self._recent)[:-1]
         self._w = self._st = self._stt = 0.0
         self._syp, self._styp, self._syv = [0.0] * 3, [0.0] * 3, [0.0] * 3
         for t, xs in kept:
