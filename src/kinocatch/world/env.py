@@ -52,9 +52,15 @@ def checked_action(action, size: int) -> np.ndarray:
     a = np.asarray(action, dtype=float).reshape(-1)
     if a.shape != (size,):
         raise ValueError(f"action must have shape ({size},), got {a.shape}")
-    if not np.isfinite(a).all():
+    # a finite sum is the common case's one check; only a non-finite one looks at each entry
+    if not math.isfinite(np.add.reduce(a)) and not np.isfinite(a).all():
         raise ValueError(f"action contains NaN/inf: {a}")
     return np.minimum(np.maximum(a, -1.0), 1.0)  # == np.clip, without its Python wrapper
+
+
+def _row_norms(x: np.ndarray) -> np.ndarray:
+    """Euclidean norm of each row: exactly ``np.linalg.norm(x, axis=1)``, without its wrapper."""
+    return np.sqrt(np.add.reduce(x * x, axis=1))
 
 
 class CatchEnv(gym.Env):
@@ -170,6 +176,8 @@ class CatchEnv(gym.Env):
         self.home_q = np.asarray(e.arm.home_q, dtype=float)
         self.dq_max = e.arm.vel_limit_rad_s * self.dt
         self.dqd_max = e.arm.acc_limit_rad_s2 * self.dt
+        self._syn_open = e.hand.open_synergy
+        self._syn_span = e.hand.closed_synergy - e.hand.open_synergy
         rnd = p.randomization
         self.obs_rand = ObservationRandomizer(
             rnd.observation if randomize else rnd.observation.model_copy(update={"enabled": False}),
@@ -186,6 +194,7 @@ class CatchEnv(gym.Env):
         self.observation_space = spaces.Box(-np.inf, np.inf, shape=(OBS_DIM,), dtype=np.float32)
         self.scene = self.scenes[names[0]]
         self._res6 = np.zeros(6)
+        self._obs = np.empty(OBS_DIM)  # the observation, assembled in float64
         self._approach = ClosestApproach(self.g)
         self.perception = Perception(self.obs_rand, self._approach)
 
@@ -232,8 +241,8 @@ class CatchEnv(gym.Env):
 
     def palm_pose(self) -> tuple[np.ndarray, np.ndarray]:
         """Palm site position and outward normal (site z axis), world frame."""
-        d, s = self.data, self.scene.ix.palm_site
-        return d.site_xpos[s].copy(), d.site_xmat[s].reshape(3, 3)[:, 2].copy()
+        v = self.scene.views
+        return v.palm_pos.copy(), v.palm_normal.copy()
 
     def palm_velocity(self) -> np.ndarray:
         """Palm site linear velocity, world frame."""
@@ -244,20 +253,16 @@ class CatchEnv(gym.Env):
 
     def object_state(self) -> np.ndarray:
         """True object state ``[p, v]`` (world frame, linear velocity)."""
-        ix, d = self.scene.ix, self.data
-        return np.concatenate(
-            [d.qpos[ix.object_qpos : ix.object_qpos + 3], d.qvel[ix.object_dof : ix.object_dof + 3]]
-        )
+        v = self.scene.views
+        return np.concatenate([v.obj_pos, v.obj_vel])
 
     def synergy(self) -> tuple[np.ndarray, np.ndarray]:
-        d, t = self.data, self.scene.ix.tendons
-        return d.ten_length[t].copy(), d.ten_velocity[t].copy()
+        v = self.scene.views
+        return v.ten_length.copy(), v.ten_velocity.copy()
 
     def _proprio(self) -> np.ndarray:
-        sc, d = self.scene, self.data
-        return np.concatenate(
-            [d.qpos[sc.arm_q], d.qvel[sc.arm_v], d.ten_length[sc.ten], d.ten_velocity[sc.ten]]
-        )
+        v = self.scene.views
+        return np.concatenate([v.arm_q, v.arm_v, v.ten_length, v.ten_velocity])
 
     # ------------------------------------------------------------------------------------
     # reset
@@ -338,22 +343,21 @@ class CatchEnv(gym.Env):
         self._last_contact = (False, False, False)
         self._near = False
         self._contact_rewarded = False
-        self._touch = (np.empty(0), np.empty(0))  # last control step: substep times, touch (N)
+        self._substeps = None  # the last control step's substep rows (states, sensors)
         self.unstable = False
         obs = self._perceive(self.object_state())
         return obs, {"variant": name, "x0": throw.x0, "mass": mass}
 
     def _write_ctrl(self, cmd: np.ndarray) -> None:
         """Joint targets, target velocities and finger synergies (19) into the actuators."""
-        self.data.ctrl[self.scene.ctrl] = cmd
+        self.scene.views.ctrl[:] = cmd
 
     # ------------------------------------------------------------------------------------
     # step
     # ------------------------------------------------------------------------------------
     def step(self, action):
         a = checked_action(action, ACT_DIM)
-        h = self.params.env.hand
-        syn = h.open_synergy + 0.5 * (a[7] + 1.0) * (h.closed_synergy - h.open_synergy)
+        syn = self._syn_open + 0.5 * (a[7] + 1.0) * self._syn_span
         qd = a[:7] * self.dq_max / self.dt
         qd = np.minimum(np.maximum(qd, self.qd_ref - self.dqd_max), self.qd_ref + self.dqd_max)
         return self._advance(qd, syn)
@@ -416,6 +420,7 @@ class CatchEnv(gym.Env):
         touched the object.
         """
         sc, m, d = self.scene, self.model, self.data
+        v = sc.views
         syn = np.asarray(synergy, dtype=float)
         if syn.shape not in ((), (5,)):
             raise ValueError(f"synergy must be a number or 5 numbers, got shape {syn.shape}")
@@ -429,17 +434,17 @@ class CatchEnv(gym.Env):
         # object is far from the palm and touches nothing, substeps are only simulated; near the
         # palm (soft zone) or once in contact every substep is recorded
         states, sensors = sc.physics.run(m, d, self.ctrl_rand.n_substeps())
-        L = sc.physics.layout
-        self._touch = (states[:, L.time].copy(), np.linalg.norm(sensors[:, L.touch_force], axis=1))
+        self._substeps = (states, sensors)
         near = self.rec.first_contact_t is not None or self._near
         peak, hand, arm, floor = record_substeps(self.rec, states, sensors, sc.physics.layout, near)
         self.episode_peak = max(self.episode_peak, peak)
         self.rec.max_torque_nm = max(
-            self.rec.max_torque_nm, float(np.abs(d.qfrc_actuator[sc.arm_v]).max())
+            self.rec.max_torque_nm, float(np.maximum.reduce(np.abs(v.arm_torque)))
         )
         self.steps += 1
         # a NaN/inf anywhere makes the sum non-finite (MuJoCo resets states beyond 1e10 itself)
-        if not math.isfinite(d.qpos.sum() + d.qvel.sum()) or d.warning.number.any():
+        add = np.add.reduce
+        if not math.isfinite(add(v.qpos) + add(v.qvel)) or np.logical_or.reduce(v.warnings):
             self.unstable = True
         return peak, hand, arm, floor
 
@@ -494,7 +499,7 @@ class CatchEnv(gym.Env):
             in_contact_buffer=in_buffer,
             peak_force_n=peak,
             force_change_n=peak - self.prev_force,
-            tip_dists_m=np.linalg.norm(d.site_xpos[sc.tips] - obj[:3], axis=1),
+            tip_dists_m=_row_norms(sc.views.tips - obj[:3]) if stage == 3 else None,
             rel_speed_m_s=rel_speed,
             arm_contact=arm,
             floor_contact=floor,
@@ -519,9 +524,12 @@ class CatchEnv(gym.Env):
         What a method may react to: a reading of the hand's sensors, not the simulator's
         contact record (which the metrics use).
         """
-        times, force = self._touch
-        hit = np.flatnonzero(force > threshold_n)
-        return float(times[hit[0]]) if hit.size else None
+        if self._substeps is None:
+            return None
+        states, sensors = self._substeps
+        L = self.scene.physics.layout
+        hit = np.flatnonzero(_row_norms(sensors[:, L.touch_force]) > threshold_n)
+        return float(states[hit[0], L.time]) if hit.size else None
 
     # ------------------------------------------------------------------------------------
     # observation
@@ -536,10 +544,10 @@ class CatchEnv(gym.Env):
             palm, normal = self.palm_pose()
             palm_vel = self.palm_velocity()
         touching = 1.0 if (self._last_contact[0] or self._last_contact[1]) else 0.0
-        q_err = self.q_target - self.data.qpos[self.scene.arm_q]
+        q_err = self.q_target - self.scene.views.arm_q
         progress = self.steps / self.max_steps
         return self.perception.features(
-            proprio, est, palm, normal, palm_vel, progress, touching, q_err
+            proprio, est, palm, normal, palm_vel, progress, touching, q_err, out=self._obs
         )
 
     # ------------------------------------------------------------------------------------

@@ -116,6 +116,27 @@ class EpisodeRecorder:
         if self.first_contact_t is None and (s.hand or s.arm):
             self.first_contact_t = t
 
+    def extend(
+        self, t, force_n, vz, rel_speed, dist, rel_normal, obj_speed, hand, arm, floor
+    ) -> None:
+        """Add several substeps at once: a list per signal (as :meth:`add` one by one, with the
+        robot's force already reduced to its norm)."""
+        if self.first_contact_t is None:
+            for ti, h, a in zip(t, hand, arm, strict=True):
+                if h or a:
+                    self.first_contact_t = ti
+                    break
+        self.t += t
+        self.force_n += force_n
+        self.obj_vz += vz
+        self.rel_speed += rel_speed
+        self.palm_dist += dist
+        self.rel_normal += rel_normal
+        self.obj_speed += obj_speed
+        self.hand += hand
+        self.arm += arm
+        self.floor += floor
+
     def arrays(self) -> dict[str, np.ndarray]:
         return {
             "t": np.asarray(self.t),

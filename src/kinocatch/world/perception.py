@@ -60,19 +60,36 @@ class Perception:
         return proprio, est
 
     def features(
-        self, proprio, obj_est, palm, normal, palm_vel, progress: float, touching: float, q_err
+        self,
+        proprio,
+        obj_est,
+        palm,
+        normal,
+        palm_vel,
+        progress: float,
+        touching: float,
+        q_err,
+        out: np.ndarray | None = None,
     ) -> np.ndarray:
         """The observation vector (OBS_DIM,): object estimate, robot state, relative geometry.
 
         Relative geometry: object minus palm position and velocity, the palm normal's alignment
         with the incoming velocity, the ballistic closest-approach point (relative to the palm)
         and time to go; then episode progress, a touching flag and the joint-target error.
+        ``out``: a float64 work array of OBS_DIM entries to assemble it in (the returned
+        float32 vector is always a new array).
         """
-        rel_p = obj_est[:3] - palm
-        rel_v = obj_est[3:] - palm_vel
         v = obj_est[3:]
         align = float(np.dot(normal, -v) / (vector_norm(v) + 1e-9))
         pred, ttg = self.approach(obj_est, palm)
-        return np.concatenate(
-            [obj_est, proprio, rel_p, rel_v, [align], pred - palm, [ttg, progress, touching], q_err]
-        ).astype(np.float32)
+        x = np.empty(OBS_DIM) if out is None else out
+        n = 6 + proprio.size
+        x[:6] = obj_est
+        x[6:n] = proprio
+        np.subtract(obj_est[:3], palm, out=x[n : n + 3])
+        np.subtract(v, palm_vel, out=x[n + 3 : n + 6])
+        x[n + 6] = align
+        np.subtract(pred, palm, out=x[n + 7 : n + 10])
+        x[n + 10], x[n + 11], x[n + 12] = ttg, progress, touching
+        x[n + 13 :] = q_err
+        return x.astype(np.float32)

@@ -142,6 +142,7 @@ class ObservationRandomizer:
         self.cfg = cfg
         self.g = np.asarray(gravity, dtype=float)
         self._half_g = 0.5 * self.g
+        self._g_xyz, self._half_g_xyz = self.g.tolist(), self._half_g.tolist()
         self.dt = dt_control
 
     def reset(
@@ -215,14 +216,21 @@ class ObservationRandomizer:
         ):
             self.estimate = self._noisy_obj(self.obj_buf[0])
             self.estimate_age = self.draw.vision_delay * self.dt
-        # ballistic propagation by the estimate's age: p + v a + (g / 2) a^2, v + g a
-        a, e = self.estimate_age, self.estimate
-        est = np.empty(6)
-        np.multiply(e[3:], a, out=est[:3])
-        est[:3] += e[:3]
-        est[:3] += self._half_g * a * a
-        np.multiply(self.g, a, out=est[3:])
-        est[3:] += e[3:]
+        # ballistic propagation by the estimate's age: p + v a + (g / 2) a^2, v + g a (in floats:
+        # numpy's per-call cost dominates on 3-vectors; the same operations, so the same bits)
+        a = self.estimate_age
+        px, py, pz, vx, vy, vz = self.estimate.tolist()
+        (hx, hy, hz), (gx, gy, gz) = self._half_g_xyz, self._g_xyz
+        est = np.array(
+            [
+                vx * a + px + hx * a * a,
+                vy * a + py + hy * a * a,
+                vz * a + pz + hz * a * a,
+                gx * a + vx,
+                gy * a + vy,
+                gz * a + vz,
+            ]
+        )
         return p, est
 
 

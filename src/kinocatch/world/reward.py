@@ -123,7 +123,7 @@ class RewardInput:
     in_contact_buffer: bool
     peak_force_n: float  # max over the step's substeps
     force_change_n: float
-    tip_dists_m: np.ndarray
+    tip_dists_m: np.ndarray | None  # fingertip-object distances (read in stage 3 only)
     rel_speed_m_s: float
     arm_contact: bool
     floor_contact: bool

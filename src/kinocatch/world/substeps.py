@@ -19,7 +19,7 @@ import numpy as np
 from mujoco import rollout
 
 from kinocatch.world.assets import CONTACT_SENSORS, PALM_SENSORS, TOUCH_SENSOR, SceneIndex
-from kinocatch.world.metrics import NO_CONTACT, ContactSample, EpisodeRecorder
+from kinocatch.world.metrics import EpisodeRecorder
 
 STATE_SPEC = mujoco.mjtState.mjSTATE_FULLPHYSICS
 _CONTROL_SPEC = int(mujoco.mjtState.mjSTATE_CTRL)
@@ -40,6 +40,8 @@ class SubstepLayout:
     palm_vel: slice
     palm_normal: slice
     touch_force: slice  # the hand's tactile sensor (net force on the hand, N)
+    record_sensors: np.ndarray  # sensor columns a recorded substep reads, in the order below
+    record_states: np.ndarray  # state columns it reads: time, object position and velocity
 
     @classmethod
     def of(cls, model: mujoco.MjModel, ix: SceneIndex) -> SubstepLayout:
@@ -48,6 +50,8 @@ class SubstepLayout:
         oq, od = 1 + ix.object_qpos, 1 + nq + ix.object_dof
         adr = {n: ix.sensor_adr(f"object_{n}_contact") for n in CONTACT_SENSORS}
         palm = {n: ix.sensor_adr(f"palm_{n}") for n in PALM_SENSORS}
+        found = [adr["robot"], adr["hand"], adr["pedestal"], adr["floor"]]
+        vec3 = [adr["robot"] + 1, adr["pedestal"] + 1, palm["pos"], palm["vel"], palm["normal"]]
         return cls(
             time=0,
             obj_pos=slice(oq, oq + 3),
@@ -60,6 +64,8 @@ class SubstepLayout:
             palm_vel=slice(palm["vel"], palm["vel"] + 3),
             palm_normal=slice(palm["normal"], palm["normal"] + 3),
             touch_force=slice(ix.sensor_adr(TOUCH_SENSOR), ix.sensor_adr(TOUCH_SENSOR) + 3),
+            record_sensors=np.array(found + [a + k for a in vec3 for k in range(3)]),
+            record_states=np.r_[0, oq : oq + 3, od : od + 3],
         )
 
 
@@ -125,31 +131,45 @@ def record_substeps(
 
     Returns the largest robot force on the object among them and whether the object touched
     the hand, the arm (links or pedestal) and the floor.
+
+    The rows are read as Python floats (one gather per array) and combined with float
+    arithmetic: on ten rows of 3-vectors that is faster than numpy's calls, and gives the
+    numbers of :meth:`EpisodeRecorder.add` sample by sample.
     """
     L = layout
-    f = sensors[:, L.found_cols]
-    touching = (f[:, 0] + f[:, 2] + f[:, 3]) > 0  # every contact of this scene is the object's
-    peak = 0.0
-    hand = arm = floor = False
-    for i in range(len(states)) if near else np.flatnonzero(touching):
-        st, se = states[i], sensors[i]
-        if touching[i]:
-            s = ContactSample(
-                se[L.robot_force] + se[L.pedestal_force],  # the robot's force on the object
-                hand=bool(f[i, 1] > 0),
-                arm=bool(f[i, 0] - f[i, 1] + f[i, 2] > 0),  # arm links and the pedestal
-                floor=bool(f[i, 3] > 0),
-            )
+    found = L.found_cols  # robot, hand, pedestal, floor
+    touching = sensors[:, found[0]] + sensors[:, found[2]] + sensors[:, found[3]] > 0
+    if not near:  # far from the palm: only substeps with a contact are recorded
+        if not np.logical_or.reduce(touching):
+            return 0.0, False, False, False
+        states, sensors = states[touching], sensors[touching]
+    t, force, vz, rel_speed, dist, rel_n, speed = [], [], [], [], [], [], []
+    hands, arms, floors = [], [], []
+    dist_ = math.dist
+    for (r, h, pd, fl, *f), (ti, ox, oy, oz, vx, vy, vz_) in zip(
+        sensors[:, L.record_sensors].tolist(), states[:, L.record_states].tolist(), strict=True
+    ):
+        rx, ry, rz, qx, qy, qz, px, py, pz, wx, wy, wz, nx, ny, nz = f
+        if r + pd + fl > 0:  # a contact: the robot's (links' and pedestal's) force on the object
+            ax, ay, az = rx + qx, ry + qy, rz + qz
+            force.append(math.sqrt(ax * ax + ay * ay + az * az))
+            hand, arm, floor = h > 0, r - h + pd > 0, fl > 0
         else:
-            s = NO_CONTACT
-        palm, pv, nrm = se[L.palm_pos], se[L.palm_vel], se[L.palm_normal]
-        o, ov = st[L.obj_pos], st[L.obj_vel]
-        rel_n = -float((ov - pv).dot(nrm))  # speed into the palm
-        rec.add(
-            st[0], s, float(ov[2]), math.dist(ov, pv), math.dist(o, palm), rel_n, math.hypot(*ov)
-        )
-        peak = max(peak, rec.force_n[-1])
-        hand |= s.hand
-        arm |= s.arm
-        floor |= s.floor
-    return peak, hand, arm, floor
+            force.append(0.0)
+            hand = arm = floor = False
+        t.append(ti)
+        vz.append(vz_)
+        ov, pv = (vx, vy, vz_), (wx, wy, wz)
+        rel_speed.append(dist_(ov, pv))
+        dist.append(dist_((ox, oy, oz), (px, py, pz)))
+        rel_n.append(-((vx - wx) * nx + (vy - wy) * ny + (vz_ - wz) * nz))  # speed into the palm
+        speed.append(math.hypot(vx, vy, vz_))
+        hands.append(hand)
+        arms.append(arm)
+        floors.append(floor)
+    rec.extend(t, force, vz, rel_speed, dist, rel_n, speed, hands, arms, floors)
+    peak = 0.0
+    for x in force:  # as max(peak, x) one by one
+        if x > peak:
+            peak = x
+    return peak, any(hands), any(arms), any(floors)

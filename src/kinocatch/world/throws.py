@@ -164,7 +164,7 @@ class ClosestApproach:
         p += self._g_term
         d = np.subtract(p, point, out=self._d)
         d *= d
-        k = int(d.sum(axis=1).argmin())
+        k = int(np.add.reduce(d, axis=1).argmin())
         return p[k].copy(), float(self._tt[k])
 
 
