@@ -72,6 +72,28 @@ def stage_durations(root: Path, started_after: datetime | None = None) -> dict[s
     return out
 
 
+def stage_times(root: Path, started_after: datetime | None = None) -> dict[str, float]:
+    """:func:`stage_durations`, with the training stages' wall time accumulated over resumes.
+
+    A resumed training run's notebook times only its last leg, and a teacher run trained once
+    is reused from its checkpoint while unchanged: where the metrics record more training wall
+    time than the notebook's duration, it is added.
+    """
+    dur = stage_durations(root, started_after)
+    for stage, rel in (
+        ("train_rl", "metrics/train.json"),
+        ("train_residual", "metrics/train_residual.json"),
+    ):
+        train_s = float(_load_if_present(root, rel).get("train_wall_s", 0.0))
+        if stage in dur and dur[stage] < train_s:
+            dur[stage] += train_s
+    runs = _load_if_present(root, "metrics/teacher_policies.json").get("runs", {})
+    train_s = sum(float(r.get("train_wall_s", 0.0)) for r in runs.values())
+    if "teacher_policies" in dur and dur["teacher_policies"] < train_s:
+        dur["teacher_policies"] += train_s
+    return dur
+
+
 def build_report(root: Path = REPO_ROOT) -> str:
     """REPORT.md's text from the metrics under ``root`` (every file read before any text)."""
     m = {
@@ -314,19 +336,8 @@ def _pipeline_section(root: Path, m: dict[str, dict]) -> list[str]:
             else ""
         ),
     ]
-    dur = stage_durations(root)
+    dur = stage_times(root)
     if dur:
-        # a resumed training run's notebook times only its last leg: count the training wall
-        # time accumulated over resumes
-        for stage, metrics in (("train_rl", train), ("train_residual", residual or {})):
-            train_s = float(metrics.get("train_wall_s", 0.0))
-            if stage in dur and dur[stage] < train_s:
-                dur[stage] += train_s
-        # the teacher runs, trained once and reused from checkpoints/teachers/ when unchanged
-        runs = _load_if_present(root, "metrics/teacher_policies.json").get("runs", {})
-        train_s = sum(float(r.get("train_wall_s", 0.0)) for r in runs.values())
-        if "teacher_policies" in dur and dur["teacher_policies"] < train_s:
-            dur["teacher_policies"] += train_s
         lines += [
             "",
             "Stage wall times of the last run of each stage (papermill; the training stages "

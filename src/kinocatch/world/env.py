@@ -35,7 +35,7 @@ from kinocatch.world.metrics import NO_CONTACT, EpisodeRecorder, contact_approac
 from kinocatch.world.objects import get_variant, make_variants, sample_mass
 from kinocatch.world.perception import OBS_DIM, Perception
 from kinocatch.world.randomization import ControlRandomizer, ObservationRandomizer
-from kinocatch.world.reward import RewardInput, compute_reward, vector_norm
+from kinocatch.world.reward import RewardInput, compute_reward, dist3, norm3
 from kinocatch.world.scene import Scene, random_quat
 from kinocatch.world.substeps import record_substeps
 from kinocatch.world.throws import ClosestApproach, Throw, sample_throw, validate_throw
@@ -56,6 +56,16 @@ def checked_action(action, size: int) -> np.ndarray:
     if not math.isfinite(np.add.reduce(a)) and not np.isfinite(a).all():
         raise ValueError(f"action contains NaN/inf: {a}")
     return np.minimum(np.maximum(a, -1.0), 1.0)  # == np.clip, without its Python wrapper
+
+
+class _StepGeometry:
+    """The object's state and the palm's pose and velocity after a control step, as floats."""
+
+    __slots__ = ("obj", "palm", "normal", "palm_vel", "rel_speed")
+
+    def __init__(self, obj: list, palm: list, normal: list, palm_vel: list):
+        self.obj, self.palm, self.normal, self.palm_vel = obj, palm, normal, palm_vel
+        self.rel_speed = dist3(obj[3:], palm_vel)  # the object's speed relative to the palm
 
 
 def _row_norms(x: np.ndarray) -> np.ndarray:
@@ -388,7 +398,9 @@ class CatchEnv(gym.Env):
         obj = self.object_state()
         palm, normal = self.palm_pose()
         palm_vel = self.palm_velocity()
-        stage, in_buffer = self._track(obj, palm, normal, palm_vel)
+        # the step's geometry as floats, for the per-step record and the reward
+        geo = _StepGeometry(obj.tolist(), palm.tolist(), normal.tolist(), palm_vel.tolist())
+        stage, in_buffer = self._track(obj, palm, geo)
         terminated = bool(floor or self.unstable or obj[0] < -self.params.env.far_terminate_m)
         truncated = bool(self.steps >= self.max_steps and not terminated)
         metrics = None
@@ -397,9 +409,7 @@ class CatchEnv(gym.Env):
                 self.rec.arrays(), self.rec.first_contact_t, self.params.success
             )
         success = bool(truncated and metrics["success"])
-        reward = self._reward(
-            stage, in_buffer, obj, palm, normal, palm_vel, peak, arm, floor, success
-        )
+        reward = self._reward(stage, in_buffer, obj, geo, peak, arm, floor, success)
         self._last_contact = (hand, arm, floor)
 
         obs = self._perceive(obj, palm, normal, palm_vel)
@@ -448,7 +458,7 @@ class CatchEnv(gym.Env):
             self.unstable = True
         return peak, hand, arm, floor
 
-    def _track(self, obj, palm, normal, palm_vel) -> tuple[int, bool]:
+    def _track(self, obj, palm, geo: _StepGeometry) -> tuple[int, bool]:
         """Update the interception point, the per-step record and the near flag; return the
         reward stage (1 approach, 2 soft zone or contact buffer, 3 after it) and whether the
         contact buffer is on."""
@@ -457,14 +467,14 @@ class CatchEnv(gym.Env):
         if t_contact is None:
             self.incoming_vel = obj[3:].copy()
             self.intercept, _ = self._approach(obj, palm)
-        dist = vector_norm(obj[:3] - palm)
+        o = geo.obj
+        dist = dist3(o[:3], geo.palm)
         self._near = dist < env.soft_zone_m
-        if not self.rec.t or self.rec.t[-1] < d.time:  # keep one sample per control step
-            rel_n = -float((obj[3:] - palm_vel).dot(normal))
-            rel_speed = vector_norm(obj[3:] - palm_vel)
-            self.rec.add(
-                d.time, NO_CONTACT, float(obj[5]), rel_speed, dist, rel_n, vector_norm(obj[3:])
-            )
+        t = d.time
+        if not self.rec.t or self.rec.t[-1] < t:  # keep one sample per control step
+            pv, nx, ny, nz = geo.palm_vel, *geo.normal
+            rel_n = -((o[3] - pv[0]) * nx + (o[4] - pv[1]) * ny + (o[5] - pv[2]) * nz)
+            self.rec.add(t, NO_CONTACT, o[5], geo.rel_speed, dist, rel_n, norm3(o[3:]))
         in_buffer = t_contact is not None and d.time - t_contact <= env.drag_buffer_s
         if t_contact is None:
             stage = 1 if dist > env.soft_zone_m else 2
@@ -473,13 +483,13 @@ class CatchEnv(gym.Env):
         return stage, in_buffer
 
     def _reward(
-        self, stage, in_buffer, obj, palm, normal, palm_vel, peak, arm, floor, success
+        self, stage, in_buffer, obj, geo: _StepGeometry, peak, arm, floor, success
     ) -> float:
         """The step's reward (world.reward), its terms summed over the episode."""
-        sc, d = self.scene, self.data
+        sc = self.scene
         t_contact = self.rec.first_contact_t
-        rel_speed = vector_norm(obj[3:] - palm_vel)
-        intercept_dist = vector_norm(self.intercept - palm)
+        rel_speed = geo.rel_speed
+        intercept_dist = dist3(self.intercept.tolist(), geo.palm)
         # relative contact speed, once: in the step whose substeps saw the first contact
         contact_speed = 0.0
         if t_contact is not None and not self._contact_rewarded:
@@ -492,9 +502,9 @@ class CatchEnv(gym.Env):
             stage=stage,
             palm_to_intercept_m=intercept_dist,
             prev_palm_to_intercept_m=self.prev_intercept_dist,
-            palm_normal=normal,
-            palm_vel=palm_vel,
-            obj_vel=obj[3:],
+            palm_normal=geo.normal,
+            palm_vel=geo.palm_vel,
+            obj_vel=geo.obj[3:],
             incoming_vel=self.incoming_vel,
             in_contact_buffer=in_buffer,
             peak_force_n=peak,
@@ -503,7 +513,7 @@ class CatchEnv(gym.Env):
             rel_speed_m_s=rel_speed,
             arm_contact=arm,
             floor_contact=floor,
-            q=d.qpos[sc.arm_q],
+            q=sc.views.arm_q,
             q_lo=sc.q_lo,
             q_hi=sc.q_hi,
             success=success,

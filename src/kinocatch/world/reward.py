@@ -6,11 +6,16 @@ curves can show per-stage shares.
 
 Stages: stage 1 (pre-catch) until the object enters the soft zone; stage 2 from then through
 the post-contact drag buffer; stage 3 after the buffer.
+
+The 3-vector terms take any three numbers (arrays, tuples, lists) and compute in Python float
+arithmetic, a product and a sum at a time: the env calls them at every control step, where
+numpy's per-call cost on 3 entries exceeded the arithmetic.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -23,9 +28,31 @@ def vector_norm(v: np.ndarray) -> float:
     return math.sqrt(v.dot(v))
 
 
-def _unit(v: np.ndarray) -> np.ndarray:
-    n = vector_norm(v)
-    return v / n if n > 1e-9 else np.zeros_like(v)
+def norm3(v) -> float:
+    """Euclidean norm of three numbers, ``sqrt(x x + y y + z z)`` summed left to right."""
+    x, y, z = v
+    return math.sqrt(x * x + y * y + z * z)
+
+
+def dist3(a, b) -> float:
+    """``norm3(a - b)``, the difference taken entry by entry."""
+    ax, ay, az = a
+    bx, by, bz = b
+    dx, dy, dz = ax - bx, ay - by, az - bz
+    return math.sqrt(dx * dx + dy * dy + dz * dz)
+
+
+def dot3(a, b) -> float:
+    """Dot product of two triples, summed left to right."""
+    ax, ay, az = a
+    bx, by, bz = b
+    return ax * bx + ay * by + az * bz
+
+
+def _unit(v) -> tuple[float, float, float]:
+    n = norm3(v)
+    x, y, z = v
+    return (x / n, y / n, z / n) if n > 1e-9 else (0.0, 0.0, 0.0)
 
 
 # ---- stage 1: pre-catch ---------------------------------------------------------------------
@@ -34,9 +61,10 @@ def r_dist(palm_to_intercept_m: float, scale_m: float) -> float:
     return float(np.exp(-palm_to_intercept_m / scale_m))
 
 
-def r_align(palm_normal: np.ndarray, obj_vel: np.ndarray) -> float:
+def r_align(palm_normal, obj_vel) -> float:
     """Palm normal facing the incoming object: cos(normal, -v) clipped to [0, 1]."""
-    return float(max(0.0, np.dot(_unit(palm_normal), -_unit(obj_vel))))
+    vx, vy, vz = _unit(obj_vel)
+    return float(max(0.0, dot3(_unit(palm_normal), (-vx, -vy, -vz))))
 
 
 def r_progress(prev_dist_m: float, dist_m: float) -> float:
@@ -45,16 +73,16 @@ def r_progress(prev_dist_m: float, dist_m: float) -> float:
 
 
 # ---- stage 2: soft contact and cushioning ---------------------------------------------------
-def r_vel(palm_vel: np.ndarray, obj_vel: np.ndarray, scale_m_s: float) -> float:
+def r_vel(palm_vel, obj_vel, scale_m_s: float) -> float:
     """Velocity matching between palm and object, in (0, 1]."""
-    return float(np.exp(-vector_norm(obj_vel - palm_vel) / scale_m_s))
+    return float(np.exp(-dist3(obj_vel, palm_vel) / scale_m_s))
 
 
-def r_drag(palm_vel: np.ndarray, incoming_dir: np.ndarray, incoming_speed: float) -> float:
+def r_drag(palm_vel, incoming_dir, incoming_speed: float) -> float:
     """Compliant following after contact: palm speed along the incoming direction, in [0, 1]."""
     if incoming_speed <= 1e-6:
         return 0.0
-    return float(np.clip(np.dot(palm_vel, _unit(incoming_dir)) / incoming_speed, 0.0, 1.0))
+    return float(min(max(dot3(palm_vel, _unit(incoming_dir)) / incoming_speed, 0.0), 1.0))
 
 
 def r_impact(peak_force_n: float, threshold_n: float, scale_n: float) -> float:
@@ -98,10 +126,18 @@ def p_collision(arm_contact: bool) -> float:
     return 1.0 if arm_contact else 0.0
 
 
-def p_limit(q: np.ndarray, lo: np.ndarray, hi: np.ndarray, margin: float) -> float:
-    """Joint-limit proximity: summed intrusion into the ``margin`` band, normalized."""
-    intr = np.maximum(0.0, lo + margin - q) + np.maximum(0.0, q - (hi - margin))
-    return float(intr.sum() / margin)
+def p_limit(q, lo, hi, margin: float) -> float:
+    """Joint-limit proximity: summed intrusion into the ``margin`` band, normalized.
+
+    Joint by joint in floats, summed in joint order (numpy's sum of a few entries adds them in
+    order too); a NaN joint gives NaN, as ``np.maximum`` would.
+    """
+    total = 0.0
+    q, lo, hi = (v.tolist() if isinstance(v, np.ndarray) else v for v in (q, lo, hi))
+    for qj, lj, hj in zip(q, lo, hi, strict=True):
+        below, above = lj + margin - qj, qj - (hj - margin)
+        total += (0.0 if 0.0 >= below else below) + (0.0 if 0.0 >= above else above)
+    return float(total / margin)
 
 
 def p_drop(floor_contact: bool) -> float:
@@ -109,17 +145,17 @@ def p_drop(floor_contact: bool) -> float:
     return 1.0 if floor_contact else 0.0
 
 
-@dataclass
+@dataclass(slots=True)
 class RewardInput:
     """Everything the reward needs from one control step."""
 
     stage: int  # 1, 2 or 3
     palm_to_intercept_m: float
     prev_palm_to_intercept_m: float
-    palm_normal: np.ndarray
-    palm_vel: np.ndarray
-    obj_vel: np.ndarray
-    incoming_vel: np.ndarray  # object velocity just before first contact (or current before it)
+    palm_normal: Sequence[float]  # three numbers each (arrays or tuples)
+    palm_vel: Sequence[float]
+    obj_vel: Sequence[float]
+    incoming_vel: Sequence[float]  # object velocity before first contact (or current before it)
     in_contact_buffer: bool
     peak_force_n: float  # max over the step's substeps
     force_change_n: float
@@ -150,7 +186,7 @@ def compute_reward(x: RewardInput, cfg: RewardParams) -> tuple[float, dict[str, 
     elif x.stage == 2:
         terms["s2_vel"] = w.vel * r_vel(x.palm_vel, x.obj_vel, cfg.match_scale_m_s)
         if x.in_contact_buffer:
-            speed = vector_norm(x.incoming_vel)
+            speed = norm3(x.incoming_vel)
             terms["s2_drag"] = w.drag * r_drag(x.palm_vel, x.incoming_vel, speed)
     else:
         terms["s3_grasp"] = w.grasp * r_grasp(x.tip_dists_m, cfg.enclosure_radius_m)
