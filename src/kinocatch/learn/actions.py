@@ -110,6 +110,8 @@ class CartesianAction(gym.ActionWrapper):
         self._gram = np.empty((6, 6))
         self._twist = np.empty((6, 1))
         self._y = np.empty((6, 1))
+        self._vmax = base.params.env.arm.vel_limit_rad_s
+        self._lo, self._hi = np.full(7, -1.0), np.full(7, 1.0)
 
     def action(self, action):
         a = checked_action(action, self.action_space.shape[0])
@@ -126,8 +128,11 @@ class CartesianAction(gym.ActionWrapper):
         self._twist[3:, 0] = a[3:6] * self.max_ang
         mujoco.mju_cholSolve(self._y, self._gram, self._twist)
         qd = J.T @ self._y[:, 0]
-        vmax = base.params.env.arm.vel_limit_rad_s
-        return np.concatenate([np.clip(qd / vmax, -1.0, 1.0), [a[6]]]).astype(np.float32)
+        qd /= self._vmax
+        out = np.empty(8, dtype=np.float32)  # float32 entries, as the astype of a concatenation
+        out[:7] = np.minimum(np.maximum(qd, self._lo, out=qd), self._hi, out=qd)  # == np.clip
+        out[7] = a[6]
+        return out
 
 
 @dataclass(frozen=True)

@@ -23,6 +23,7 @@ The episode ends when the object touches the floor or flies past the robot (term
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 from typing import Any
 
 import gymnasium as gym
@@ -55,7 +56,17 @@ def checked_action(action, size: int) -> np.ndarray:
     # a finite sum is the common case's one check; only a non-finite one looks at each entry
     if not math.isfinite(np.add.reduce(a)) and not np.isfinite(a).all():
         raise ValueError(f"action contains NaN/inf: {a}")
-    return np.minimum(np.maximum(a, -1.0), 1.0)  # == np.clip, without its Python wrapper
+    lo, hi = _unit_box(size)
+    out = np.maximum(a, lo)  # a new array: ``a`` may be the caller's
+    return np.minimum(out, hi, out=out)  # == np.clip(a, -1, 1), without its wrapper
+
+
+@lru_cache(maxsize=8)
+def _unit_box(size: int) -> tuple[np.ndarray, np.ndarray]:
+    """Read-only bounds -1 and +1 of ``size`` entries (array bounds skip a scalar's conversion)."""
+    lo, hi = np.full(size, -1.0), np.full(size, 1.0)
+    lo.flags.writeable = hi.flags.writeable = False
+    return lo, hi
 
 
 class _StepGeometry:

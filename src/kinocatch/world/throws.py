@@ -113,10 +113,25 @@ def ballistic_positions(x0: np.ndarray, t: np.ndarray, g) -> np.ndarray:
 
 
 def ballistic_state(x0: np.ndarray, t: float, g) -> np.ndarray:
-    """State ``[p, v]`` of a drag-free point after time ``t``."""
-    x0 = np.asarray(x0, dtype=float)
-    g = np.asarray(g, dtype=float)
-    return np.concatenate([x0[:3] + x0[3:] * t + 0.5 * g * t * t, x0[3:] + g * t])
+    """State ``[p, v]`` of a drag-free point after time ``t``: ``p + v t + (g / 2) t^2``,
+    ``v + g t`` (entry by entry in floats for a number ``t``: the same operations as numpy's
+    on the 3-vectors, so the same bits, at a fraction of the calls)."""
+    if not isinstance(t, (float, int, np.floating, np.integer)):
+        x0, g = np.asarray(x0, dtype=float), np.asarray(g, dtype=float)
+        return np.concatenate([x0[:3] + x0[3:] * t + 0.5 * g * t * t, x0[3:] + g * t])
+    px, py, pz, vx, vy, vz = np.asarray(x0, dtype=float).reshape(6).tolist()
+    gx, gy, gz = np.asarray(g, dtype=float).reshape(3).tolist()
+    t = float(t)
+    return np.array(
+        [
+            px + vx * t + 0.5 * gx * t * t,
+            py + vy * t + 0.5 * gy * t * t,
+            pz + vz * t + 0.5 * gz * t * t,
+            vx + gx * t,
+            vy + gy * t,
+            vz + gz * t,
+        ]
+    )
 
 
 def ballistic_states(x0: np.ndarray, t: np.ndarray, g) -> tuple[np.ndarray, np.ndarray]:
