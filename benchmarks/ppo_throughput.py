@@ -15,6 +15,11 @@ in this process:
 * the policy's forward pass per env step (batch = ``n_envs``), and
 * the PPO update, as the remainder of ``learn``'s wall time.
 
+``--configs`` also times ``learn`` alone in the pipeline's mode for each vec-env configuration
+given (``dummy``, ``subproc``, ``block+<local envs>``, each optionally ``@<torch threads>``,
+e.g. ``block+4@2``), the same rounds alternating: every kind trains the same envs on the same
+seeds, so the choice changes the speed only (``configurations``).
+
 Prints a table and writes benchmarks/results/ppo_throughput.json: ``modes.<mode>`` per mode,
 ``direct_over_residual`` (the direct policy's learn speed over the residual's, same run), and
 at the top level the pipeline's own mode (``train.action_mode``).
@@ -128,6 +133,32 @@ def measure(params, steps: int, env_steps: int, top: int) -> dict:
     }
 
 
+def _learn_speed(params, steps: int) -> float:
+    """Env steps/s of ``model.learn`` from a fresh model, as in training.train."""
+    venv = normalized(params, make_vec_env(params, seed=params.seed))
+    model = build_model(params, venv, params.seed)
+    model.set_logger(Logger(folder=None, output_formats=[]))
+    t0 = time.perf_counter()
+    model.learn(total_timesteps=steps, progress_bar=False)
+    wall = time.perf_counter() - t0
+    venv.close()
+    return model.num_timesteps / wall
+
+
+def _configured(params, config: str):
+    """``params`` with the vec env of ``config`` (``kind[+local][@threads]``) and its threads."""
+    spec, _, threads = config.partition("@")
+    kind, _, local = spec.partition("+")
+    if kind not in ("dummy", "subproc", "block"):
+        raise ValueError(f"unknown vec-env kind in configuration '{config}'")
+    update = {"vec_env": kind}
+    if local:
+        update["vec_local_envs"] = int(local)
+    return params.model_copy(update={"train": params.train.model_copy(update=update)}), int(
+        threads or 1
+    )
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--steps", type=int, default=16384)
@@ -136,6 +167,7 @@ def main() -> None:
     ap.add_argument("--top", type=int, default=10)
     ap.add_argument("--modes", nargs="+", default=["joint", "cartesian", "residual"])
     ap.add_argument("--rounds", type=int, default=2)
+    ap.add_argument("--configs", nargs="*", default=[])
     args = ap.parse_args()
     params = load_params(profile=args.profile)
     torch.set_num_threads(1)
@@ -148,6 +180,19 @@ def main() -> None:
                 p = policy_params(params, "direct")
                 p = p.model_copy(update={"train": p.train.model_copy(update={"action_mode": mode})})
             runs[mode].append(measure(p, args.steps, args.env_steps, args.top))
+    direct = policy_params(params, "direct")
+    tried: dict[str, list[float]] = {c: [] for c in args.configs}
+    for _ in range(args.rounds if args.configs else 0):
+        for c in args.configs:
+            p, threads = _configured(direct, c)
+            torch.set_num_threads(threads)
+            tried[c].append(_learn_speed(p, args.steps))
+    torch.set_num_threads(1)
+    configurations = {
+        c: {"learn_env_steps_per_s": float(np.median(v)), "runs": v} for c, v in tried.items()
+    }
+    for c, r in configurations.items():
+        print(f"{c:14s} PPO learn {r['learn_env_steps_per_s']:.0f} env steps/s")
     modes = {}
     for mode, rs in runs.items():
         speeds = [r["learn_env_steps_per_s"] for r in rs]
@@ -161,6 +206,8 @@ def main() -> None:
         "modes": modes,
         **(modes.get(own) or {}),
     }
+    if configurations:
+        out["configurations"] = configurations
     if "residual" in modes and own in modes and own != "residual":
         out["direct_over_residual"] = (
             modes[own]["learn_env_steps_per_s"] / modes["residual"]["learn_env_steps_per_s"]

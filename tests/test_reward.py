@@ -100,3 +100,20 @@ def test_gentleness_is_worth_a_real_share_of_the_return(params):
     assert fast["s2_contact"] == pytest.approx(2 * slow["s2_contact"]) and fast["s2_contact"] < 0
     _, none = R.compute_reward(_inp(stage=2), cfg)
     assert "s2_contact" not in none
+
+
+def test_float_paths_match_numpy():
+    """The joint-limit penalty and the ballistic state in floats give numpy's numbers."""
+    from kinocatch.world.throws import ballistic_state
+
+    rng = np.random.default_rng(0)
+    for _ in range(500):
+        lo, hi = -rng.uniform(1, 3, 7), rng.uniform(1, 3, 7)
+        q = rng.uniform(-3.2, 3.2, 7)
+        intr = np.maximum(0.0, lo + 0.15 - q) + np.maximum(0.0, q - (hi - 0.15))
+        assert R.p_limit(q, lo, hi, 0.15) == float(intr.sum() / 0.15)
+        x0, g, t = rng.normal(size=6), rng.normal(size=3), float(rng.uniform(-1, 1))
+        ref = np.concatenate([x0[:3] + x0[3:] * t + 0.5 * g * t * t, x0[3:] + g * t])
+        assert np.array_equal(ballistic_state(x0, t, g), ref)
+    q[2] = np.nan
+    assert np.isnan(R.p_limit(q, lo, hi, 0.15))

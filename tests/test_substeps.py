@@ -82,3 +82,66 @@ def test_substeps_need_at_least_one_step(params):
     env.reset(seed=0)
     with pytest.raises(ValueError, match="nstep"):
         env.scene.physics.run(env.model, env.data, 0)
+
+
+def _record_one_by_one(rec, states, sensors, L, near):
+    """The substep record sample by sample with numpy 3-vectors (the reference of the
+    float-arithmetic :func:`record_substeps`)."""
+    import math
+
+    from kinocatch.world.metrics import NO_CONTACT, ContactSample
+
+    f = sensors[:, L.found_cols]
+    touching = (f[:, 0] + f[:, 2] + f[:, 3]) > 0
+    for i in range(len(states)) if near else np.flatnonzero(touching):
+        st, se = states[i], sensors[i]
+        s = NO_CONTACT
+        if touching[i]:
+            s = ContactSample(
+                se[L.robot_force] + se[L.pedestal_force],
+                hand=bool(f[i, 1] > 0),
+                arm=bool(f[i, 0] - f[i, 1] + f[i, 2] > 0),
+                floor=bool(f[i, 3] > 0),
+            )
+        ov, pv = st[L.obj_vel], se[L.palm_vel]
+        rel_n = -float((ov - pv).dot(se[L.palm_normal]))
+        rec.add(
+            st[0],
+            s,
+            float(ov[2]),
+            math.dist(ov, pv),
+            math.dist(st[L.obj_pos], se[L.palm_pos]),
+            rel_n,
+            math.hypot(*ov),
+        )
+
+
+def test_record_substeps_matches_the_sample_by_sample_record(params):
+    from kinocatch.world.metrics import EpisodeRecorder
+    from kinocatch.world.substeps import record_substeps
+
+    env = wrap_action_mode(CatchEnv(params), "residual", params.train)
+    base = env.unwrapped
+    fast, ref = EpisodeRecorder(), EpisodeRecorder()
+    rng = np.random.default_rng(5)
+    contacts = 0
+    for seed in range(3):
+        env.reset(seed=seed)
+        done = False
+        while not done:
+            _, _, term, trunc, _ = env.step(rng.normal(0.0, 0.1, env.action_space.shape))
+            done = term or trunc
+            states, sensors = base._substeps
+            L = base.scene.physics.layout
+            for near in (False, True):
+                out = record_substeps(fast, states, sensors, L, near)
+                _record_one_by_one(ref, states, sensors, L, near)
+                contacts += out[0] > 0
+    a, b = fast.arrays(), ref.arrays()
+    for k in a:
+        if k == "rel_normal":  # a dot product: numpy's may fuse multiply-adds on some hosts
+            np.testing.assert_allclose(a[k], b[k], rtol=1e-12, atol=1e-12)
+        else:
+            assert np.array_equal(a[k], b[k]), k
+    assert fast.first_contact_t == ref.first_contact_t
+    assert contacts > 0, "no contact: the force path was not compared"

@@ -40,7 +40,7 @@ class SubstepLayout:
     palm_vel: slice
     palm_normal: slice
     touch_force: slice  # the hand's tactile sensor (net force on the hand, N)
-    record_sensors: np.ndarray  # sensor columns a recorded substep reads, in the order below
+    record_sensors: np.ndarray  # sensor columns a recorded substep reads (record_substeps' order)
     record_states: np.ndarray  # state columns it reads: time, object position and velocity
 
     @classmethod
@@ -146,6 +146,8 @@ def record_substeps(
     t, force, vz, rel_speed, dist, rel_n, speed = [], [], [], [], [], [], []
     hands, arms, floors = [], [], []
     dist_ = math.dist
+    # per row: contacts found with the robot (r), hand (h), pedestal (pd), floor (fl); the
+    # robot's and the pedestal's force (rx.., qx..); the palm's position, velocity, normal
     for (r, h, pd, fl, *f), (ti, ox, oy, oz, vx, vy, vz_) in zip(
         sensors[:, L.record_sensors].tolist(), states[:, L.record_states].tolist(), strict=True
     ):
